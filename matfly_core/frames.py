@@ -1,0 +1,157 @@
+"""Rotations and homogeneous transforms, in the book's conventions.
+
+World frame: X along the road, Y to the left, Z up (metres).
+Body frame: x forward, y left, z up.
+Attitude: ZYX Euler angles (yaw psi, pitch theta, roll phi), in radians, with
+
+    R = Rz(psi) @ Ry(theta) @ Rx(phi)        (world from body)
+
+so that ``R @ e_z`` is the thrust direction of paper eq. (4).
+Camera frame: OpenCV (x right, y down, z forward).
+
+A homogeneous transform ``T`` (4 x 4) named ``T_a_b`` maps coordinates in frame b
+to coordinates in frame a: ``p_a = T_a_b @ p_b``.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+__all__ = [
+    "rot_x", "rot_y", "rot_z", "euler_zyx_to_matrix", "matrix_to_euler_zyx",
+    "transform", "invert_transform", "transform_points", "check_rotation",
+    "check_transform", "R_BODY_FROM_CAMERA", "wrap_angle",
+]
+
+#: Rotation taking OpenCV camera axes (x right, y down, z forward) to body axes
+#: (x forward, y left, z up) for a camera looking straight along body x.
+#: Columns are the camera axes written in the body frame.
+R_BODY_FROM_CAMERA = np.array([[0.0, 0.0, 1.0],
+                               [-1.0, 0.0, 0.0],
+                               [0.0, -1.0, 0.0]])
+
+
+def rot_x(angle: float) -> np.ndarray:
+    """Rotation about x by ``angle`` (rad)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rot_y(angle: float) -> np.ndarray:
+    """Rotation about y by ``angle`` (rad)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rot_z(angle: float) -> np.ndarray:
+    """Rotation about z by ``angle`` (rad)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def euler_zyx_to_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """World-from-body rotation R = Rz(yaw) Ry(pitch) Rx(roll); angles in rad."""
+    for name, v in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
+        if not np.isfinite(v):
+            raise ValueError(f"{name} must be a finite angle in radians, got {v!r}")
+    cf, sf = np.cos(roll), np.sin(roll)
+    ct, st = np.cos(pitch), np.sin(pitch)
+    cp, sp = np.cos(yaw), np.sin(yaw)
+    return np.array([
+        [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
+        [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
+        [-st, ct * sf, ct * cf],
+    ])
+
+
+def matrix_to_euler_zyx(R: ArrayLike) -> tuple[float, float, float]:
+    """(roll, pitch, yaw) in rad of a rotation matrix, pitch in [-pi/2, pi/2].
+
+    At the gimbal lock (|pitch| = pi/2) roll is set to 0 and yaw carries the rest.
+    """
+    R = check_rotation(R)
+    sy = -R[2, 0]
+    pitch = float(np.arcsin(np.clip(sy, -1.0, 1.0)))
+    if abs(sy) < 1.0 - 1e-12:
+        roll = float(np.arctan2(R[2, 1], R[2, 2]))
+        yaw = float(np.arctan2(R[1, 0], R[0, 0]))
+    else:  # gimbal lock: only yaw - sign*roll is defined
+        roll = 0.0
+        yaw = float(np.arctan2(-R[0, 1], R[1, 1]))
+    return roll, pitch, yaw
+
+
+def wrap_angle(angle: float) -> float:
+    """Angle wrapped to [-pi, pi) (rad)."""
+    return float((angle + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+def check_rotation(R: ArrayLike, name: str = "rotation", tol: float = 1e-6) -> np.ndarray:
+    """Return ``R`` as a float 3x3 array, or raise ValueError if it is not a rotation."""
+    R = np.asarray(R, dtype=float)
+    if R.shape != (3, 3):
+        raise ValueError(f"{name} must be a 3x3 matrix, got shape {R.shape}")
+    if not np.all(np.isfinite(R)):
+        raise ValueError(f"{name} must be finite, got {R.tolist()} (contains NaN or inf)")
+    err = np.abs(R @ R.T - np.eye(3)).max()
+    det = np.linalg.det(R)
+    if err > tol or abs(det - 1.0) > tol:
+        raise ValueError(
+            f"{name} is not a rotation matrix (|R R^T - I| = {err:.3g}, det = {det:.6g}); "
+            f"allowed: orthonormal with det = +1 within {tol:g}")
+    return R
+
+
+def check_transform(T: ArrayLike, name: str = "pose", tol: float = 1e-6) -> np.ndarray:
+    """Return ``T`` as a float 4x4 rigid transform, or raise ValueError naming the fault."""
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4):
+        raise ValueError(f"{name} must be a 4x4 homogeneous transform, got shape {T.shape}")
+    if not np.all(np.isfinite(T)):
+        raise ValueError(f"{name} must be finite, got a matrix containing NaN or inf: {T.tolist()}")
+    if np.abs(T[3] - np.array([0.0, 0.0, 0.0, 1.0])).max() > tol:
+        raise ValueError(f"{name} bottom row must be [0, 0, 0, 1], got {T[3].tolist()}")
+    check_rotation(T[:3, :3], name=f"{name} rotation block", tol=tol)
+    return T
+
+
+def transform(R: ArrayLike | None = None, t: ArrayLike | None = None) -> np.ndarray:
+    """4x4 homogeneous transform from a rotation R (3x3) and a translation t (3,) in m."""
+    T = np.eye(4)
+    if R is not None:
+        T[:3, :3] = check_rotation(R)
+    if t is not None:
+        t = np.asarray(t, dtype=float).reshape(-1)
+        if t.shape != (3,) or not np.all(np.isfinite(t)):
+            raise ValueError(f"translation must be 3 finite numbers, got {t.tolist()}")
+        T[:3, 3] = t
+    return T
+
+
+def invert_transform(T: ArrayLike) -> np.ndarray:
+    """Inverse of a rigid transform, using R^T (exact for rotations)."""
+    T = np.asarray(T, dtype=float)
+    out = np.eye(4)
+    R = T[:3, :3]
+    out[:3, :3] = R.T
+    out[:3, 3] = -R.T @ T[:3, 3]
+    return out
+
+
+def transform_points(T: ArrayLike, points: ArrayLike) -> np.ndarray:
+    """Apply a 4x4 transform to points of shape (N, 3) (or (3,)); returns the same shape."""
+    T = np.asarray(T, dtype=float)
+    p = np.asarray(points, dtype=float)
+    single = p.ndim == 1
+    p2 = p.reshape(-1, 3)
+    out = p2 @ T[:3, :3].T + T[:3, 3]
+    return out[0] if single else out
+
+
+def pose_from_xyz_euler(x: float, y: float, z: float, roll: float = 0.0,
+                        pitch: float = 0.0, yaw: float = 0.0) -> np.ndarray:
+    """World-from-body pose (4x4) from a position (m) and ZYX Euler angles (rad)."""
+    return transform(euler_zyx_to_matrix(roll, pitch, yaw), [x, y, z])
+
+
+__all__.append("pose_from_xyz_euler")
