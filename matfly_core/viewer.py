@@ -231,6 +231,7 @@ class Viewer:
         self._paths: dict[str, str] = {}      # user name -> MeshCat path (under the root)
         self._poses: dict[str, np.ndarray] = {}  # user name -> world-from-object pose
         self.vis = None
+        self.view: tuple[np.ndarray, np.ndarray] | None = None  # (eye, target) of set_view
         if self.live:
             import meshcat
             self.vis = meshcat.Visualizer()
@@ -305,9 +306,12 @@ class Viewer:
     def set_view(self, eye: ArrayLike, target: ArrayLike) -> None:
         """Place the 3D view's camera at ``eye`` looking at ``target`` (world, m).
 
-        MeshCat's orbit controls turn around ``/Cameras/default``'s origin, so that node
-        moves to ``target`` and the camera sits at ``eye - target`` in its Y-up child frame
-        ("rotated", a +90 degree turn about x: local (a, b, c) is world (a, -c, b)).
+        MeshCat's orbit controls always look at (and turn around) MeshCat's origin, so
+        the whole ``/meshcat`` tree (everything this viewer draws) is shifted by
+        ``-target`` to bring ``target`` there, and the camera sits at ``eye - target``
+        in its Y-up frame ("/Cameras/default/rotated", a +90 degree turn about x: local
+        (a, b, c) is world (a, -c, b)). Lights are directional or ambient, so the shift
+        changes nothing else in the picture.
         """
         eye = np.asarray(eye, dtype=float).reshape(-1)
         target = np.asarray(target, dtype=float).reshape(-1)
@@ -316,11 +320,13 @@ class Viewer:
         d = eye - target
         if np.linalg.norm(d) < 1e-9:
             raise ValueError(f"set_view needs eye != target, got both at {eye.tolist()}")
-        T = np.eye(4)
-        T[:3, 3] = target
-        self.set_transform("/Cameras/default", T)
+        shift = np.eye(4)
+        shift[:3, 3] = -target
+        self.set_transform(f"/{MESHCAT_ROOT}", shift)
+        self.set_transform("/Cameras/default", np.eye(4))
         self.set_property("/Cameras/default/rotated/<object>", "position",
                           [float(d[0]), float(d[2]), float(-d[1])])
+        self.view = (eye.copy(), target.copy())
 
     # ------------------------------------------------------------------ content
     def show_world(self, world: Any) -> None:
@@ -585,3 +591,59 @@ def plus_quadrotor(arm: float = 0.23) -> trimesh.Trimesh:
         disc.apply_translation((x, y, 0.03))
         parts.append(disc)
     return trimesh.util.concatenate(parts)
+
+
+# ---------------------------------------------------------------------- headless browser
+#: Chromium flags for a headless screenshot with software WebGL (SwiftShader); the
+#: variants are tried in turn until one gives a non-blank picture
+CHROMIUM_FLAG_SETS: tuple[tuple[str, ...], ...] = (
+    ("--enable-unsafe-swiftshader", "--use-angle=swiftshader"),
+    ("--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--disable-gpu"),
+    ("--enable-unsafe-swiftshader", "--use-gl=angle", "--use-angle=swiftshader-webgl"),
+)
+
+
+def find_chromium() -> str | None:
+    """Path of a Chromium/Chrome executable (``$MATFLY_CHROMIUM``, then PATH), or None."""
+    import shutil
+    env = os.environ.get("MATFLY_CHROMIUM")
+    if env and os.path.isfile(env):
+        return env
+    for name in ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable"):
+        found = shutil.which(name)
+        if found:
+            return found
+    return "/usr/bin/chromium" if os.path.isfile("/usr/bin/chromium") else None
+
+
+def browser_screenshot(html_path: str | os.PathLike, png_path: str | os.PathLike,
+                       width: int = 800, height: int = 600, budget_ms: int = 5000,
+                       flags: tuple[str, ...] = CHROMIUM_FLAG_SETS[0],
+                       chromium: str | None = None, timeout_s: float = 120.0) -> _FsPath:
+    """Open ``html_path`` in headless Chromium (fresh profile, no network services) and
+    save a ``width`` x ``height`` screenshot to ``png_path`` after ``budget_ms`` of virtual
+    time. Raises RuntimeError when Chromium is missing or writes no picture."""
+    import subprocess
+    import tempfile
+    exe = chromium or find_chromium()
+    if exe is None:
+        raise RuntimeError("Chromium not found (install the 'chromium' package or set MATFLY_CHROMIUM)")
+    html_path = _FsPath(html_path).resolve()
+    png_path = _FsPath(png_path).resolve()
+    png_path.parent.mkdir(parents=True, exist_ok=True)
+    if png_path.exists():
+        png_path.unlink()
+    with tempfile.TemporaryDirectory(prefix="matfly-chromium-") as profile:
+        cmd = [exe, "--headless", "--no-sandbox", *flags,
+               "--disable-background-networking", "--disable-component-update", "--disable-sync",
+               "--disable-default-apps", "--no-first-run", "--no-default-browser-check",
+               "--hide-scrollbars", "--mute-audio", f"--user-data-dir={profile}",
+               f"--window-size={int(width)},{int(height)}", f"--virtual-time-budget={int(budget_ms)}",
+               f"--screenshot={png_path}", html_path.as_uri()]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s)
+    if not png_path.is_file():
+        raise RuntimeError(f"Chromium wrote no screenshot (exit {proc.returncode}): {proc.stderr[-800:]}")
+    return png_path
+
+
+__all__ += ["find_chromium", "browser_screenshot", "CHROMIUM_FLAG_SETS"]

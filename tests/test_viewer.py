@@ -174,12 +174,15 @@ def test_set_view_puts_the_orbit_camera_at_the_eye():
     eye, target = np.array([-10.0, -6.0, 5.0]), np.array([1.0, 2.0, 0.5])
     v.set_view(eye, target)
     cmds = decoded(v)
-    (st,) = find(cmds, "set_transform", "/Cameras/default")
+    (root,) = find(cmds, "set_transform", "/meshcat")
     (sp,) = find(cmds, "set_property", "/Cameras/default/rotated/<object>", "position")
-    T = column_major(st["matrix"])
-    np.testing.assert_allclose(T[:3, 3], target)
-    # MeshCat's camera sits in a child frame turned +90 degrees about x ("rotated")
-    np.testing.assert_allclose(T[:3, 3] + rot_x(np.pi / 2) @ np.asarray(sp["value"]), eye, atol=1e-12)
+    # the scene is shifted so the target sits at MeshCat's origin (what the orbit camera
+    # looks at); the camera sits in a child frame turned +90 degrees about x ("rotated")
+    shift = column_major(root["matrix"])
+    np.testing.assert_allclose(shift[:3, :3], np.eye(3))
+    np.testing.assert_allclose(shift[:3, 3], -target)
+    np.testing.assert_allclose(rot_x(np.pi / 2) @ np.asarray(sp["value"]), eye - target, atol=1e-12)
+    assert v.view[0].tolist() == eye.tolist()
 
 
 def test_lighting_matches_the_renderer_model():
