@@ -290,9 +290,8 @@ def make_sedan(color: ArrayLike = (30, 80, 200)) -> trimesh.Trimesh:
     p = _Parts()
     # lower body: the side profile extruded across the car (u = x, v = z, w = -y)
     axes = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
-    V, F, S, _ = _prism(_BODY_PROFILE, -_BODY_HALF_WIDTH, _BODY_HALF_WIDTH, axes)
-    shade = np.where(S == 1, 1.0, 0.96)[:, None]  # side flanks a touch lighter than the rest
-    p.add(V, F, body * shade)
+    V, F, _, _ = _prism(_BODY_PROFILE, -_BODY_HALF_WIDTH, _BODY_HALF_WIDTH, axes)
+    p.add(V, F, body)
     # cabin (greenhouse): from the belt line to the roof, glass all round, roof in body colour
     bottom = np.array([[-1.75, -0.80, 0.86], [1.00, -0.80, 0.86], [1.00, 0.80, 0.86], [-1.75, 0.80, 0.86]])
     top = np.array([[-0.95, -0.66, 1.45], [0.12, -0.66, 1.45], [0.12, 0.66, 1.45], [-0.95, 0.66, 1.45]])
@@ -551,13 +550,15 @@ def _far_from(color: np.ndarray, palette: list[tuple[int, int, int]], min_dist: 
     return ok or [(236, 236, 232)]
 
 
-def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray) -> trimesh.Trimesh:
-    """A trailer, a shipping container and a van parked beside the road (seeded spots),
-    none in the followed car's colour."""
+def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray,
+            crng: np.random.Generator) -> trimesh.Trimesh:
+    """A trailer, a shipping container and a van parked beside the road (spots from ``rng``),
+    none in the followed car's colour (colours from ``crng``, so the car colour never moves
+    the clutter)."""
     p = _Parts()
     # van: box body, sloped nose, windscreen, four box wheels  (local: centred, facing +x)
     van_c = _far_from(car_color, _VAN_COLOURS)
-    van = np.array(van_c[rng.integers(len(van_c))], dtype=float)
+    van = np.array(van_c[crng.integers(len(van_c))], dtype=float)
     spot = placer.place(4.0, (-40.0, 600.0), (9.0, 16.0))
     if spot is not None:
         T = _T(spot[0], spot[1], yaw=rng.choice((0.0, np.pi)) + rng.uniform(-0.1, 0.1))
@@ -572,7 +573,7 @@ def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray) ->
                 p.add(*_box((sx - 0.33, y0, 0.0), (sx + 0.33, y1, 0.66))[:2], _TYRE, T)
     # container: 6.06 x 2.44 x 2.59 m, corrugated look from alternating side shades
     cont_c = _far_from(car_color, [(150, 62, 42), (40, 110, 72), (200, 140, 40), (120, 120, 125)])
-    cont = np.array(cont_c[rng.integers(len(cont_c))], dtype=float)
+    cont = np.array(cont_c[crng.integers(len(cont_c))], dtype=float)
     spot = placer.place(3.5, (-40.0, 620.0), (10.0, 30.0))
     if spot is not None:
         T = _T(spot[0], spot[1], yaw=rng.uniform(-np.pi, np.pi))
@@ -582,7 +583,8 @@ def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray) ->
     spot = placer.place(3.2, (-40.0, 620.0), (9.0, 20.0))
     if spot is not None:
         T = _T(spot[0], spot[1], yaw=rng.choice((0.0, np.pi)) + rng.uniform(-0.2, 0.2))
-        p.add(*_box((-1.6, -0.85, 0.42), (1.6, 0.85, 0.95))[:2], (150, 150, 140), T)
+        bed_c = _far_from(car_color, [(150, 150, 140), (92, 96, 104), (205, 170, 60)])
+        p.add(*_box((-1.6, -0.85, 0.42), (1.6, 0.85, 0.95))[:2], bed_c[crng.integers(len(bed_c))], T)
         p.add(*_box((1.6, -0.05, 0.45), (2.9, 0.05, 0.55))[:2], (50, 50, 52), T)
         for sy in (-1, 1):
             y0, y1 = sorted((sy * 0.86, sy * 1.06))
@@ -590,7 +592,8 @@ def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray) ->
     return p.mesh()
 
 
-def _clutter(rng: np.random.Generator, car_color: np.ndarray, road: RoadSpec = ROAD,
+def _clutter(rng: np.random.Generator, car_color: np.ndarray, crng: np.random.Generator,
+             road: RoadSpec = ROAD,
              n_buildings: int = 6, n_trees: int = 36):
     """Roadside clutter: (trees, buildings, rail, parked) meshes in world coordinates."""
     placer = _Placer(rng, road)
@@ -606,7 +609,7 @@ def _clutter(rng: np.random.Generator, car_color: np.ndarray, road: RoadSpec = R
         if spot is not None:
             yaw = rng.choice((0.0, np.pi / 2)) + rng.uniform(-0.15, 0.15)
             b.add(m.vertices, m.faces, face_colors_of(m), _T(spot[0], spot[1], yaw=yaw))
-    parked = _parked(placer, rng, car_color)
+    parked = _parked(placer, rng, car_color, crng)
     t = _Parts()
     for i in range(n_trees):
         m = make_tree(rng)
@@ -647,7 +650,7 @@ def build_default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> 
     for x, y in cone_positions():
         cones.add(cone.vertices, cone.faces, face_colors_of(cone), _T(x, y))
     world.add("cones", cones.mesh(), kind="cone", closed=True)
-    trees, buildings, rail, parked = _clutter(rng, car_rgb)
+    trees, buildings, rail, parked = _clutter(rng, car_rgb, np.random.default_rng([int(seed), 3]))
     world.add("trees", trees, kind="tree", closed=True)
     world.add("buildings", buildings, kind="building", closed=True)
     world.add("rail", rail, kind="rail", closed=True)
@@ -663,7 +666,8 @@ def build_default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> 
 def scene_params() -> dict:
     """The scene's figures as plain JSON-ready data (gates, road, lanes, car size, cones)."""
     return {
-        "gates": [dict(asdict(g), y_left=g.y_left, y_right=g.y_right, length=g.length) for g in GATES],
+        "gates": [dict(asdict(g), y_left=round(g.y_left, 6), y_right=round(g.y_right, 6),
+                        length=round(g.length, 6)) for g in GATES],
         "road": {"x_from": ROAD.x_from, "x_to": ROAD.x_to, "y_right": ROAD.y_right,
                  "y_left": ROAD.y_left, "width": ROAD.width, "z": ROAD.z,
                  "marking_z": ROAD.marking_z, "centre_line_y": ROAD.centre_line_y,
