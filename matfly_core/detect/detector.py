@@ -1,0 +1,208 @@
+"""Detectors behind one interface, ``detect(image) -> list of (x, y, w, h)`` boxes, and
+the fusion of a frame's boxes into one.
+
+- :class:`CascadeDetector`: our numpy sliding-window detector. It repeats
+  ``cv::CascadeClassifier::detectMultiScale`` step by step so that the two agree: scales
+  ``1, s, s^2, ...`` while the window fits (and within min/max size); at scale ``f`` the
+  image is resized to ``round(W_img/f) x round(H_img/f)`` (bilinear, as cv2) and the fixed
+  window slides with a step of 2 pixels below scale 2 and 1 pixel above; after a window
+  rejected by stage 0 the next one is skipped (``scan="opencv"``; ``scan="dense"``
+  evaluates every position instead); cv2 scans the rows in ``ceil(w_0/32)`` stripes
+  (``w_0`` = positions across at the first scale) of ``ceil``-less height
+  ``max((h_s/step + n - 1)/n, 1)*step`` (integer division), which can leave the last
+  row(s) unscanned; we do the same; raw boxes are grouped by ``cv2.groupRectangles``
+  (eps 0.2) when ``min_neighbors > 0``.
+- :class:`Cv2CascadeDetector`: ``cv2.CascadeClassifier`` on the same XML (fast).
+- :class:`matfly_core.detect.hog.HogDetector`: HOG + linear SVM.
+
+Fusion (:func:`fuse_boxes`): the paper keeps one box per frame, the "maximum" (largest)
+or the "average" box; MAT-Fly's code keeps a box only if both its width and height are
+larger than those of the box kept so far (``"matfly"``).
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+
+from .model import Cascade, run_cascade
+from .windows import ImageWindows
+
+__all__ = ["Box", "Detector", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
+           "opencv_scales", "FUSIONS"]
+
+Box = tuple[int, int, int, int]
+FUSIONS = ("max", "average", "matfly")
+
+
+class Detector(Protocol):
+    name: str
+
+    def detect(self, image: np.ndarray) -> list[Box]:
+        """Raw (or grouped) boxes (x, y, w, h) in pixels of ``image``."""
+
+
+def to_gray(image: np.ndarray) -> np.ndarray:
+    """uint8 grey image from grey or RGB (``cv2``'s BGR2GRAY weights applied to RGB order)."""
+    import cv2
+    image = np.asarray(image)
+    if image.dtype != np.uint8:
+        raise ValueError(f"image must be uint8, got {image.dtype}")
+    if image.ndim == 2:
+        return image
+    if image.ndim == 3 and image.shape[2] == 3:
+        return cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)
+    raise ValueError(f"image must be (H, W) or (H, W, 3), got shape {image.shape}")
+
+
+def _cv_round(v) -> np.ndarray:
+    return np.rint(v).astype(np.int64)
+
+
+def opencv_scales(image_size: tuple[int, int], window: tuple[int, int], scale_factor: float,
+                  min_size: tuple[int, int] | None, max_size: tuple[int, int] | None) -> list[float]:
+    """The scale factors ``detectMultiScale`` tries (float32, as cv2 stores them)."""
+    if not scale_factor > 1:
+        raise ValueError(f"scale_factor must be > 1, got {scale_factor!r}")
+    Wi, Hi = image_size
+    mn = min_size or (0, 0)
+    mx = max_size if max_size and max_size[0] and max_size[1] else (Wi, Hi)
+    out, factor = [], 1.0
+    while True:
+        ws = (int(_cv_round(window[0] * factor)), int(_cv_round(window[1] * factor)))
+        if ws[0] > mx[0] or ws[1] > mx[1] or ws[0] > Wi or ws[1] > Hi:
+            break
+        if not (ws[0] < mn[0] or ws[1] < mn[1]):
+            out.append(float(np.float32(factor)))
+        factor *= scale_factor
+    return out
+
+
+def _visited(reached: np.ndarray, n_x: int, step: int) -> np.ndarray:
+    """cv2's scan of one row: positions 0, step, ... skipping one after a stage-0 reject."""
+    vis = np.zeros(len(reached), bool)
+    i = 0
+    while i < len(reached):
+        vis[i] = True
+        i += 2 if reached[i] == 0 else 1
+    return vis
+
+
+class CascadeDetector:
+    """Our numpy detector for a :class:`~.model.Cascade` (see the module docstring)."""
+
+    def __init__(self, cascade: Cascade, scale_factor: float = 1.1, min_neighbors: int = 3,
+                 min_size: tuple[int, int] | None = None, max_size: tuple[int, int] | None = None,
+                 scan: str = "opencv", name: str = "cascade-numpy") -> None:
+        if scan not in ("opencv", "dense"):
+            raise ValueError(f"scan {scan!r} not allowed; allowed: opencv, dense")
+        self.cascade, self.scale_factor, self.min_neighbors = cascade, scale_factor, int(min_neighbors)
+        self.min_size, self.max_size, self.scan, self.name = min_size, max_size, scan, name
+
+    def raw(self, image: np.ndarray) -> list[Box]:
+        """All accepted windows (before grouping), in cv2's order per scale."""
+        import cv2
+        gray = to_gray(image)
+        Hi, Wi = gray.shape
+        W, H = self.cascade.window
+        boxes: list[Box] = []
+        nstripes = None
+        for sc in opencv_scales((Wi, Hi), (W, H), self.scale_factor, self.min_size, self.max_size):
+            sz = (int(_cv_round(np.float32(Wi) / np.float32(sc))), int(_cv_round(np.float32(Hi) / np.float32(sc))))
+            if sz[0] < W or sz[1] < H:
+                continue
+            img = gray if sz == (Wi, Hi) else cv2.resize(gray, sz, interpolation=cv2.INTER_LINEAR)
+            step = 1 if sc >= 2 else (2 if self.scan == "opencv" else 1)
+            work = (sz[0] + 1 - W, sz[1] + 1 - H)  # positions across / down
+            y_end = work[1]
+            if self.scan == "opencv":
+                if nstripes is None:
+                    nstripes = -(-work[0] // 32)
+                stripe = max((work[1] // step + nstripes - 1) // nstripes, 1) * step
+                y_end = min(nstripes * stripe, work[1])
+            xs = np.arange(0, work[0], step)
+            ys = np.arange(0, y_end, step)
+            if not len(xs) or not len(ys):
+                continue
+            gx, gy = np.meshgrid(xs, ys)
+            win = ImageWindows(img, (W, H), self.cascade.features, self.cascade.feature_type,
+                               np.stack([gx.ravel(), gy.ravel()], 1))
+            reached = run_cascade(self.cascade, win).reshape(len(ys), len(xs))
+            n = len(self.cascade.stages)
+            acc = reached == n
+            if self.scan == "opencv" and step == 2:
+                for r in range(len(ys)):
+                    acc[r] &= _visited(reached[r], len(xs), step)
+            ww, hh = int(_cv_round(W * sc)), int(_cv_round(H * sc))
+            yy, xx = np.nonzero(acc)
+            f = np.float32(sc)
+            for x, y in zip(xs[xx], ys[yy]):
+                boxes.append((int(_cv_round(np.float32(x) * f)), int(_cv_round(np.float32(y) * f)), ww, hh))
+        return boxes
+
+    def detect(self, image: np.ndarray) -> list[Box]:
+        boxes = self.raw(image)
+        if self.min_neighbors <= 0 or not boxes:
+            return boxes
+        import cv2
+        grouped, _ = cv2.groupRectangles([list(b) for b in boxes], self.min_neighbors, 0.2)
+        return [tuple(int(v) for v in b) for b in grouped]
+
+
+class Cv2CascadeDetector:
+    """``cv2.CascadeClassifier.detectMultiScale`` on a cascade XML file (or a Cascade)."""
+
+    def __init__(self, cascade: Cascade | str | Path, scale_factor: float = 1.1, min_neighbors: int = 3,
+                 min_size: tuple[int, int] | None = None, max_size: tuple[int, int] | None = None,
+                 name: str = "cascade-cv2") -> None:
+        import cv2
+        from .opencv_xml import cascade_to_xml
+        if isinstance(cascade, Cascade):
+            fd, tmp = tempfile.mkstemp(suffix=".xml")
+            os.close(fd)
+            try:
+                Path(tmp).write_text(cascade_to_xml(cascade))
+                self.cc = cv2.CascadeClassifier(tmp)
+            finally:
+                os.unlink(tmp)
+        else:
+            if not Path(cascade).is_file():
+                raise ValueError(f"cascade file {cascade} does not exist")
+            self.cc = cv2.CascadeClassifier(str(cascade))
+        if self.cc.empty():
+            raise ValueError(f"cv2.CascadeClassifier could not load {cascade!r}")
+        self.scale_factor, self.min_neighbors = scale_factor, int(min_neighbors)
+        self.min_size, self.max_size, self.name = min_size, max_size, name
+
+    def detect(self, image: np.ndarray) -> list[Box]:
+        kw = {}
+        if self.min_size:
+            kw["minSize"] = tuple(int(v) for v in self.min_size)
+        if self.max_size:
+            kw["maxSize"] = tuple(int(v) for v in self.max_size)
+        r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,
+                                     minNeighbors=self.min_neighbors, **kw)
+        return [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
+
+
+def fuse_boxes(boxes: list[Box], how: str = "max") -> Box | None:
+    """One box from a frame's boxes: "max" (largest area), "average" (mean x, y, w, h) or
+    "matfly" (scan in order, keep a box only if both its width and height are larger)."""
+    if how not in FUSIONS:
+        raise ValueError(f"fusion {how!r} not allowed; allowed: {', '.join(FUSIONS)}")
+    boxes = [tuple(int(v) for v in b) for b in boxes]
+    if not boxes:
+        return None
+    if how == "max":
+        return max(boxes, key=lambda b: (b[2] * b[3], b[2], b[3]))
+    if how == "average":
+        a = np.mean(np.array(boxes, float), axis=0)
+        return tuple(int(v) for v in np.rint(a))
+    best = boxes[0]
+    for b in boxes[1:]:
+        if b[2] > best[2] and b[3] > best[3]:
+            best = b
+    return best

@@ -1,0 +1,105 @@
+"""Where feature values come from: windows of one image, or a stack of training samples.
+
+Both expose ``values(feature_idx, sel)`` -> (len(feature_idx), len(sel)) (float32 Haar
+values, or uint8 LBP codes) and ``ok`` (windows that cv2 would evaluate at all: for Haar,
+the contrast test of :func:`.integral.window_norm_factor`; for LBP, every window).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import haar, lbp
+from .integral import integral, integral_squared, integral_tilted, window_norm_factor
+
+__all__ = ["SampleWindows", "ImageWindows"]
+
+
+class SampleWindows:
+    """Training samples: a stack (n, H, W) uint8 of window-sized images."""
+
+    def __init__(self, samples: np.ndarray, features, kind: str) -> None:
+        samples = np.asarray(samples)
+        if samples.ndim != 3 or samples.dtype != np.uint8:
+            raise ValueError(f"samples must be (n, H, W) uint8, got {samples.dtype} {samples.shape}")
+        n, H, W = samples.shape
+        self.n, self.window, self.kind, self.features = n, (W, H), kind, features
+        self.stride = W + 1
+        ii = integral(samples)
+        self.cols = np.ascontiguousarray(ii.reshape(n, -1).T.astype(np.int32))  # (P, n)
+        self.cols_tilted = None
+        if kind == "HAAR":
+            self.inv_nf, self.ok = window_norm_factor(ii, integral_squared(samples), self.window)
+            if np.any(features.tilted):
+                t = np.stack([integral_tilted(s) for s in samples])
+                self.cols_tilted = np.ascontiguousarray(t.reshape(n, -1).T.astype(np.int32))
+        else:
+            self.inv_nf, self.ok = np.ones(n, np.float32), np.ones(n, bool)
+
+    def values(self, feature_idx, sel=None) -> np.ndarray:
+        cols = self.cols if sel is None else self.cols[:, sel]
+        f = self.features.subset(feature_idx)
+        if self.kind == "HAAR":
+            ct = None if self.cols_tilted is None else (self.cols_tilted if sel is None else self.cols_tilted[:, sel])
+            inv = self.inv_nf if sel is None else self.inv_nf[sel]
+            return haar.values_from_columns(cols, ct, inv, f, self.stride)
+        return lbp.codes_from_columns(cols, f, self.stride)
+
+
+class ImageWindows:
+    """All (or the given) window positions of one grey image at its own scale.
+
+    positions: (m, 2) int (x, y) of window top-left corners; default every position with
+    ``0 <= x <= W_img - W`` and ``0 <= y <= H_img - H``.
+    """
+
+    def __init__(self, gray: np.ndarray, window: tuple[int, int], features, kind: str,
+                 positions: np.ndarray | None = None) -> None:
+        gray = np.asarray(gray)
+        if gray.ndim != 2 or gray.dtype != np.uint8:
+            raise ValueError(f"image must be a 2-D uint8 grey image, got {gray.dtype} {gray.shape}")
+        Hi, Wi = gray.shape
+        W, H = window
+        if Wi < W or Hi < H:
+            raise ValueError(f"image {Wi}x{Hi} smaller than the window {W}x{H}")
+        if positions is None:
+            ys, xs = np.mgrid[0:Hi - H + 1, 0:Wi - W + 1]
+            positions = np.stack([xs.ravel(), ys.ravel()], axis=1)
+        self.positions = np.asarray(positions, np.int64).reshape(-1, 2)
+        self.n, self.window, self.kind, self.features = len(self.positions), (W, H), kind, features
+        self.stride = Wi + 1
+        self.table = integral(gray).ravel()
+        self.bases = self.positions[:, 0] + self.stride * self.positions[:, 1]
+        self.table_tilted = None
+        if kind == "HAAR":
+            sq = integral_squared(gray).ravel()
+            x, y, w, h = 1, 1, W - 2, H - 2
+            b = self.bases
+            s = self.table
+            def rs(t):
+                return (t[b + x + w + self.stride * (y + h)] - t[b + x + w + self.stride * y]
+                        - t[b + x + self.stride * (y + h)] + t[b + x + self.stride * y])
+            area = float(w * h)
+            sm, sqm = rs(s).astype(np.float64), rs(sq).astype(np.float64)
+            nf = area * sqm - sm * sm
+            pos = nf > 0
+            self.inv_nf = np.ones(self.n, np.float32)
+            self.inv_nf[pos] = (1.0 / np.sqrt(nf[pos])).astype(np.float32)
+            self.ok = pos & (area * self.inv_nf.astype(np.float64) < 0.1)
+            if np.any(features.tilted):
+                self.table_tilted = integral_tilted(gray).ravel()
+        else:
+            self.inv_nf, self.ok = np.ones(self.n, np.float32), np.ones(self.n, bool)
+
+    def values(self, feature_idx, sel=None) -> np.ndarray:
+        bases = self.bases if sel is None else self.bases[sel]
+        f = self.features.subset(feature_idx)
+        if self.kind == "HAAR":
+            inv = self.inv_nf if sel is None else self.inv_nf[sel]
+            return haar.values_at_windows(self.table, self.table_tilted, bases, inv, f, self.stride)
+        return lbp.codes_at_windows(self.table, bases, f, self.stride)
+
+    def crops(self, gray: np.ndarray, sel) -> np.ndarray:
+        """(k, H, W) uint8 pixel crops of the selected windows (for negative mining)."""
+        W, H = self.window
+        p = self.positions[sel]
+        return np.stack([gray[y:y + H, x:x + W] for x, y in p]) if len(p) else np.zeros((0, H, W), np.uint8)
