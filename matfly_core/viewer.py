@@ -525,6 +525,9 @@ class Viewer:
         """Write :meth:`static_html` to ``path`` atomically; returns the path."""
         path = _FsPath(path)
         atomic_write_text(path, self.static_html(title=title))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(path, 0o666 & ~umask)  # a page others may read, like any written file
         return path
 
     def show(self, height: int = 420) -> Any:

@@ -278,3 +278,40 @@ def test_rgb_to_int():
     assert rgb_to_int((30, 80, 200)) == 0x1E50C8
     with pytest.raises(ValueError):
         rgb_to_int((0, 0, 300))
+
+
+def test_demo_writes_a_complete_folder_and_replaces_the_old_one(tmp_path):
+    """The demo at a small size: every file, a video with every frame, and a rerun that
+    leaves no file of the previous run (reference: the files the run itself lists)."""
+    import json
+
+    import imageio.v3 as iio
+
+    from matfly_core.cli import main
+    from matfly_core.demo import START_POSE, DemoParams, run_demo
+
+    out = tmp_path / "demo"
+    out.mkdir()
+    (out / "stale.txt").write_text("from an older run")
+    summary = run_demo(out, DemoParams(width=96, height=72, frames=6, fps=6))
+    names = {p.name for p in out.iterdir()}
+    assert "stale.txt" not in names
+    assert {"start_view.png", "start_depth.png", "start_ids.png", "scene.html", "summary.json",
+            "flyaround"} <= names
+    assert summary["video"] in names
+    assert len(list((out / "flyaround").glob("frame_*.png"))) == 6
+    assert iio.imread(out / "start_view.png").shape == (72, 96, 3)
+    on_disk = json.loads((out / "summary.json").read_text())
+    assert on_disk["frames"] == 6 and on_disk["triangles"] > 0
+    assert on_disk["start_pose"] == START_POSE.tolist()
+    assert on_disk["start_car_bbox"] is not None  # the car is in the start view
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temp folder left
+    html = (out / "scene.html").read_text()
+    blobs = re.findall(r'^"([A-Za-z0-9+/=]+)",?$', html, flags=re.M)
+    anim = umsgpack.unpackb(base64.b64decode(blobs[-1]))  # the fly-around, replayed last
+    assert anim["type"] == "set_animation"
+    keys = anim["animations"][0]["clip"]["tracks"][0]["keys"]
+    assert len(keys) == 7  # 6 frames and the return to the start
+    # bad input through the command line: a clear error, exit code 2
+    assert main(["demo", "--out", str(tmp_path / "bad"), "--frames", "1"]) == 2
+    assert not (tmp_path / "bad").exists()

@@ -1,0 +1,274 @@
+"""``python -m matfly_core demo``: the headless main job (``make demo``).
+
+For now it shows the world and the camera: the drone's start view (4 m up, 15 m behind
+the parked car, the camera on its :class:`~matfly_core.camera.CameraMount`), its depth
+and object-id images, a fly-around (the drone circling the car at 15 m radius and 4 m
+height, looking at it), a video of the fly-around, and a MeshCat scene (static HTML, no
+server) with the drone and its camera frustum flying the same circle. The closed-loop
+chapter turns this into the full flight.
+
+Output folder (``--out``, default ``runs/demo``)::
+
+    start_view.png   start_depth.png   start_ids.png
+    flyaround/frame_000.png ...        flyaround.mp4 (H.264, yuv420p) or flyaround.gif
+    scene.html       summary.json
+
+The folder is written under a temporary name next to the target and renamed at the
+end, replacing the old folder whole, so a rerun never mixes old and new results and an
+interrupted run leaves the previous results intact.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .camera import Camera, CameraMount
+from .frames import pose_from_xyz_euler
+
+__all__ = ["DemoParams", "run_demo", "register_cli", "colorize_depth", "colorize_ids",
+           "flyaround_poses", "START_POSE"]
+
+#: the drone's start pose: 15 m behind the car (at the origin), 4 m up, facing +X
+START_POSE = pose_from_xyz_euler(-15.0, 0.0, 4.0)
+
+
+@dataclass(frozen=True)
+class DemoParams:
+    """What the demo renders.
+
+    width, height: onboard image size, pixels (even numbers keep the H.264 video exact).
+    frames: number of fly-around frames (one full circle).
+    fps: frame rate of the video and of the 3D animation, frames per second.
+    radius: fly-around radius around the car, m. altitude: flight height, m.
+    seed: seed of the world's roadside clutter.
+    """
+
+    width: int = 400
+    height: int = 300
+    frames: int = 72
+    fps: float = 12.0
+    radius: float = 15.0
+    altitude: float = 4.0
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        for name in ("width", "height", "frames"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v <= 0:
+                raise ValueError(f"demo {name} must be a positive integer, got {v!r}")
+        if self.frames < 2:
+            raise ValueError(f"demo frames must be at least 2 (a circle needs frames), got {self.frames!r}")
+        for name in ("fps", "radius", "altitude"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"demo {name} must be a positive number, got {v!r}")
+
+
+# --------------------------------------------------------------------- images
+def colorize_depth(depth: np.ndarray, max_depth: float | None = None,
+                   sky_rgb: tuple[int, int, int] = (255, 255, 255)) -> np.ndarray:
+    """A depth image (H, W) m as RGB (H, W, 3) uint8: matplotlib's "turbo" colour map on
+    log depth between the nearest pixel and ``max_depth`` (default: the farthest finite
+    pixel), near = blue, far = red; sky (inf) in ``sky_rgb``."""
+    from matplotlib import colormaps
+    d = np.asarray(depth, dtype=float)
+    finite = np.isfinite(d) & (d > 0)
+    out = np.empty(d.shape + (3,), dtype=np.uint8)
+    out[:] = np.asarray(sky_rgb, dtype=np.uint8)
+    if finite.any():
+        lo = np.log(d[finite].min())
+        hi = np.log(max_depth) if max_depth is not None else np.log(d[finite].max())
+        t = (np.log(np.where(finite, d, 1.0)) - lo) / max(hi - lo, 1e-9)
+        rgb = colormaps["turbo"](np.clip(t, 0.0, 1.0))[..., :3]
+        out[finite] = np.rint(255 * rgb[finite]).astype(np.uint8)
+    return out
+
+
+def id_palette(n: int) -> np.ndarray:
+    """``n`` distinct saturated colours (n, 3) uint8, the same for the same index
+    (hues spaced by the golden angle)."""
+    from matplotlib.colors import hsv_to_rgb
+    k = np.arange(n)
+    hsv = np.stack([(k * 0.618033988749895) % 1.0, np.where(k % 2, 0.65, 0.95),
+                    np.where(k % 3 == 1, 0.75, 0.95)], axis=1)
+    return np.rint(255 * hsv_to_rgb(hsv)).astype(np.uint8)
+
+
+def colorize_ids(ids: np.ndarray, sky_rgb: tuple[int, int, int] = (0, 0, 0)) -> np.ndarray:
+    """An object-id image (H, W) int as RGB (H, W, 3) uint8, one colour per id
+    (:func:`id_palette`), sky (-1) in ``sky_rgb``."""
+    ids = np.asarray(ids)
+    out = np.empty(ids.shape + (3,), dtype=np.uint8)
+    out[:] = np.asarray(sky_rgb, dtype=np.uint8)
+    obj = ids >= 0
+    if obj.any():
+        pal = id_palette(int(ids.max()) + 1)
+        out[obj] = pal[ids[obj]]
+    return out
+
+
+# --------------------------------------------------------------------- flight
+def flyaround_poses(frames: int, radius: float = 15.0, altitude: float = 4.0,
+                    centre: tuple[float, float] = (0.0, 0.0)) -> np.ndarray:
+    """Drone poses (frames, 4, 4) on a circle around ``centre`` (m), facing it, starting
+    behind it (at -X) and turning counter-clockwise seen from above; one full turn."""
+    phi = np.pi + 2.0 * np.pi * np.arange(frames) / frames
+    P = np.empty((frames, 4, 4))
+    for k, a in enumerate(phi):
+        x, y = centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a)
+        P[k] = pose_from_xyz_euler(x, y, altitude, yaw=a + np.pi)
+    return P
+
+
+def _write_video(path_mp4: Path, frames: list[np.ndarray], fps: float) -> Path:
+    """H.264 MP4 (yuv420p, what browsers play) with imageio-ffmpeg, else a GIF."""
+    import imageio.v2 as imageio
+    try:
+        with imageio.get_writer(path_mp4, fps=fps, codec="libx264", pixelformat="yuv420p",
+                                macro_block_size=2, quality=8, ffmpeg_log_level="error") as wr:
+            for f in frames:
+                wr.append_data(f)
+        return path_mp4
+    except Exception:  # noqa: BLE001 - no ffmpeg: fall back to an animated GIF
+        if path_mp4.exists():
+            path_mp4.unlink()
+        gif = path_mp4.with_suffix(".gif")
+        imageio.mimsave(gif, frames, duration=1.0 / fps, loop=0)
+        return gif
+
+
+def _fresh_tmp_dir(out: Path) -> Path:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir()
+    return tmp
+
+
+def _replace_dir(tmp: Path, out: Path) -> None:
+    """Put ``tmp`` in the place of ``out`` (the old folder is removed whole)."""
+    old = None
+    if out.exists():
+        old = out.parent / f".{out.name}.old-{os.getpid()}"
+        if old.exists():
+            shutil.rmtree(old)
+        os.replace(out, old)
+    os.replace(tmp, out)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
+             verbose: bool = False) -> dict:
+    """Render the start view and the fly-around, write the folder ``out``; returns the
+    summary (also written as ``summary.json``)."""
+    import imageio.v3 as iio
+
+    from .render import render
+    from .viewer import Viewer
+    from .world import default_world
+
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
+    say = print if verbose else (lambda *a, **k: None)
+    tmp = _fresh_tmp_dir(out)
+    try:
+        world = default_world(seed=params.seed)
+        car_id = world.object_ids["car"]
+        mount = CameraMount()
+        camera = Camera(width=params.width, height=params.height)
+
+        # ---- the start view: rgb, depth, ids
+        cam0 = mount.place(camera, START_POSE)
+        frame = render(world, cam0)
+        iio.imwrite(tmp / "start_view.png", frame.rgb)
+        iio.imwrite(tmp / "start_depth.png", colorize_depth(frame.depth))
+        iio.imwrite(tmp / "start_ids.png", colorize_ids(frame.ids))
+        say(f"start view {params.width}x{params.height}: car box {frame.bbox(car_id)}")
+
+        # ---- the fly-around
+        poses = flyaround_poses(params.frames, params.radius, params.altitude)
+        (tmp / "flyaround").mkdir()
+        images, boxes, t_render = [], [], 0.0
+        for k, T in enumerate(poses):
+            t0 = time.perf_counter()
+            fr = render(world, mount.place(camera, T))
+            t_render += time.perf_counter() - t0
+            images.append(fr.rgb)
+            boxes.append(fr.bbox(car_id))
+            iio.imwrite(tmp / "flyaround" / f"frame_{k:03d}.png", fr.rgb)
+        video = _write_video(tmp / "flyaround.mp4", images, params.fps)
+        say(f"fly-around: {params.frames} frames, {1000 * t_render / params.frames:.1f} ms per frame, {video.name}")
+
+        # ---- the 3D scene: world, drone, frustum, the circle, the same flight animated
+        viewer = Viewer(live=False)
+        viewer.show_world(world)
+        viewer.add_drone(pose=START_POSE)
+        viewer.add_frustum(cam0, attach_to="drone", length=6.0)
+        circle = flyaround_poses(96, params.radius, params.altitude)[:, :3, 3]
+        viewer.add_path("flyaround_path", np.vstack([circle, circle[:1]]), color=(255, 60, 200))
+        times = np.arange(params.frames + 1) / params.fps
+        loop = np.concatenate([poses, poses[:1]])  # back to the start: a seamless loop
+        viewer.animate(times, {"drone": loop}, fps=params.fps, repetitions=1000)
+        viewer.set_view((-30.0, -24.0, 16.0), (0.0, 0.0, 1.0))
+        viewer.save_html(tmp / "scene.html", title="matfly demo: the world and the drone's camera")
+
+        summary = {
+            "params": asdict(params),
+            "frames": params.frames,
+            "fps": params.fps,
+            "image_size": [params.width, params.height],
+            "triangles": world.triangle_count,
+            "objects": world.names,
+            "start_pose": START_POSE.tolist(),
+            "camera": {"fov_deg": camera.fov_deg, "K": cam0.K.tolist(), "tilt_deg": mount.tilt_deg,
+                       "pose": cam0.pose.tolist()},
+            "start_car_bbox": frame.bbox(car_id),
+            "start_car_visible_fraction": frame.visible_fraction(car_id),
+            "flyaround_car_seen_frames": int(sum(b is not None for b in boxes)),
+            "render_ms_per_frame": 1000.0 * t_render / params.frames,
+            "video": video.name,
+            "files": sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file()
+                            and p.parent == tmp) + [f"flyaround/frame_000.png ... frame_{params.frames - 1:03d}.png"],
+        }
+        summary["files"] = sorted(set(summary["files"]) | {"summary.json"})
+        (tmp / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+        _replace_dir(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    say(f"wrote {out}/")
+    return summary
+
+
+# --------------------------------------------------------------------- command line
+def _cmd(args: argparse.Namespace) -> int:
+    params = DemoParams(width=args.width, height=args.height, frames=args.frames, fps=args.fps,
+                        seed=args.seed)
+    summary = run_demo(args.out, params, verbose=True)
+    print(json.dumps({k: summary[k] for k in ("frames", "fps", "triangles", "render_ms_per_frame",
+                                              "start_car_bbox", "video")}))
+    return 0
+
+
+def register_cli(subparsers) -> None:
+    """Add the ``demo`` sub-command."""
+    d = DemoParams()
+    p = subparsers.add_parser("demo", help="the main job, headless: start view, fly-around, 3D scene in runs/demo/",
+                              description=__doc__.split("\n\n")[0])
+    p.add_argument("--out", default="runs/demo", help="output folder (replaced whole), default runs/demo")
+    p.add_argument("--width", type=int, default=d.width, help="image width, pixels")
+    p.add_argument("--height", type=int, default=d.height, help="image height, pixels")
+    p.add_argument("--frames", type=int, default=d.frames, help="fly-around frames (one circle)")
+    p.add_argument("--fps", type=float, default=d.fps, help="video / animation frame rate")
+    p.add_argument("--seed", type=int, default=d.seed, help="seed of the world's clutter")
+    p.set_defaults(func=_cmd)
