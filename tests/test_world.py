@@ -218,7 +218,7 @@ def test_car_size_orientation_and_colours(world):
     for got, want in zip((L, W, H), scene.SEDAN_SIZE):
         assert abs(got - want) <= 0.05 * want, (got, want)
     assert lo[2] == pytest.approx(0.0, abs=1e-9)  # tyres on the ground
-    assert abs(lo[0] + hi[0]) < 0.02 and abs(lo[1] + hi[1]) < 0.02  # footprint centred
+    assert abs(lo[0] + hi[0]) < 1e-9 and abs(lo[1] + hi[1]) < 1e-9  # origin at the footprint centre
     cols = world.object("car").colors
     centres = car.triangles_center
     body = np.all(cols == (30, 80, 200), axis=1)
