@@ -96,29 +96,46 @@ class TruthDetector:
 # ----------------------------------------------------------------------------------------
 # colour model vs OpenCV
 # ----------------------------------------------------------------------------------------
+@pytest.mark.parametrize("model", ["box", "ratio"])
 @pytest.mark.parametrize("bins", [1, 7, 16, 32, 180])
-def test_histogram_and_backprojection_numpy_match_cv2(bins):
+def test_histogram_and_backprojection_numpy_match_cv2(bins, model):
     rng = np.random.default_rng(bins)
     img = rng.integers(0, 256, (60, 80, 3), dtype=np.uint8)
-    p = HueHistogramParams(bins=bins, s_min=40, v_min=20, v_max=240)
+    p = HueHistogramParams(bins=bins, s_min=40, v_min=20, v_max=240, model=model)
     box = (5, 7, 50, 40)
     h_cv, h_np = hue_histogram(img, box, p), hue_histogram_numpy(img, box, p)
     np.testing.assert_allclose(h_cv, h_np, atol=1e-3)
-    # reference: OpenCV's own calcHist + normalize(NORM_MINMAX), as in the camshift demo
-    hsv = cv2.cvtColor(img, cv2.COLOR_RGB2HSV)[7:47, 5:55]
-    mask = cv2.inRange(hsv, (0, 40, 20), (180, 255, 240))
-    ref = cv2.calcHist([hsv], [0], mask, [bins], [0, 180])
-    if ref.max() > ref.min():
+    # reference: OpenCV's own calcHist (+ normalize(NORM_MINMAX), as in the camshift demo)
+    hsv_full = cv2.cvtColor(img, cv2.COLOR_RGB2HSV)
+    mask_full = cv2.inRange(hsv_full, (0, 40, 20), (180, 255, 240))
+    ref = cv2.calcHist([hsv_full[7:47, 5:55]], [0], mask_full[7:47, 5:55], [bins], [0, 180])
+    if model == "box" and ref.max() > ref.min():
         ref = cv2.normalize(ref, None, 0, 255, cv2.NORM_MINMAX).reshape(-1)
         np.testing.assert_allclose(h_cv, ref, atol=1e-3)
+    if model == "ratio":
+        whole = cv2.calcHist([hsv_full], [0], mask_full, [bins], [0, 180])
+        ratio = (ref / np.maximum(whole, 1)).reshape(-1)
+        np.testing.assert_allclose(h_cv, 255 * ratio / ratio.max(), atol=1e-3)
     assert h_cv.max() == pytest.approx(255.0)
     bp_cv, bp_np = back_projection(img, h_cv, p), back_projection_numpy(img, h_cv, p)
     assert bp_cv.dtype == np.uint8 and bp_cv.shape == img.shape[:2]
     np.testing.assert_array_equal(bp_cv, bp_np)
-    full = cv2.calcBackProject([cv2.cvtColor(img, cv2.COLOR_RGB2HSV)], [0], h_cv, [0, 180], 1)
-    masked = cv2.inRange(cv2.cvtColor(img, cv2.COLOR_RGB2HSV), (0, 40, 20), (180, 255, 240)) == 0
-    full[masked] = 0
+    full = cv2.calcBackProject([hsv_full], [0], h_cv, [0, 180], 1)
+    full[mask_full == 0] = 0
     np.testing.assert_array_equal(bp_cv, full)
+
+
+def test_ratio_model_suppresses_background_in_the_box():
+    """A box that holds the blue blob and a corner of a large green field: the box
+    histogram gives green a sizeable value, the ratio histogram (green pixels in the box /
+    green pixels in the image) nearly none."""
+    img, truth = scene_image((100, 100, 40, 28))
+    img[:, :60] = (40, 140, 40)                      # a green field left of the blob
+    box = (50, 95, 92, 38)                           # reaches 10 px into the field
+    green_bin = int(cv2.cvtColor(np.uint8([[[40, 140, 40]]]), cv2.COLOR_RGB2HSV)[0, 0, 0]) * 16 // 180
+    h_box = hue_histogram(img, box, HueHistogramParams(model="box"))
+    h_ratio = hue_histogram(img, box, HueHistogramParams(model="ratio"))
+    assert h_box[green_bin] > 60 and h_ratio[green_bin] < 20
 
 
 def test_backprojection_picks_the_target_hue():
@@ -382,6 +399,7 @@ BLANK = np.zeros((H_IMG, W_IMG, 3), np.uint8)
 
 @pytest.mark.parametrize("result, flag, disabled", [
     (_tr(BASE, mass=480.0), "low_mass", SelectorCriteria(min_mass_fraction=0.0)),
+    (_tr(BASE, mass=2100.0), "high_mass", SelectorCriteria(max_mass_ratio=math.inf)),
     (_tr((95, 95, 50, 38)), "area_jump", SelectorCriteria(max_area_ratio=math.inf)),
     (_tr((110, 105, 25, 20), mass=900), "area_jump", SelectorCriteria(max_area_ratio=math.inf)),
     (_tr((100, 95, 27, 44)), "aspect_jump", SelectorCriteria(max_aspect_ratio=math.inf,
@@ -415,7 +433,7 @@ def test_each_criterion_triggers_redetection(result, flag, disabled):
 def test_criteria_pass_small_changes():
     c = SelectorCriteria()
     prev = (100, 100, 40, 30)
-    ok = [_tr((103, 101, 44, 31), mass=700), _tr((98, 99, 36, 28), mass=510),
+    ok = [_tr((103, 101, 44, 31), mass=1900), _tr((98, 99, 36, 28), mass=510),
           _tr((1, 1, 40, 30)), _tr((100, 100, 6, 6), mass=600)]
     checks = [c.check(r, prev, 1000.0, (H_IMG, W_IMG)) for r in ok]
     assert checks[0] == {} and checks[1] == {} and checks[2] == {}
@@ -524,6 +542,10 @@ def test_bad_input_raises_value_error_naming_it():
         CamShiftParams(max_iter=0)
     with pytest.raises(ValueError, match="max_area_ratio"):
         SelectorCriteria(max_area_ratio=0.5)
+    with pytest.raises(ValueError, match="max_mass_ratio"):
+        SelectorCriteria(max_mass_ratio=float("nan"))
+    with pytest.raises(ValueError, match="model"):
+        HueHistogramParams(model="hsv")
     with pytest.raises(ValueError, match="min_mass_fraction"):
         SelectorCriteria(min_mass_fraction=1.5)
     with pytest.raises(ValueError, match="border_margin_px"):
@@ -543,27 +565,66 @@ def test_bad_input_raises_value_error_naming_it():
 # ----------------------------------------------------------------------------------------
 # rendered frames (skips until the renderer and the scene exist)
 # ----------------------------------------------------------------------------------------
-def test_camshift_follows_the_rendered_car():
-    """The blue car drives along +X; the camera follows 15 m behind at 4 m height.
-    Reference: the renderer's true box of the car (IoU > 0.5 in every frame)."""
+def _render_world():
     render_mod = pytest.importorskip("matfly_core.render")
-    pytest.importorskip("matfly_core.scene")
+    scene = pytest.importorskip("matfly_core.scene")
     from matfly_core.camera import Camera
     from matfly_core.frames import pose_from_xyz_euler
     from matfly_core.world import default_world
+    return render_mod.render, scene, Camera(400, 300), pose_from_xyz_euler, default_world
 
+
+def test_camshift_follows_the_rendered_car():
+    """The blue car weaves along +X (lateral +-1.5 m, yaw +-0.1 rad); the camera follows
+    15 m behind at 4 m height. Reference: the renderer's true box of the car."""
+    render, _, cam0, pose, default_world = _render_world()
     world = default_world(seed=0)
     car_id = world.object("car").id
     tracker = CamShiftTracker()
-    cam0 = Camera(400, 300)
     ious = []
     for k in range(8):
-        x = 2.0 * k                                  # 40 m/s at 20 Hz: a hard case for tracking
-        world.set_pose("car", pose_from_xyz_euler(x, 1.5 * math.sin(k / 3), 0, 0, 0, 0.1 * math.cos(k / 3)))
-        cam = cam0.look_at([x - 15.0, 0.0, 4.0], [x, 0.0, 0.7])
-        frame = render_mod.render(world, cam)
+        x = 2.0 * k
+        world.set_pose("car", pose(x, 1.5 * math.sin(k / 3), 0, 0, 0, 0.1 * math.cos(k / 3)))
+        frame = render(world, cam0.look_at([x - 15.0, 0.0, 4.0], [x, 0.0, 0.7]))
         truth = frame.bbox(car_id)
         assert truth is not None
         res = tracker.init(frame.rgb, truth) if k == 0 else tracker.update(frame.rgb)
         ious.append(iou(res.box, truth))
     assert min(ious) > 0.5, ious
+
+
+@pytest.mark.parametrize("other_color, min_iou", [((200, 30, 30), 0.45), ((40, 90, 190), 0.15)])
+def test_selector_through_a_rendered_occlusion(other_color, min_iou):
+    """A second car crosses between the camera and the followed blue car, hiding up to
+    60 % of it. A fake detector returns the renderer's true visible box (none below 20 %
+    visible). A red occluder: the selector re-detects on the mass drop and never loses
+    the car; a same-hue (blue) occluder: only the high-mass criterion notices the merged
+    blob. Either way the selector ends on the followed car (reference: the true box)."""
+    render, scene, cam0, pose, default_world = _render_world()
+    world = default_world(seed=0)
+    car_id = world.object("car").id
+    scene.add_car(world, "other", other_color)
+
+    class Truth:
+        def detect(self, image):
+            return [] if self.vis < 0.2 or self.box is None else [self.box]
+
+    det = Truth()
+    sel = TargetSelector(det)
+    log = []
+    for k in range(28):
+        x = 1.0 * k
+        world.set_pose("car", pose(x, 0.5 * math.sin(k / 4), 0, 0, 0, 0))
+        world.set_pose("other", pose(x - 5 + 0.1 * k, 4.0 - 0.35 * k, 0, 0, 0, -0.2))
+        frame = render(world, cam0.look_at([x - 15.0, 0.0, 4.0], [x, 0.0, 0.7]))
+        det.box, det.vis = frame.bbox(car_id), frame.visible_fraction(car_id)
+        s = sel.step(frame.rgb)
+        log.append((s, det.box, det.vis))
+    occluded = [i for i, (_, _, v) in enumerate(log) if v < 0.9]
+    assert len(occluded) >= 5                          # the occlusion really happens
+    redetects = [s for s, _, _ in log[1:] if s.source == "detector"]
+    assert redetects, [s.reason for s, _, _ in log]
+    assert all(s.box is not None for s, _, _ in log)
+    ious = [iou(s.box, b) for s, b, _ in log]
+    assert min(ious) > min_iou, np.round(ious, 2)
+    assert min(ious[-4:]) > 0.55                      # back on the followed car at the end
