@@ -1,0 +1,868 @@
+"""Auto-labelling: find the car's box in every positive image without a person clicking.
+
+The paper's pipeline (section "Bounding box selection", Fig. 7):
+
+    RGB -> grayscale -> threshold (Balanced Histogram Thresholding) -> foreground mask
+        -> 8-connected component labelling -> the blob that matches size and intensity
+        criteria -> its bounding box (x, y, w, h) and centroid
+
+This module writes each step as a small function so the chapter can show it, plus:
+
+* three thresholds: ``bth`` (dos Anjos & Shahbazkia 2008, written here from their
+  description), ``otsu`` (OpenCV), ``fixed`` (what MAT-Fly's code really did: gray < 100
+  and hole filling);
+* the foreground side is *decided* per image, not assumed (see :func:`decide_foreground`);
+* component labelling by OpenCV in the pipeline and a short two-pass union-find version
+  for teaching (:func:`label_components_two_pass`, checked equal to OpenCV's by the tests);
+* :func:`label_dataset` writes ``labels_auto.csv`` beside ``labels_truth.csv`` and
+  :func:`score_labels` measures the boxes against the renderer's truth.
+
+Threshold convention everywhere: a threshold ``t`` splits the gray levels into the dark
+class ``gray <= t`` and the bright class ``gray > t`` (the convention of
+``cv2.threshold``).
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import os
+import time
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+
+import cv2
+import numpy as np
+from scipy import ndimage
+
+from .io import atomic_write_text
+
+__all__ = [
+    "METHODS", "LabelParams", "LabelResult", "to_gray", "gray_histogram",
+    "balanced_histogram_threshold", "otsu_threshold", "fixed_threshold", "threshold_image",
+    "multilevel_thresholds", "band_image", "clear_border", "fill_holes", "roi_window", "FOREGROUNDS",
+    "decide_foreground", "foreground_mask", "connected_components",
+    "label_components_two_pass", "blob_table", "select_blob", "label_image",
+    "iou", "label_dataset", "score_labels", "read_boxes_csv", "register_cli",
+]
+
+#: the threshold methods, in the order the chapter compares them
+METHODS = ("bth", "otsu", "fixed")
+
+#: ways of deciding the foreground
+FOREGROUNDS = ("border", "centre", "dark", "bright")
+
+#: MAT-Fly's fixed gray threshold (dark objects: gray < 100)
+MATFLY_FIXED_GRAY = 100
+
+
+# ============================================================================ parameters
+@dataclass(frozen=True)
+class LabelParams:
+    """Parameters of the auto-labelling pipeline (defaults justified in the chapter).
+
+    method: "bth", "otsu" or "fixed" (the threshold).
+    levels: how many times the threshold is applied recursively inside each class
+        (1 = the paper's two classes; 3 = up to 8 gray bands). A class is split again only
+        when its two halves differ by at least ``min_split`` gray levels. The "fixed" method
+        is always MAT-Fly's one threshold (gray < 100). Why more than two classes: the car
+        is painted, glazed and shaded, so its pixels lie on both sides of the road's gray
+        (measured in the chapter); no single threshold puts the whole car on one side.
+    min_split: smallest difference of the mean gray of the two halves, gray levels, for a
+        class to be split again (12: the road's own patches differ by ~3, the grass's by ~10,
+        the car's lit roof and the road by ~17).
+    foreground: how the foreground is decided:
+        "border" (default) -- every 8-connected region of one gray band that touches the
+        image border is background (road, grass and sky go on beyond the frame), the rest
+        is foreground: the car is whole inside the frame because the camera aims at it from
+        15 m (it spans at most ~1/3 of the image);
+        "centre" -- the band under the image centre is the foreground (the camera aims at
+        the car), the paper's reading with ``levels=1``;
+        "dark" / "bright" -- the darkest / brightest band (assumed, MAT-Fly's "dark").
+    centre_patch: side of the central square used by "centre", as a fraction of the
+        shorter image side (0.04: 12 px at 300 px).
+    roi_frac: the pipeline looks only at the central window of this fraction of each image
+        side (0.6: 240 x 180 px at 400 x 300). The camera aims at the car, which spans at
+        most ~120 px of a 400 x 300 image at 15 m, so it lies whole inside; what is left
+        out (far trees, the horizon, the road's far end) can only confuse. 1 = whole image.
+    open_px: size of the square structuring element of a morphological open done before
+        the close, pixels (3); 0 or 1 turns it off. It cuts lines one or two pixels thin
+        (lane markings, the road's edge, a fence) that would tie the car to the road.
+    close_frac: size of the elliptic structuring element of the morphological close, as a
+        fraction of the shorter image side (0.02: 6 px at 300 px); 0 turns it off. The close
+        joins the car's parts (windows, wheels, body) across thin gaps where a few of its
+        pixels have the gray of the road and went to the background.
+    fill_holes: fill the holes of the foreground (``scipy.ndimage.binary_fill_holes``):
+        car pixels enclosed by car pixels belong to the car whatever their gray.
+    min_area_frac, max_area_frac: blob area range as a fraction of the image (0.002-0.35:
+        the car at 15 m covers about 1-6 % of a 45-degree image; specks of a few hundred
+        pixels and ground- or sky-sized regions are rejected).
+    max_centre_dist: largest distance of the blob's box centre from the image centre, as a
+        fraction of the image diagonal (0.15): the camera aims at the car.
+    min_contrast: intensity criterion: smallest mean absolute difference, gray levels,
+        between the blob's pixels and the median gray of a ring around its box (8): an
+        object stands out of its surroundings; a patch of grass of a slightly other shade
+        does not.
+    reuse_previous: when a frame fails, give it the previous frame's box (MAT-Fly's
+        behaviour, off by default: a failure is recorded as a failure).
+    """
+
+    method: str = "bth"
+    levels: int = 7
+    min_split: float = 12.0
+    foreground: str = "border"
+    centre_patch: float = 0.04
+    roi_frac: float = 0.6
+    open_px: int = 0
+    close_frac: float = 0.02
+    fill_holes: bool = True
+    min_area_frac: float = 0.002
+    max_area_frac: float = 0.35
+    max_centre_dist: float = 0.15
+    min_contrast: float = 8.0
+    reuse_previous: bool = False
+
+    def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise ValueError(f"labelling method must be one of {', '.join(METHODS)}, got {self.method!r}")
+        if self.foreground not in FOREGROUNDS:
+            raise ValueError(f"foreground must be one of {', '.join(FOREGROUNDS)}, got {self.foreground!r}")
+        if isinstance(self.levels, bool) or not isinstance(self.levels, (int, np.integer)) \
+                or not 1 <= self.levels <= 7:
+            raise ValueError(f"levels must be a whole number in 1..7, got {self.levels!r}")
+        for name in ("centre_patch", "roi_frac", "close_frac", "min_area_frac", "max_area_frac", "max_centre_dist"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and 0.0 <= v <= 1.0):
+                raise ValueError(f"{name} must be a fraction in [0, 1], got {v!r}")
+        if not self.min_area_frac < self.max_area_frac:
+            raise ValueError(f"min_area_frac ({self.min_area_frac}) must be below max_area_frac "
+                             f"({self.max_area_frac})")
+        for name in ("min_contrast", "min_split"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v >= 0):
+                raise ValueError(f"{name} must be >= 0 gray levels, got {v!r}")
+
+    @classmethod
+    def paper(cls, method: str = "bth", **kw) -> "LabelParams":
+        """The paper's two-class pipeline: one threshold, the side under the image centre."""
+        return cls(method=method, levels=1, foreground="centre", **kw)
+
+
+def to_gray(rgb: np.ndarray) -> np.ndarray:
+    """RGB (H, W, 3) uint8 -> gray (H, W) uint8 with OpenCV's weights
+    Y = 0.299 R + 0.587 G + 0.114 B (ITU-R BT.601), rounded."""
+    rgb = np.asarray(rgb)
+    if rgb.ndim == 2:
+        return rgb.astype(np.uint8, copy=False)
+    if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
+        raise ValueError(f"to_gray needs an (H, W, 3) uint8 RGB image, got shape {rgb.shape} {rgb.dtype}")
+    return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
+
+
+def gray_histogram(gray: np.ndarray) -> np.ndarray:
+    """Counts (256,) int64 of each gray level 0..255."""
+    g = np.ascontiguousarray(gray, dtype=np.uint8)
+    return cv2.calcHist([g], [0], None, [256], [0, 256]).ravel().astype(np.int64)
+
+
+def balanced_histogram_threshold(hist: np.ndarray) -> int:
+    """Balanced Histogram Thresholding (dos Anjos & Shahbazkia, 2008) of a histogram.
+
+    The histogram is a beam on a fulcrum placed at the middle of its non-empty range.
+    While the two ends have not met: the heavier side loses its outermost bin (the beam
+    is trimmed from that end) and, when the middle of the remaining range moves past the
+    fulcrum, the fulcrum follows it and its bin changes sides. When the ends meet, the
+    fulcrum is the threshold: class "dark" is ``level <= t``.
+
+    hist: counts per level (1-D, any length, non-negative). Returns the threshold level.
+    """
+    h = np.asarray(hist, dtype=np.int64).ravel()
+    if h.size == 0 or np.any(h < 0):
+        raise ValueError("histogram must be a non-empty array of non-negative counts")
+    nz = np.flatnonzero(h)
+    if nz.size == 0:
+        raise ValueError("histogram is empty (no pixels)")
+    i_s, i_e = int(nz[0]), int(nz[-1])
+    if i_s == i_e:
+        return i_s
+    i_m = (i_s + i_e) // 2                       # the fulcrum
+    w_l = int(h[i_s:i_m + 1].sum())              # weight on the left (levels <= fulcrum)
+    w_r = int(h[i_m + 1:i_e + 1].sum())          # weight on the right
+    hl = h.tolist()                              # plain ints: the loop is ~256 steps of Python
+    while i_s < i_e:
+        if w_r > w_l:                            # right is heavier: trim its end
+            w_r -= hl[i_e]
+            i_e -= 1
+            if (i_s + i_e) // 2 < i_m:           # middle moved left: fulcrum bin goes right
+                w_r += hl[i_m]
+                w_l -= hl[i_m]
+                i_m -= 1
+        else:                                    # left is heavier (or equal): trim its start
+            w_l -= hl[i_s]
+            i_s += 1
+            if (i_s + i_e) // 2 > i_m:           # middle moved right: next bin goes left
+                w_l += hl[i_m + 1]
+                w_r -= hl[i_m + 1]
+                i_m += 1
+    return int(i_m)
+
+
+def otsu_threshold(gray: np.ndarray) -> int:
+    """Otsu's threshold by OpenCV (``cv2.THRESH_OTSU``): dark class ``gray <= t``."""
+    t, _ = cv2.threshold(np.ascontiguousarray(gray, dtype=np.uint8), 0, 255,
+                         cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    return int(t)
+
+
+def fixed_threshold(gray: np.ndarray | None = None) -> int:
+    """MAT-Fly's fixed threshold: dark objects have gray < 100, i.e. ``gray <= 99``."""
+    return MATFLY_FIXED_GRAY - 1
+
+
+def threshold_image(gray: np.ndarray, method: str = "bth") -> tuple[int, np.ndarray]:
+    """``(t, hist)``: the threshold of ``method`` and the gray histogram (for plotting)."""
+    hist = gray_histogram(gray)
+    if method == "bth":
+        t = balanced_histogram_threshold(hist)
+    elif method == "otsu":
+        t = otsu_threshold(gray)
+    elif method == "fixed":
+        t = fixed_threshold(gray)
+    else:
+        raise ValueError(f"threshold method must be one of {', '.join(METHODS)}, got {method!r}")
+    return t, hist
+
+
+def _otsu_of_hist(hist: np.ndarray, lo: int) -> int:
+    """Otsu's threshold of the levels lo..lo+len(hist)-1, by OpenCV on a synthetic image
+    holding exactly those counts (same result as on the pixels themselves)."""
+    levels = np.repeat(np.arange(lo, lo + len(hist), dtype=np.uint8), hist.astype(np.intp))
+    t, _ = cv2.threshold(levels.reshape(-1, 1), 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
+    return int(t)
+
+
+def multilevel_thresholds(gray: np.ndarray, method: str = "bth", levels: int = 3,
+                          min_split: float = 12.0, hist: np.ndarray | None = None) -> list[int]:
+    """Thresholds (sorted) from applying ``method`` recursively: first on the whole
+    histogram, then inside each of the two classes, ``levels`` deep. A class is split only
+    when its halves' mean gray differ by at least ``min_split`` levels. Band k of the result
+    holds the levels ``t[k-1] < g <= t[k]``. "fixed" gives MAT-Fly's single threshold."""
+    h = gray_histogram(gray) if hist is None else np.asarray(hist, dtype=np.int64)
+    if method == "fixed":
+        return [fixed_threshold()]
+    if method not in ("bth", "otsu"):
+        raise ValueError(f"threshold method must be one of {', '.join(METHODS)}, got {method!r}")
+    lv = np.arange(256, dtype=np.float64)
+    out: list[int] = []
+
+    def split(lo: int, hi: int, depth: int, first: bool) -> None:
+        sub = h[lo:hi + 1]
+        if depth == 0 or np.count_nonzero(sub) < 2:
+            return
+        if method == "bth":
+            t = lo + balanced_histogram_threshold(sub)
+        else:
+            t = otsu_threshold(gray) if first else _otsu_of_hist(sub, lo)
+        left, right = h[lo:t + 1], h[t + 1:hi + 1]
+        if left.sum() == 0 or right.sum() == 0:
+            return
+        ml = float(left @ lv[lo:t + 1]) / left.sum()
+        mr = float(right @ lv[t + 1:hi + 1]) / right.sum()
+        if not first and mr - ml < min_split:
+            return
+        out.append(int(t))
+        split(lo, t, depth - 1, False)
+        split(t + 1, hi, depth - 1, False)
+
+    split(0, 255, int(levels), True)
+    return sorted(out)
+
+
+def band_image(gray: np.ndarray, thresholds: list[int]) -> np.ndarray:
+    """Band index (H, W) uint8 of every pixel: 0 for ``g <= t[0]``, k for ``t[k-1] < g <= t[k]``."""
+    lut = np.searchsorted(np.asarray(sorted(thresholds), dtype=np.int64), np.arange(256), side="left")
+    return lut.astype(np.uint8)[np.asarray(gray, dtype=np.uint8)]
+
+
+def decide_foreground(gray: np.ndarray, t: int, centre_patch: float = 0.04) -> str:
+    """The paper's two classes: which side of threshold ``t`` is the car, "dark" or "bright".
+
+    Rule: the side in which the image centre falls. Every positive image is taken with the
+    camera aimed at the car's centre, so the centre of the image lies on the car. A small
+    central square is used instead of one pixel, and the side holding most of its pixels
+    wins (a tie goes to the side with fewer pixels in the whole image: in a 45-degree view
+    from 15 m the car is the smaller class).
+    """
+    g = np.asarray(gray)
+    H, W = g.shape
+    half = max(1, int(round(centre_patch * min(H, W) / 2)))
+    cy, cx = H // 2, W // 2
+    patch = g[max(0, cy - half):cy + half, max(0, cx - half):cx + half]
+    dark = int(np.count_nonzero(patch <= t))
+    bright = patch.size - dark
+    if dark != bright:
+        return "dark" if dark > bright else "bright"
+    n_dark = int(np.count_nonzero(g <= t))
+    return "dark" if n_dark <= g.size - n_dark else "bright"
+
+
+def clear_border(bands: np.ndarray) -> np.ndarray:
+    """Foreground mask: the pixels whose 8-connected region of equal band does not touch the
+    image border (Matlab's ``imclearborder`` applied to every band)."""
+    b = np.asarray(bands, dtype=np.uint8)
+    H, W = b.shape
+    ring = np.concatenate([b[0], b[-1], b[1:-1, 0], b[1:-1, -1]])
+    on_border = np.bincount(ring, minlength=256) > 0
+    present = np.bincount(b.ravel(), minlength=256) > 0
+    fg = np.zeros((H, W), dtype=bool)
+    for k in np.flatnonzero(present):
+        sel = b == k
+        if not on_border[k]:                     # no region of this band reaches the border
+            fg |= sel
+            continue
+        n, lab = cv2.connectedComponents(sel.view(np.uint8), connectivity=8, ltype=cv2.CV_32S)
+        keep = np.ones(n, dtype=bool)
+        keep[0] = False
+        keep[np.concatenate([lab[0], lab[-1], lab[:, 0], lab[:, -1]])] = False
+        if keep.any():
+            fg |= keep[lab]
+    return fg
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """The mask with its holes filled: background pixels that the outside cannot reach
+    through 4-connected background (the same result as ``scipy.ndimage.binary_fill_holes``,
+    by one OpenCV flood fill from outside the image)."""
+    m = np.asarray(mask).astype(np.uint8)
+    H, W = m.shape
+    pad = np.zeros((H + 2, W + 2), dtype=np.uint8)
+    pad[1:-1, 1:-1] = m
+    cv2.floodFill(pad, None, (0, 0), 2, flags=4)
+    return (pad[1:-1, 1:-1] != 2)
+
+
+def foreground_mask(gray: np.ndarray, thresholds, mode: str = "border",
+                    centre_patch: float = 0.04) -> np.ndarray:
+    """Boolean foreground mask from the thresholds (one int or a list) and a ``mode`` of
+    :data:`FOREGROUNDS` (see :class:`LabelParams`)."""
+    ts = [int(thresholds)] if np.isscalar(thresholds) else sorted(int(t) for t in thresholds)
+    g = np.asarray(gray, dtype=np.uint8)
+    if not ts:                                   # one single band: nothing stands out
+        return np.zeros(g.shape, dtype=bool)
+    b = band_image(g, ts)
+    if mode == "border":
+        return clear_border(b)
+    if mode == "dark":
+        return b == 0
+    if mode == "bright":
+        return b == len(ts)
+    if mode == "centre":
+        H, W = g.shape
+        half = max(1, int(round(centre_patch * min(H, W) / 2)))
+        patch = b[max(0, H // 2 - half):H // 2 + half, max(0, W // 2 - half):W // 2 + half]
+        counts = np.bincount(patch.ravel(), minlength=len(ts) + 1)
+        best = np.flatnonzero(counts == counts.max())
+        if len(best) > 1:                        # tie: the band with fewer pixels overall
+            tot = np.bincount(b.ravel(), minlength=len(ts) + 1)
+            best = [min(best, key=lambda k: tot[k])]
+        return b == int(best[0])
+    raise ValueError(f"foreground mode must be one of {', '.join(FOREGROUNDS)}, got {mode!r}")
+
+
+def connected_components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """8-connected components of a boolean mask by OpenCV.
+
+    Returns ``(n, labels, stats, centroids)`` as ``cv2.connectedComponentsWithStats``:
+    label 0 is the background, ``stats[k] = (x, y, w, h, area)``, ``centroids[k] = (cx, cy)``
+    (pixel (i, j)'s centre counted at (j, i), OpenCV's convention).
+    """
+    m = np.ascontiguousarray(mask, dtype=np.uint8)
+    n, labels, stats, centroids = cv2.connectedComponentsWithStats(m, connectivity=8, ltype=cv2.CV_32S)
+    return int(n), labels, stats, centroids
+
+
+def label_components_two_pass(mask: np.ndarray) -> tuple[int, np.ndarray]:
+    """8-connected component labelling, the classic two-pass algorithm with union-find.
+
+    Pass 1 scans the image row by row; a foreground pixel looks at its four already-visited
+    neighbours (W, NW, N, NE): none labelled -> a new provisional label; otherwise it takes
+    the smallest one and records that all of them are equivalent (union). Pass 2 replaces
+    each provisional label by its set's representative, renumbered 1..n in scan order.
+    Returns ``(n_labels_including_background, labels)`` like OpenCV (0 = background).
+    Teaching code (pure Python): use :func:`connected_components` for real images.
+    """
+    m = np.asarray(mask, dtype=bool)
+    H, W = m.shape
+    labels = np.zeros((H, W), dtype=np.int32)
+    parent = [0]                                   # parent[k]: union-find forest, 0 unused
+
+    def find(a: int) -> int:
+        root = a
+        while parent[root] != root:
+            root = parent[root]
+        while parent[a] != root:                   # path compression
+            parent[a], a = root, parent[a]
+        return root
+
+    def union(a: int, b: int) -> None:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+
+    for i in range(H):
+        for j in range(W):
+            if not m[i, j]:
+                continue
+            neigh = []
+            if j > 0 and labels[i, j - 1]:
+                neigh.append(labels[i, j - 1])
+            if i > 0:
+                for dj in (-1, 0, 1):
+                    jj = j + dj
+                    if 0 <= jj < W and labels[i - 1, jj]:
+                        neigh.append(labels[i - 1, jj])
+            if not neigh:
+                parent.append(len(parent))
+                labels[i, j] = len(parent) - 1
+            else:
+                k = min(neigh)
+                labels[i, j] = k
+                for other in neigh:
+                    union(k, int(other))
+    # pass 2: representative of each set, renumbered in scan order
+    remap = np.zeros(len(parent), dtype=np.int32)
+    next_label = 1
+    roots: dict[int, int] = {}
+    for k in range(1, len(parent)):
+        r = find(k)
+        if r not in roots:
+            roots[r] = next_label
+            next_label += 1
+        remap[k] = roots[r]
+    return next_label, remap[labels]
+
+
+# ============================================================================ blob choice
+def _ring(gray: np.ndarray, box: tuple[int, int, int, int], width: int) -> np.ndarray:
+    """Gray levels of the ring of ``width`` px around ``box`` (clipped to the image)."""
+    H, W = gray.shape
+    x, y, w, h = box
+    x0, y0 = max(0, x - width), max(0, y - width)
+    x1, y1 = min(W, x + w + width), min(H, y + h + width)
+    outer = gray[y0:y1, x0:x1]
+    keep = np.ones(outer.shape, dtype=bool)
+    keep[y - y0:y - y0 + h, x - x0:x - x0 + w] = False
+    return outer[keep]
+
+
+def blob_table(gray: np.ndarray, n: int, labels: np.ndarray, stats: np.ndarray,
+               params: LabelParams = LabelParams(), image_area: int | None = None) -> list[dict]:
+    """Every blob (label >= 1) with the numbers the criteria look at and whether it passes.
+
+    Each row: label, box (x, y, w, h), area (px), area_frac, centre_dist (box centre to
+    image centre / diagonal), mean (gray), ring (median gray of the surroundings),
+    contrast (mean |gray - ring| over the blob; NaN when the size or position test already
+    failed), has_centre (the image-centre pixel belongs
+    to it), ok (passes every criterion).
+    """
+    H, W = gray.shape
+    image_area = H * W if image_area is None else int(image_area)
+    diag = float(np.hypot(W, H)) / max(params.roi_frac, 1e-9)
+    ring_w = max(2, int(round(0.02 * min(H, W))))
+    centre_label = int(labels[H // 2, W // 2])
+    if n <= 1:
+        return []
+    flat_l, flat_g = labels.ravel(), gray.ravel()
+    sums = np.bincount(flat_l, weights=flat_g.astype(np.float64), minlength=n)
+    rows = []
+    for k in range(1, n):
+        x, y, w, h, area = (int(v) for v in stats[k])
+        area_frac = area / float(image_area)
+        if area_frac < params.min_area_frac * 0.25:  # far too small to matter: skip the ring cost
+            continue
+        bx, by = x + w / 2.0, y + h / 2.0
+        dist = float(np.hypot(bx - W / 2.0, by - H / 2.0)) / diag
+        mean = float(sums[k] / area)
+        size_ok = params.min_area_frac <= area_frac <= params.max_area_frac
+        ring = contrast = float("nan")
+        if size_ok and dist <= params.max_centre_dist:   # the intensity test only where it matters
+            ring_px = _ring(gray, (x, y, w, h), ring_w)
+            if ring_px.size:
+                ring = float(np.median(ring_px))
+                sub = gray[y:y + h, x:x + w][labels[y:y + h, x:x + w] == k].astype(np.float64)
+                contrast = float(np.abs(sub - ring).mean())
+        ok = bool(size_ok and dist <= params.max_centre_dist and contrast >= params.min_contrast)
+        rows.append(dict(label=k, box=(x, y, w, h), area=area, area_frac=area_frac,
+                         centre_dist=dist, mean=mean, ring=ring, contrast=contrast,
+                         has_centre=(k == centre_label), ok=bool(ok)))
+    return rows
+
+
+def select_blob(rows: list[dict]) -> dict | None:
+    """The blob among those passing the criteria: the one under the image centre if it
+    passes, else the one whose box centre is nearest the image centre; None if none passes."""
+    ok = [r for r in rows if r["ok"]]
+    if not ok:
+        return None
+    for r in ok:
+        if r["has_centre"]:
+            return r
+    return min(ok, key=lambda r: (r["centre_dist"], -r["area"]))
+
+
+# ============================================================================ one image
+@dataclass
+class LabelResult:
+    """Everything the pipeline computed for one image (for plots and for the CSV).
+
+    box: (x, y, w, h) in pixels or None (not found); centroid: (cx, cy) of the chosen blob
+    in pixels (OpenCV's pixel-centre convention, + 0.5 to match the book's) or None.
+    threshold: the first (top-level) threshold, the one the paper's Fig. 8 draws;
+    thresholds: every threshold of the recursive split (the gray bands).
+    """
+
+    box: tuple[int, int, int, int] | None
+    centroid: tuple[float, float] | None
+    threshold: int
+    thresholds: list[int]
+    hist: np.ndarray
+    gray: np.ndarray
+    mask: np.ndarray
+    labels: np.ndarray
+    blobs: list[dict] = field(default_factory=list)
+    chosen: dict | None = None
+    roi: tuple[int, int, int, int] = (0, 0, 0, 0)
+
+    @property
+    def found(self) -> bool:
+        return self.box is not None
+
+
+def roi_window(shape: tuple[int, int], roi_frac: float) -> tuple[int, int, int, int]:
+    """The central window ``(x0, y0, x1, y1)`` of ``roi_frac`` of each side of an image of
+    ``shape`` (H, W), centred on the image centre."""
+    H, W = shape[:2]
+    w, h = max(3, int(round(W * roi_frac))), max(3, int(round(H * roi_frac)))
+    w, h = min(w, W), min(h, H)
+    x0, y0 = (W - w) // 2, (H - h) // 2
+    return x0, y0, x0 + w, y0 + h
+
+
+def _refined_box(raw: np.ndarray, labels: np.ndarray, chosen: dict, open_px: int) -> tuple[int, int, int, int]:
+    """Box of the chosen blob plus the foreground pixels (before the open) within ``open_px``
+    of it: the open cut the thin lines off, this gives the blob back its own thin rims
+    (a wheel's edge, a bumper) without the lines."""
+    x, y, w, h = (int(v) for v in chosen["box"])
+    if open_px < 2:
+        return x, y, w, h
+    H, W = labels.shape
+    r = int(open_px)
+    xa, ya, xb, yb = max(0, x - r), max(0, y - r), min(W, x + w + r), min(H, y + h + r)
+    blob = (labels[ya:yb, xa:xb] == chosen["label"]).view(np.uint8)
+    near = cv2.dilate(blob, np.ones((2 * r + 1, 2 * r + 1), np.uint8)).astype(bool)
+    keep = blob.astype(bool) | (near & raw[ya:yb, xa:xb])
+    cols, rows = np.flatnonzero(keep.any(axis=0)), np.flatnonzero(keep.any(axis=1))
+    return xa + int(cols[0]), ya + int(rows[0]), int(cols[-1] - cols[0] + 1), int(rows[-1] - rows[0] + 1)
+
+
+def label_image(rgb: np.ndarray, params: LabelParams = LabelParams()) -> LabelResult:
+    """Run the whole pipeline on one RGB (or gray) image.
+
+    The arrays of the result (gray, mask, labels) cover the region of interest
+    (``result.roi`` = x0, y0, x1, y1 in the image); boxes are in image pixels.
+    """
+    full = to_gray(rgb)
+    x0, y0, x1, y1 = roi_window(full.shape, params.roi_frac)
+    gray = np.ascontiguousarray(full[y0:y1, x0:x1])
+    H, W = gray.shape
+    t0, hist = threshold_image(gray, params.method)
+    ts = multilevel_thresholds(gray, params.method, params.levels, params.min_split, hist=hist)
+    mask = foreground_mask(gray, ts, params.foreground, params.centre_patch)
+    m8 = mask.view(np.uint8)
+    if params.open_px >= 2:
+        m8 = cv2.morphologyEx(m8, cv2.MORPH_OPEN, np.ones((params.open_px, params.open_px), np.uint8))
+    k = int(round(params.close_frac * min(full.shape)))
+    if k >= 2:
+        se = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k | 1, k | 1))
+        m8 = cv2.morphologyEx(m8, cv2.MORPH_CLOSE, se, borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    if params.fill_holes or params.method == "fixed":
+        m8 = fill_holes(m8).view(np.uint8)
+    n, labels, stats, centroids = connected_components(m8)
+    rows = blob_table(gray, n, labels, stats, params, image_area=full.size)
+    chosen = select_blob(rows)
+    box = centroid = None
+    if chosen is not None:
+        bx, by, bw, bh = _refined_box(mask, labels, chosen, params.open_px)
+        box = (bx + x0, by + y0, bw, bh)
+        cxy = centroids[chosen["label"]]
+        centroid = (float(cxy[0]) + 0.5 + x0, float(cxy[1]) + 0.5 + y0)
+    return LabelResult(box=box, centroid=centroid, threshold=t0, thresholds=ts, hist=hist,
+                       gray=gray, mask=m8.astype(bool), labels=labels, blobs=rows, chosen=chosen,
+                       roi=(x0, y0, x1, y1))
+
+
+def iou(a, b) -> float:
+    """Intersection over union of two boxes (x, y, w, h); 0 when either is None."""
+    if a is None or b is None:
+        return 0.0
+    ax, ay, aw, ah = (float(v) for v in a)
+    bx, by, bw, bh = (float(v) for v in b)
+    iw = max(0.0, min(ax + aw, bx + bw) - max(ax, bx))
+    ih = max(0.0, min(ay + ah, by + bh) - max(ay, by))
+    inter = iw * ih
+    union = aw * ah + bw * bh - inter
+    return inter / union if union > 0 else 0.0
+
+
+# ============================================================================ datasets
+AUTO_FIELDS = ["path", "x", "y", "w", "h", "cx", "cy", "found"]
+
+
+def _auto_csv_name(method: str) -> str:
+    return f"labels_auto_{method}.csv"
+
+
+def read_boxes_csv(path: str | Path) -> list[dict]:
+    """Rows of a labels CSV (``labels_truth.csv`` or ``labels_auto*.csv``), with the box as
+    a tuple of ints or None (empty x/y/w/h) under key "box"."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"labels file {str(path)!r} does not exist")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        vals = [r.get(k, "") for k in ("x", "y", "w", "h")]
+        r["box"] = None if any(v in ("", None) for v in vals) else tuple(int(float(v)) for v in vals)
+    return rows
+
+
+def _positive_paths(root: Path) -> list[str]:
+    truth = root / "labels_truth.csv"
+    if truth.is_file():
+        return [r["path"] for r in read_boxes_csv(truth)]
+    pos = root / "positives"
+    if not pos.is_dir():
+        raise ValueError(f"{str(root)!r} is not a dataset folder: no labels_truth.csv and no positives/")
+    return [f"positives/{p.name}" for p in sorted(pos.glob("*.png"))]
+
+
+def _read_rgb(path: Path) -> np.ndarray:
+    if not path.is_file():
+        raise ValueError(f"image {str(path)!r} is missing")
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise ValueError(f"image {str(path)!r} cannot be read as an image (corrupt or not a PNG/JPEG)")
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
+_JOB: dict = {}   # the labelling job, set before the pool forks
+
+
+def _label_chunk(span: tuple[int, int]) -> list[tuple]:
+    cv2.setNumThreads(1)
+    root, paths, params = _JOB["root"], _JOB["paths"], _JOB["params"]
+    out = []
+    for p in paths[span[0]:span[1]]:
+        res = label_image(_read_rgb(root / p), params)
+        out.append((res.box, res.centroid))
+    return out
+
+
+def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progress: bool = True,
+                  write: bool = True, workers: int | None = None) -> list[dict]:
+    """Auto-label every positive of the dataset in ``root``.
+
+    Writes (atomically, only after every image was read) ``labels_auto_<method>.csv`` and,
+    for the "bth" method (the paper's), also ``labels_auto.csv``; columns
+    path, x, y, w, h, cx, cy, found (x..cy empty when not found). Returns the rows (in
+    the order of ``labels_truth.csv``). A missing or unreadable image raises ValueError and
+    writes nothing. workers: processes (default all cores; 1 = this process).
+    """
+    root = Path(root)
+    paths = _positive_paths(root)
+    for p in paths:  # fail before any work when something is missing
+        if not (root / p).is_file():
+            raise ValueError(f"image {str(root / p)!r} listed in the dataset is missing")
+    n_workers = max(1, int(workers if workers is not None else (os.cpu_count() or 1)))
+    step = 64
+    spans = [(s, min(s + step, len(paths))) for s in range(0, len(paths), step)]
+    bar = _progress(len(paths), f"label {params.method}", progress)
+    results: list[tuple] = []
+    _JOB.update(root=root, paths=paths, params=params)
+    try:
+        if n_workers == 1 or len(spans) <= 1:
+            for sp in spans:
+                results.extend(_label_chunk(sp))
+                bar.update(sp[1] - sp[0])
+        else:
+            import multiprocessing as mp
+            with mp.get_context("fork").Pool(min(n_workers, len(spans))) as pool:
+                for sp, part in zip(spans, pool.imap(_label_chunk, spans)):
+                    results.extend(part)
+                    bar.update(sp[1] - sp[0])
+    finally:
+        _JOB.clear()
+        bar.close()
+    rows, prev = [], None
+    for p, (box, c) in zip(paths, results):
+        found = box is not None
+        if not found and params.reuse_previous and prev is not None:
+            box, c = prev
+        if found:
+            prev = (box, c)
+        rows.append(dict(path=p, box=box, centroid=c, found=found, reused=bool(not found and box is not None)))
+    if write:
+        text = _auto_csv_text(rows)
+        atomic_write_text(root / _auto_csv_name(params.method), text)
+        if params.method == "bth":
+            atomic_write_text(root / "labels_auto.csv", text)
+    return rows
+
+
+def _auto_csv_text(rows: list[dict]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(AUTO_FIELDS)
+    for r in rows:
+        if r["box"] is None:
+            w.writerow([r["path"], "", "", "", "", "", "", 0])
+        else:
+            x, y, bw, bh = r["box"]
+            cx, cy = r["centroid"]
+            w.writerow([r["path"], x, y, bw, bh, f"{cx:.2f}", f"{cy:.2f}", int(r["found"])])
+    return buf.getvalue()
+
+
+def _progress(total: int, desc: str, enabled: bool):
+    try:
+        from tqdm.auto import tqdm
+        return tqdm(total=total, desc=desc, disable=not enabled, leave=False)
+    except ImportError:  # pragma: no cover - tqdm is in environment.txt
+        class _Nop:
+            def update(self, n=1): pass
+            def close(self): pass
+        return _Nop()
+
+
+def score_rows(auto: list[dict], truth: list[dict]) -> dict:
+    """Scores of auto boxes against truth boxes (same order, same paths).
+
+    miss_rate: share of positives with no box found; first_failed_index: 0-based index of the
+    first such frame (None if none; the paper's "1791th frame" is 1-based); wrong_rate: share
+    of found boxes with IoU < 0.5; iou_*: over every positive, a missed frame counting 0
+    (or the IoU of the previous frame's box when it was re-used, MAT-Fly's way);
+    iou_found_*: over found frames only. Frames whose truth box is empty (car fully hidden)
+    are left out and counted in n_no_truth.
+    """
+    if len(auto) != len(truth):
+        raise ValueError(f"auto labels have {len(auto)} rows but the truth has {len(truth)}")
+    ious, found_ious, missed, failed_idx, wrong, n_no_truth = [], [], 0, [], 0, 0
+    for k, (a, t) in enumerate(zip(auto, truth)):
+        if a["path"] != t["path"]:
+            raise ValueError(f"row {k}: auto label is for {a['path']!r} but the truth for {t['path']!r}")
+        if t["box"] is None:
+            n_no_truth += 1
+            continue
+        found = bool(int(a["found"])) if not isinstance(a["found"], bool) else a["found"]
+        v = iou(a["box"], t["box"])          # 0 without a box; a re-used box is scored as is
+        ious.append(v)
+        if not found:
+            missed += 1
+            failed_idx.append(k)
+            continue
+        found_ious.append(v)
+        wrong += v < 0.5
+    n = len(ious)
+    arr, farr = np.asarray(ious), np.asarray(found_ious)
+    stat = lambda a, f: float(f(a)) if a.size else float("nan")  # noqa: E731
+    return dict(
+        n=n, n_no_truth=n_no_truth, missed=missed, miss_rate=missed / n if n else float("nan"),
+        first_failed_index=failed_idx[0] if failed_idx else None,
+        failed_indices=failed_idx,
+        wrong=int(wrong), wrong_rate=wrong / len(found_ious) if found_ious else float("nan"),
+        iou_mean=stat(arr, np.mean), iou_median=stat(arr, np.median),
+        iou_p5=stat(arr, lambda a: np.percentile(a, 5)),
+        iou_found_mean=stat(farr, np.mean), iou_found_median=stat(farr, np.median),
+        iou_found_p5=stat(farr, lambda a: np.percentile(a, 5)),
+        ious=[round(v, 4) for v in ious],
+    )
+
+
+def score_labels(root: str | Path, methods=METHODS, params: LabelParams = LabelParams(),
+                 progress: bool = True, relabel: bool = False) -> dict:
+    """Label (when ``labels_auto_<method>.csv`` is missing, or ``relabel``) and score every
+    method against ``labels_truth.csv``; writes ``scores.json`` and returns it."""
+    root = Path(root)
+    truth = read_boxes_csv(root / "labels_truth.csv")
+    out = {"dataset": str(root), "params": asdict(params), "methods": {}}
+    for m in methods:
+        p = replace(params, method=m)
+        f = root / _auto_csv_name(m)
+        t0 = time.perf_counter()
+        if relabel or not f.is_file():
+            label_dataset(root, p, progress=progress)
+        auto = read_boxes_csv(f)
+        s = score_rows(auto, truth)
+        s["seconds"] = time.perf_counter() - t0
+        out["methods"][m] = s
+    atomic_write_text(root / "scores.json", json.dumps(out, indent=1))
+    return out
+
+
+def format_scores(scores: dict) -> str:
+    """A small text table of :func:`score_labels`'s result."""
+    head = ["method", "frames", "missed", "miss rate", "first fail", "wrong", "IoU mean",
+            "IoU median", "IoU p5"]
+    body = []
+    for m, s in scores["methods"].items():
+        ff = "-" if s["first_failed_index"] is None else str(s["first_failed_index"])
+        body.append([m, str(s["n"]), str(s["missed"]), f"{100 * s['miss_rate']:.2f} %", ff,
+                     str(s["wrong"]), f"{s['iou_mean']:.3f}", f"{s['iou_median']:.3f}",
+                     f"{s['iou_p5']:.3f}"])
+    body.append(["paper", "2626", "215", "8.18 %", "1790", "-", "-", "-", "-"])
+    widths = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
+    fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths))  # noqa: E731
+    return "\n".join([fmt(head), fmt(["-" * w for w in widths])] + [fmt(b) for b in body])
+
+
+# ============================================================================ CLI
+def _cmd_label(args: argparse.Namespace) -> int:
+    params = LabelParams(method=args.method, reuse_previous=args.reuse_previous)
+    t0 = time.perf_counter()
+    rows = label_dataset(args.dir, params, progress=not args.quiet)
+    n = len(rows)
+    found = sum(r["found"] for r in rows)
+    print(f"labelled {n} positives with {args.method}: {found} found, {n - found} not found "
+          f"({time.perf_counter() - t0:.1f} s) -> {Path(args.dir) / _auto_csv_name(args.method)}")
+    return 0
+
+
+def _cmd_score(args: argparse.Namespace) -> int:
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    for m in methods:
+        if m not in METHODS:
+            raise ValueError(f"unknown method {m!r}; allowed: {', '.join(METHODS)}")
+    scores = score_labels(args.dir, methods, progress=not args.quiet, relabel=args.relabel)
+    slim = {m: {k: v for k, v in s.items() if k not in ("ious", "failed_indices")}
+            for m, s in scores["methods"].items()}
+    print(json.dumps(slim, indent=1))
+    print(format_scores(scores))
+    print(f"written {Path(args.dir) / 'scores.json'}")
+    return 0
+
+
+def register_cli(sub) -> None:
+    p = sub.add_parser("label", help="auto-label the positives of a dataset (labels_auto.csv)")
+    p.add_argument("dir", help="dataset folder (made by `acquire`)")
+    p.add_argument("--method", default="bth", choices=METHODS, help="threshold (default bth)")
+    p.add_argument("--reuse-previous", action="store_true",
+                   help="give a failed frame the previous frame's box (MAT-Fly's behaviour)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_label)
+    s = sub.add_parser("score-labels", help="miss rate and IoU of the auto labels against the truth")
+    s.add_argument("dir", help="dataset folder")
+    s.add_argument("--methods", default=",".join(METHODS), help="comma-separated (default all)")
+    s.add_argument("--relabel", action="store_true", help="label again even if the CSV exists")
+    s.add_argument("--quiet", action="store_true", help="no progress bar")
+    s.set_defaults(func=_cmd_score)
