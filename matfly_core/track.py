@@ -559,8 +559,10 @@ def bradski_window_side(m00: float, max_value: float = 255.0) -> float:
 class TrackResult:
     """One CAMShift step.
 
-    box: the new search window ``(x, y, w, h)``, pixels (the tracker's box estimate; it is
-        +-2 sigma of the colour blob + 2 px, i.e. ~15 % wider than a uniform object).
+    box: the new search window ``(x, y, w, h)``, pixels: the tracker's box estimate, the
+        axis-aligned extent of +-2 sigma of the colour blob + 2 px (15 % wider than a
+        uniformly coloured rectangle; on the rendered car, whose glass and tyres the
+        default mask leaves out, its area is 0.94 +- 0.18 of the true box's).
     rotated_rect: ``((cx, cy), (w, h), angle_deg)`` as ``cv2.CamShift`` returns it.
     mass: back-projection mass in ``box``, ``sum(P) / 255`` (pixels at full probability).
     flags: quality flags: ``"no_mass"`` (nothing target-coloured near the window: the
@@ -628,7 +630,7 @@ class CamShiftTracker:
         fn = camshift_cv2 if self.backend == "cv2" else camshift
         rr, win = fn(prob, self.window, self.camshift_params)
         flags = set()
-        if rr[1] == (0.0, 0.0):
+        if rr == ((0.0, 0.0), (0.0, 0.0), 0.0):      # OpenCV's empty RotatedRect(): M00 = 0
             flags.add("no_mass")
         H, W = prob.shape
         x, y, w, h = win
@@ -706,7 +708,7 @@ class SelectorCriteria:
         border, its colour blob is truncated and CAMShift's window is clipped.
     min_window_px: lost when the window's shorter side is below this, pixels (``0``
         disables). Default 6: CAMShift's window never gets smaller than 2-3 px even on a
-        single stray pixel, while the car at the stand-off is ~40 px wide at 400 x 300
+        single stray pixel, while the car seen from 15 m is ~48 x 45 px at 400 x 300
         and the cascade's smallest window is ~20 px.
     """
 
