@@ -530,17 +530,31 @@ class Viewer:
         os.chmod(path, 0o666 & ~umask)  # a page others may read, like any written file
         return path
 
-    def show(self, height: int = 420) -> Any:
+    def show(self, height: int = 420, beside: np.ndarray | None = None, beside_width: int = 400) -> Any:
         """Display the viewer in a notebook (the live server's page, or the static scene
-        in an iframe) and return the IPython HTML object; outside IPython just return it."""
+        in an iframe) and return the IPython HTML object; outside IPython just return it.
+
+        beside: an RGB image (H, W, 3) uint8 (the onboard view, say) shown to the right
+            of the 3D view, ``beside_width`` pixels wide.
+        """
         from IPython.display import HTML, display
         if self.vis is not None:
-            obj = self.vis.jupyter_cell(height=height)
+            frame = f'<iframe src="{self.vis.url()}" style="width: 100%; height: 100%; border: none"></iframe>'
         else:
             srcdoc = self.static_html().replace("&", "&amp;").replace('"', "&quot;")
-            obj = HTML(f'<div style="height: {int(height)}px; width: 100%; overflow: hidden; resize: both">'
-                       f'<iframe srcdoc="{srcdoc}" style="width: 100%; height: 100%; border: none">'
-                       f'</iframe></div>')
+            frame = f'<iframe srcdoc="{srcdoc}" style="width: 100%; height: 100%; border: none"></iframe>'
+        view = (f'<div style="height: {int(height)}px; flex: 1 1 auto; min-width: 300px; '
+                f'overflow: hidden; resize: both">{frame}</div>')
+        if beside is not None:
+            img = np.asarray(beside)
+            if img.ndim != 3 or img.shape[2] != 3 or img.dtype != np.uint8:
+                raise ValueError(f"beside must be an (H, W, 3) uint8 image, got {img.shape} {img.dtype}")
+            import imageio.v3 as iio
+            b64 = base64.b64encode(iio.imwrite("<bytes>", img, extension=".png")).decode("ascii")
+            view = (f'<div style="display: flex; gap: 8px; align-items: flex-start">{view}'
+                    f'<img src="data:image/png;base64,{b64}" style="width: {int(beside_width)}px; '
+                    f'image-rendering: pixelated" alt="onboard view"></div>')
+        obj = HTML(view)
         try:
             from IPython import get_ipython
             if get_ipython() is not None:
@@ -650,3 +664,20 @@ def browser_screenshot(html_path: str | os.PathLike, png_path: str | os.PathLike
 
 
 __all__ += ["find_chromium", "browser_screenshot", "CHROMIUM_FLAG_SETS"]
+
+
+def plot_frames(ax: Any, frames: Mapping[str, ArrayLike], scale: float = 1.0,
+                labels: tuple[str, str, str] = ("x", "y", "z")) -> None:
+    """Draw coordinate frames on a matplotlib 3D axis: for each ``name: T`` (4x4 world
+    from frame) the frame's x (red), y (green), z (blue) axes, ``scale`` m long, labelled."""
+    for name, T in frames.items():
+        T = check_transform(T, name=f"frame {name!r}")
+        o = T[:3, 3]
+        for k, col in enumerate(("tab:red", "tab:green", "tab:blue")):
+            a = T[:3, k] * scale
+            ax.quiver(*o, *a, color=col, linewidth=2, arrow_length_ratio=0.15)
+            ax.text(*(o + 1.12 * a), labels[k], color=col, fontsize=8)
+        ax.text(*o, f"  {name}", fontsize=9, color="black")
+
+
+__all__.append("plot_frames")
