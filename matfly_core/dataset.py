@@ -225,9 +225,10 @@ def frustum_may_contain_sphere(camera: Camera, centre, radius: float) -> bool:
     return True
 
 
-def _scene_targets(world, car_name: str) -> dict[str, list[np.ndarray]]:
-    """Points a negative camera may look at, by group: road, cones, clutter (vertices in
-    world coordinates of the objects of that group)."""
+def _scene_targets(world, car_name: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Surfaces a negative camera may look at, by group (road, cone, clutter): the group's
+    triangles (T, 3, 3) in world coordinates and their cumulative area (T,) for sampling
+    points uniformly over the surface."""
     groups: dict[str, list[np.ndarray]] = {"road": [], "cone": [], "clutter": []}
     for o in world.objects:
         if o.name == car_name or o.kind == "car" or not o.visible:
@@ -235,22 +236,28 @@ def _scene_targets(world, car_name: str) -> dict[str, list[np.ndarray]]:
         kind = o.kind.lower()
         if kind in ("ground", "sky", "terrain"):
             continue
-        v = world.world_vertices(o.name)
+        tri = np.asarray(world.mesh(o.name).triangles, dtype=float)
         if kind.startswith("road") or kind in ("lane", "marking", "line"):
-            groups["road"].append(v)
+            groups["road"].append(tri)
         elif kind.startswith("cone"):
-            groups["cone"].append(v)
+            groups["cone"].append(tri)
         else:
-            groups["clutter"].append(v)
-    return {k: v for k, v in groups.items() if v}
+            groups["clutter"].append(tri)
+    out = {}
+    for g, tris in groups.items():
+        if tris:
+            tri = np.concatenate(tris)
+            area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+            out[g] = (tri, np.cumsum(area))
+    return out
 
 
 def _scene_box(world, car_name: str) -> tuple[np.ndarray, np.ndarray]:
     """xy bounds of everything except ground and the car (where negatives are taken)."""
-    pts = [v for vs in _scene_targets(world, car_name).values() for v in vs]
-    if not pts:
+    t = _scene_targets(world, car_name)
+    if not t:
         return np.array([-50.0, -50.0]), np.array([50.0, 50.0])
-    allp = np.concatenate(pts)
+    allp = np.concatenate([tri.reshape(-1, 3) for tri, _ in t.values()])
     return allp[:, :2].min(axis=0), allp[:, :2].max(axis=0)
 
 
@@ -265,7 +272,11 @@ class _NegativeSampler:
         self.car_centre, self.car_radius = car_sphere(world, params.car_name)
         self.car_ids = {o.id for o in world.objects if o.name == params.car_name or o.kind == "car"}
         self.targets = _scene_targets(world, params.car_name)
-        self.lo, self.hi = _scene_box(world, params.car_name)
+        if self.targets:
+            allp = np.concatenate([tri.reshape(-1, 3) for tri, _ in self.targets.values()])
+            self.lo, self.hi = allp[:, :2].min(axis=0), allp[:, :2].max(axis=0)
+        else:
+            self.lo, self.hi = np.array([-50.0, -50.0]), np.array([50.0, 50.0])
         self.groups = [g for g in self.WEIGHTS if g == "sky" or g in self.targets]
         w = np.array([self.WEIGHTS[g] for g in self.groups])
         self.p = w / w.sum()
@@ -281,9 +292,12 @@ class _NegativeSampler:
             eye = np.array([xy[0], xy[1], z])
             target = eye + np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
         else:
-            objs = self.targets[group]
-            v = objs[int(rng.integers(len(objs)))]
-            target = v[int(rng.integers(len(v)))].astype(float)
+            tri, cum = self.targets[group]
+            t = tri[min(int(np.searchsorted(cum, rng.uniform(0.0, cum[-1]))), len(tri) - 1)]
+            u, v = rng.uniform(size=2)
+            if u + v > 1.0:                      # uniform point in the triangle
+                u, v = 1.0 - u, 1.0 - v
+            target = t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0])
             target[2] = max(target[2], 0.0)
             d, az = rng.uniform(*pr.neg_distance), rng.uniform(0, 2 * np.pi)
             eye = np.array([target[0] + d * np.cos(az), target[1] + d * np.sin(az), z])
