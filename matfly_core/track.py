@@ -561,8 +561,9 @@ class TrackResult:
 
     box: the new search window ``(x, y, w, h)``, pixels: the tracker's box estimate, the
         axis-aligned extent of +-2 sigma of the colour blob + 2 px (15 % wider than a
-        uniformly coloured rectangle; on the rendered car, whose glass and tyres the
-        default mask leaves out, its area is 0.94 +- 0.18 of the true box's).
+        uniformly coloured rectangle; on the rendered car seen from 15 m behind over the
+        double lane change: 1.46 +- 0.13 times the tight box's area, its centre 4 px
+        lower, since the mask keeps the painted body and drops glass and tyres).
     rotated_rect: ``((cx, cy), (w, h), angle_deg)`` as ``cv2.CamShift`` returns it.
     mass: back-projection mass in ``box``, ``sum(P) / 255`` (pixels at full probability).
     flags: quality flags: ``"no_mass"`` (nothing target-coloured near the window: the
@@ -782,6 +783,7 @@ class Selection:
         ``"no_colour"`` (the detected box held no trustworthy colour).
     mass: back-projection mass in the tracker's window (None when not tracking).
     track: the tracker's result on this frame, if it ran.
+    detection: the fused detector box on frames where the detector found the target.
     """
 
     box: Optional[Box]
@@ -790,6 +792,7 @@ class Selection:
     flags: frozenset = field(default_factory=frozenset)
     mass: Optional[float] = None
     track: Optional[TrackResult] = None
+    detection: Optional[Box] = None
 
 
 class TargetSelector:
@@ -802,7 +805,15 @@ class TargetSelector:
         TrackResult`` (default: a :class:`CamShiftTracker` with the cv2 back-end).
     criteria: :class:`SelectorCriteria`.
     fuse: ``fuse(boxes) -> box | None``, the many-detections-to-one rule (default
-        :func:`largest_box`; the paper's max/average fusions are in ``matfly_core.detect``).
+        :func:`largest_box`; the paper's max/average fusions are
+        ``matfly_core.detect.detector.fuse_boxes``).
+    report: which box a detector frame reports. ``"window"`` (default): the tracker's
+        window after it was (re)initialised on the detection, so the box stream stays in
+        one measure: a CAMShift window is +-2 sigma of the colour blob + 2 px, 1.46 +- 0.13
+        times the area of the tight box on the rendered car over the double lane change,
+        and the area loop of the reference generator would see that jump at every
+        re-detection. ``"detection"``: the fused detection itself (``Selection.detection``
+        holds it in both modes).
 
     States: ``"search"`` (no target: the next frame runs the detector) and ``"track"``.
     On a detector miss the frame is reported as ``source="none"`` and the next frame
@@ -810,11 +821,15 @@ class TargetSelector:
     """
 
     def __init__(self, detector, tracker=None, criteria: SelectorCriteria = SelectorCriteria(),
-                 fuse: Callable[[Sequence], Optional[Box]] = largest_box) -> None:
+                 fuse: Callable[[Sequence], Optional[Box]] = largest_box,
+                 report: str = "window") -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         if not isinstance(criteria, SelectorCriteria):
             raise ValueError(f"criteria must be SelectorCriteria, got {type(criteria).__name__}")
+        if report not in ("window", "detection"):
+            raise ValueError(f"report must be 'window' or 'detection', got {report!r}")
+        self.report = report
         if not callable(fuse):
             raise ValueError(f"fuse must be a callable fuse(boxes) -> box | None, got {fuse!r}")
         self.detector = detector
@@ -855,8 +870,9 @@ class TargetSelector:
             return Selection(None, "none", f"lost ({why}): detected box {box} has no trackable colour",
                              frozenset(flags))
         self.state, self.window, self.reference_mass = "track", res.box, res.mass
-        return Selection(box, "detector", f"{why}: detector, tracker initialised",
-                         frozenset(flags), mass=res.mass, track=res)
+        out = res.box if self.report == "window" else box
+        return Selection(out, "detector", f"{why}: detector, tracker initialised",
+                         frozenset(flags), mass=res.mass, track=res, detection=box)
 
     def step(self, image: ArrayLike) -> Selection:
         """Process one frame (RGB uint8 (H, W, 3)) and say where the target is."""
@@ -874,5 +890,5 @@ class TargetSelector:
             return Selection(res.box, "tracker", "tracking", frozenset(), mass=res.mass, track=res)
         why = "re-detect: " + "; ".join(failed.values())
         sel = self._acquire(img, why, set(failed))
-        return Selection(sel.box, sel.source, sel.reason, sel.flags, sel.mass, res
-                         if sel.track is None else sel.track)
+        return Selection(sel.box, sel.source, sel.reason, sel.flags, sel.mass,
+                         res if sel.track is None else sel.track, sel.detection)

@@ -450,7 +450,8 @@ def test_detector_miss_reports_lost_and_retries():
     img, truth = scene_image((100, 100, 40, 28))
     det.truth = truth
     s = sel.step(img)
-    assert s.source == "detector" and s.box == truth and det.calls == 3
+    assert s.source == "detector" and s.detection == truth and det.calls == 3
+    assert s.box == s.track.box and iou(s.box, truth) > 0.55   # default report="window"
 
 
 def test_detected_box_without_colour_is_lost_not_a_crash():
@@ -468,8 +469,8 @@ def test_fusion_callable_is_used():
     img, truth = scene_image((100, 100, 40, 28))
     assert largest_box(Many().detect(img)) == (100, 100, 40, 28)
     assert largest_box([]) is None
-    s = TargetSelector(Many()).step(img)
-    assert s.box == (100, 100, 40, 28)
+    s = TargetSelector(Many(), report="detection").step(img)
+    assert s.box == s.detection == (100, 100, 40, 28)
     seen = []
 
     def union(boxes):
@@ -478,9 +479,41 @@ def test_fusion_callable_is_used():
         x1 = max(b[0] + b[2] for b in boxes[1:]); y1 = max(b[1] + b[3] for b in boxes[1:])
         return (x0, y0, x1 - x0, y1 - y0)
     s = TargetSelector(Many(), fuse=union).step(img)
-    assert seen == [3] and s.box == (98, 99, 42, 30)
+    assert seen == [3] and s.detection == (98, 99, 42, 30)
     s = TargetSelector(lambda im: [truth]).step(img)       # a plain callable detector
-    assert s.source == "detector" and s.box == truth
+    assert s.source == "detector" and s.detection == truth
+    s = TargetSelector(lambda im: [(99.6, 100.4, 40.2, 27.9)]).step(img)   # float (averaged) box
+    assert s.detection == (100, 100, 40, 28)
+
+
+def test_report_modes_on_detector_frames():
+    """report="window" keeps the box stream in the tracker's measure (the detector frame
+    reports the window the tracker settled to on that frame); "detection" reports the
+    fused detection. Both keep the detection in Selection.detection."""
+    img, truth = scene_image((100, 100, 40, 28))
+    img2, _ = scene_image((103, 101, 40, 28), seed=1)
+    for report in ("window", "detection"):
+        sel = TargetSelector(lambda im: [truth], report=report)
+        s0, s1 = sel.step(img), sel.step(img2)
+        assert s0.detection == truth and s1.source == "tracker"
+        if report == "window":
+            assert s0.box == s0.track.box != truth
+            ratio = box_area(s1.box) / box_area(s0.box)
+            assert 0.9 < ratio < 1.1                       # no jump from detector to tracker
+        else:
+            assert s0.box == truth
+    with pytest.raises(ValueError, match="report"):
+        TargetSelector(lambda im: [truth], report="tight")
+
+
+def test_cascade_helper_fusion_plugs_in():
+    detector_mod = pytest.importorskip("matfly_core.detect.detector")
+    img, truth = scene_image((100, 100, 40, 28))
+    boxes = [(96, 97, 44, 34), (101, 101, 38, 26), (99, 98, 41, 30)]
+    for how in ("max", "average"):
+        fused = detector_mod.fuse_boxes(boxes, how)
+        s = TargetSelector(lambda im: boxes, fuse=lambda b, how=how: detector_mod.fuse_boxes(b, how)).step(img)
+        assert s.source == "detector" and s.detection == tuple(fused)
 
 
 # ----------------------------------------------------------------------------------------
