@@ -20,18 +20,21 @@ pixel column j covers [j, j+1), so a box's centre is ``(x + w/2, y + h/2)``):
    ``max_iter`` steps; then, in the window widened by 10 px, the second central moments
    give the orientation and the size of the blob (a rotated rectangle of side 4 sigma
    along each principal axis) and the next search window.
-4. **Selector**: detector on the first frame and whenever the tracker's result fails one
-   of :class:`SelectorCriteria`, CAMShift otherwise.
+4. **Selector** (:class:`TargetSelector`): detector on the first frame and whenever the
+   tracker's result fails one of :class:`SelectorCriteria` (lost, partly hidden, merged,
+   at the border, collapsed), CAMShift otherwise; a detector miss reports "none" and
+   retries on the next frame.
 5. **Distance vector** ``e_u = u_img - u_bb``, ``e_v = v_img - v_bb`` (image centre minus
    box centre, pixels) and the box area, for the reference generator.
 
 Two CAMShift back-ends: ``"cv2"`` (``cv2.CamShift``, what the loop uses) and ``"numpy"``
-(:func:`camshift`, a line-by-line readable version of OpenCV's ``modules/video/src/
-camshift.cpp`` for the chapter; the tests check that both give the same windows).
+(:func:`camshift`, a readable numpy re-implementation that follows OpenCV's
+``modules/video/src/camshift.cpp`` step by step, for the chapter; the tests check that
+both give the same windows and rotated rectangles).
 
 Paper vs. this book: Bradski's original CAMShift (1998) sizes the window as
-``s = 2 sqrt(M00 / 256)``; OpenCV (and so the paper's tool chain) sizes it from the
-second moments instead (4 sigma along the principal axes + 2 px). This module follows
+``s = 2 sqrt(M00 / 256)``; OpenCV sizes it from the second moments instead (4 sigma
+along the principal axes + 2 px). The loop runs ``cv2.CamShift``, so this module follows
 OpenCV; :func:`bradski_window_side` gives the 1998 rule for comparison in the chapter.
 """
 from __future__ import annotations
