@@ -334,6 +334,9 @@ class Viewer:
         frame), its face colours, its pose; hidden objects are removed; the lights and
         background follow ``world.sky``."""
         self.set_lighting(world.sky)
+        gone = [n for n, p in self._paths.items() if p == f"world/{n}" and n not in world]
+        for name in gone:  # objects removed from the world since the last call
+            self.delete(name)
         for obj in world.objects:
             path = f"world/{obj.name}"
             if not obj.visible:

@@ -110,6 +110,9 @@ def test_hidden_objects_are_not_shown_and_set_pose_moves():
     v.set_pose("car", T)
     (st,) = find(decoded(v), "set_transform", "/meshcat/world/car")  # latest state only
     np.testing.assert_allclose(column_major(st["matrix"]), T, atol=1e-12)
+    w.remove("ground")
+    v.show_world(w)  # showing the world again drops what left it
+    assert "ground" not in v.names and not find(decoded(v), "set_object", "/meshcat/world/ground")
 
 
 def test_frustum_corners_project_to_the_image_corners():
