@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .drone import QuadParams, Quadrotor, check_dt, check_state
+from .frames import euler_zyx_to_matrix
 
 __all__ = [
     "AttitudeGains", "BacksteppingGains", "PIDGains", "FlightGains", "Reference",
@@ -179,10 +180,13 @@ class FlightGains:
 
 
 # ------------------------------------------------------------------------- reference
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class Reference:
     """What the drone should do: position [m], yaw [rad], and optional feed-forward
-    velocities [m/s], accelerations [m/s^2] and yaw rate [rad/s] (world frame)."""
+    velocities [m/s], accelerations [m/s^2] and yaw rate [rad/s] (world frame).
+
+    (A plain slots dataclass, not frozen: one is made per control step, and a frozen
+    one costs about twice as much to build. Treat it as a value.)"""
 
     x: float
     y: float
@@ -197,10 +201,17 @@ class Reference:
     yaw_rate: float = 0.0
 
     def __post_init__(self) -> None:
-        for name in self.__slots__:
-            v = getattr(self, name)
-            if not math.isfinite(v):
-                raise ValueError(f"Reference.{name} must be finite, got {v!r}")
+        try:
+            total = (self.x + self.y + self.z + self.yaw + self.vx + self.vy + self.vz
+                     + self.ax + self.ay + self.az + self.yaw_rate)
+            ok = math.isfinite(total)
+        except TypeError:
+            ok = False
+        if not ok:                       # rare path: say which one
+            for name in self.__slots__:
+                v = getattr(self, name)
+                if not isinstance(v, (int, float)) or not math.isfinite(v):
+                    raise ValueError(f"Reference.{name} must be a finite number, got {v!r}")
 
     @classmethod
     def hold(cls, state: ArrayLike) -> "Reference":
@@ -257,7 +268,7 @@ def backstepping_as_pid(c_a: float, c_b: float, lam: float) -> PIDGains:
 
 
 # -------------------------------------------------------------------- the controller
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class ControlOutput:
     """One controller update: thrust [N], torques [N m], the attitude references [rad]
     the position law asked for, and whether the mixer clipped a rotor."""
@@ -393,6 +404,20 @@ class FlightLog:
         c = np.cos(self.state[:, 6]) * np.cos(self.state[:, 7])
         return np.degrees(np.arccos(np.clip(c, -1.0, 1.0)))
 
+    def poses(self, times: ArrayLike | None = None) -> np.ndarray:
+        """(N, 4, 4) world-from-body poses, at the log's samples or interpolated at
+        ``times`` [s] (for the viewer's animation)."""
+        S = self.state
+        if times is not None:
+            times = np.asarray(times, float)
+            S = np.column_stack([np.interp(times, self.t, S[:, i]) for i in range(12)])
+        T = np.zeros((len(S), 4, 4))
+        for k, row in enumerate(S):
+            T[k, :3, :3] = euler_zyx_to_matrix(row[6], row[7], row[8])
+            T[k, :3, 3] = row[0:3]
+            T[k, 3, 3] = 1.0
+        return T
+
     def error(self) -> np.ndarray:
         """(N, 3) reference minus position [m]."""
         return self.reference[:, 0:3] - self.state[:, 0:3]
@@ -457,6 +482,7 @@ def simulate(controller: FlightController, reference: Reference | ReferenceSourc
         T.append(t); S.append(s); W.append(cmd); REF.append((ref.x, ref.y, ref.z, ref.yaw))
         ATT.append((last.phi_ref, last.theta_ref)); U.append(last.u_T); SAT.append(last.saturated)
         inputs = None if lag else quad._inputs(*cmd)
+        s_good = s                                  # finite (checked at the last step)
         for j in range(n_sub):
             if lag:
                 omega = quad.motor_step(omega, cmd, h)
@@ -465,18 +491,21 @@ def simulate(controller: FlightController, reference: Reference | ReferenceSourc
                 s_new = rk4(s, inputs, h)
             except (ZeroDivisionError, OverflowError):
                 s_new = [math.nan] * 12
-            t_new = t + (j + 1) * h
-            if not isfinite(sum(s_new)):
-                status, message = "nan", "state stopped being finite (the model diverged)"
-            elif cos(s_new[6]) * cos(s_new[7]) <= 0.0:
-                status, message = "tilt", "tilt passed 90 degrees (the drone flipped)"
-            elif s_new[2] < 0.0 and s_new[5] < 0.0:
-                status, message = "crash", f"hit the ground at {-s_new[5]:.2f} m/s"
+            # cheap checks every dynamics step (a NaN angle fails the "> 0" test too),
+            # the full finiteness check once per control step
+            if (s_new[2] < 0.0 or not cos(s_new[6]) * cos(s_new[7]) > 0.0
+                    or (j == n_sub - 1 and not isfinite(sum(s_new)))):
+                if not isfinite(sum(s_new)):
+                    status, message = "nan", "state stopped being finite (the model diverged)"
+                elif cos(s_new[6]) * cos(s_new[7]) <= 0.0:
+                    status, message = "tilt", "tilt passed 90 degrees (the drone flipped)"
+                elif s_new[5] < 0.0:
+                    status, message = "crash", f"hit the ground at {-s_new[5]:.2f} m/s"
             if status != "ok":
+                t_new = t + (j + 1) * h
                 t_event = t_new
                 message = f"{message} at t = {t_new:.3f} s"
-                if status != "nan":
-                    s = s_new
+                s = s_new if status != "nan" else s_good   # the log ends on a finite state
                 break
             s = s_new
         if status != "ok":
@@ -550,7 +579,8 @@ class StandoffReference:
                 raise ValueError(f"{name} must be finite, got {v!r}")
         self.car = car
         self.standoff, self.height, self.yaw_ref, self.feedforward = standoff, height, yaw, feedforward
-        cz = np.asarray(getattr(car, "z", np.zeros_like(t)), float)
+        cz = getattr(car, "z", None)
+        cz = np.zeros_like(t) if cz is None else np.asarray(cz, float)
         self.t = t
         self.car_xyz = np.column_stack([np.asarray(car.x, float), np.asarray(car.y, float), cz])
         self.ref_xyz = self.car_xyz + np.array([-standoff, 0.0, height])

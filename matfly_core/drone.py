@@ -351,9 +351,16 @@ class Quadrotor:
         h6, hh6 = h / 6.0, h * h / 6.0
         return [x + h * vx + hh6 * (A[0] + B[0] + C[0]),
                 y + h * vy + hh6 * (A[1] + B[1] + C[1]),
-                z + h * vz + hh6 * (A[2] + B[2] + C[2])] + [
-                v + h6 * (a1 + 2.0 * (b1 + c1) + d1)
-                for v, a1, b1, c1, d1 in zip((vx, vy, vz, e1, e2, e3, w1, w2, w3), A, B, C, D)]
+                z + h * vz + hh6 * (A[2] + B[2] + C[2]),
+                vx + h6 * (A[0] + 2.0 * (B[0] + C[0]) + D[0]),
+                vy + h6 * (A[1] + 2.0 * (B[1] + C[1]) + D[1]),
+                vz + h6 * (A[2] + 2.0 * (B[2] + C[2]) + D[2]),
+                e1 + h6 * (A[3] + 2.0 * (B[3] + C[3]) + D[3]),
+                e2 + h6 * (A[4] + 2.0 * (B[4] + C[4]) + D[4]),
+                e3 + h6 * (A[5] + 2.0 * (B[5] + C[5]) + D[5]),
+                w1 + h6 * (A[6] + 2.0 * (B[6] + C[6]) + D[6]),
+                w2 + h6 * (A[7] + 2.0 * (B[7] + C[7]) + D[7]),
+                w3 + h6 * (A[8] + 2.0 * (B[8] + C[8]) + D[8])]
 
     def derivative(self, state: ArrayLike, rotor_speeds: ArrayLike) -> np.ndarray:
         """d(state)/dt of the full model (12,) for rotor speeds (4,) [rad/s]."""
