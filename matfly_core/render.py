@@ -69,9 +69,10 @@ from .world import World
 
 __all__ = ["render", "Renderer", "Frame", "Effects"]
 
-#: key of a pixel no fragment reached (sky)
-_EMPTY = np.uint64(np.iinfo(np.uint64).max)
-_LOW32 = np.uint64(0xFFFFFFFF)
+#: face number of "no face" (sky) in a key's low half
+_NO_FACE = 0xFFFFFFFF
+#: key of a pixel no fragment reached: depth +inf, no face. Every fragment is nearer.
+_EMPTY = np.uint64((int(np.float32(np.inf).view(np.uint32)) << 32) | _NO_FACE)
 #: number of sky colours in the gradient table
 _SKY_LEVELS = 256
 
@@ -166,7 +167,8 @@ class _Posed:
 
     poses: tuple[np.ndarray, ...]
     visible: tuple[bool, ...]
-    world_vertices: np.ndarray     # (V, 3) float64
+    sky: object                    # the world's Sky the colours were shaded with
+    world_vertices: np.ndarray     # (3, V) float64: rows x, y, z (contiguous)
     face_rgb: np.ndarray           # (F, 3) uint8 shaded colours
     faces_drawn: np.ndarray | None  # face indices of visible objects (None: all)
 
@@ -222,46 +224,41 @@ def _shade(colors: np.ndarray, normals_world: np.ndarray, closed: np.ndarray, sk
 
 
 # ----------------------------------------------------------------- rasterisation
-def _clip_near(tri: np.ndarray, src: np.ndarray, near: float) -> tuple[np.ndarray, np.ndarray]:
-    """Clip camera-frame triangles (T, 3, 3) at the plane z = near.
+#: index orders that rotate a triangle's corners so that corner k comes first
+_ROTATIONS = np.array([[0, 1, 2], [1, 2, 0], [2, 0, 1]])
 
-    Returns the triangles that lie entirely at z >= near and the source index of each
-    (clipped pieces keep the index of the triangle they came from). Triangles entirely
-    behind must have been culled already.
+
+def _cut(front: np.ndarray, back: np.ndarray, near: float) -> np.ndarray:
+    """Point (N, 3) where the edge front -> back crosses z = near, evaluated from the
+    front end (so two triangles sharing the edge compute the very same point)."""
+    t = (front[:, 2] - near) / (front[:, 2] - back[:, 2])
+    p = front + t[:, None] * (back - front)
+    p[:, 2] = near
+    return p
+
+
+def _clip_near(tri: np.ndarray, src: np.ndarray, near: float) -> tuple[np.ndarray, np.ndarray]:
+    """Clip camera-frame triangles (T, 3, 3) that cross the plane z = near.
+
+    Each triangle has one or two corners behind the plane. Its corners are rotated
+    (keeping the winding) so that corner A is the odd one out; with cut points P on
+    A-B and Q on A-C:
+    - one corner behind (A): the visible part is the quadrilateral P, B, C, Q, drawn
+      as the triangles (P, B, C) and (P, C, Q);
+    - two corners behind (B, C): the visible part is the triangle (A, P, Q).
+    Returns the triangles and, for each, its entry of ``src`` (the triangle it came from).
     """
     behind = tri[:, :, 2] < near
-    n_behind = behind.sum(axis=1)
-    whole = n_behind == 0
-    if whole.all():
-        return tri, src
-    out_tri, out_src = [tri[whole]], [src[whole]]
-
-    def rolled(mask, first):
-        """Triangles of ``mask`` with vertex index ``first`` rotated to position 0 (keeps winding)."""
-        idx = (first[mask][:, None] + np.arange(3)) % 3
-        return np.take_along_axis(tri[mask], idx[:, :, None], axis=1)
-
-    def cut(front, back):
-        """Point where the edge front -> back crosses z = near (evaluated from the front end)."""
-        t = (front[:, 2] - near) / (front[:, 2] - back[:, 2])
-        p = front + t[:, None] * (back - front)
-        p[:, 2] = near
-        return p
-
-    one = n_behind == 1          # A behind, B and C in front: a quadrilateral
-    if one.any():
-        t1 = rolled(one, np.argmax(behind, axis=1))
-        a, b, c = t1[:, 0], t1[:, 1], t1[:, 2]
-        pab, pac = cut(b, a), cut(c, a)
-        out_tri += [np.stack([pab, b, c], axis=1), np.stack([pab, c, pac], axis=1)]
-        out_src += [src[one], src[one]]
-    two = n_behind == 2          # A in front, B and C behind: a smaller triangle
-    if two.any():
-        t2 = rolled(two, np.argmin(behind, axis=1))
-        a, b, c = t2[:, 0], t2[:, 1], t2[:, 2]
-        out_tri.append(np.stack([a, cut(a, b), cut(a, c)], axis=1))
-        out_src.append(src[two])
-    return np.concatenate(out_tri), np.concatenate(out_src)
+    one = behind.sum(axis=1) == 1
+    odd = np.where(one, np.argmax(behind, axis=1), np.argmin(behind, axis=1))
+    tri = tri[np.arange(len(tri))[:, None], _ROTATIONS[odd]]
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    one3 = one[:, None]
+    p = _cut(np.where(one3, b, a), np.where(one3, a, b), near)     # on edge A-B
+    q = _cut(np.where(one3, c, a), np.where(one3, a, c), near)     # on edge A-C
+    first = np.where(one[:, None, None], np.stack([p, b, c], axis=1), np.stack([a, p, q], axis=1))
+    second = np.stack([p[one], c[one], q[one]], axis=1)
+    return np.concatenate([first, second]), np.concatenate([src, src[one]])
 
 
 def _sort_by_v(u: list[np.ndarray], v: list[np.ndarray]) -> None:
@@ -285,7 +282,7 @@ _LO, _HI = (0, 1) if sys.byteorder == "little" else (1, 0)   # 32-bit halves of 
 
 def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
                face_closed: np.ndarray, camera: Camera, keys: np.ndarray) -> None:
-    """Z-buffer the triangles ``faces[face_idx]`` (all when None) of world vertices ``Vw``.
+    """Z-buffer the triangles ``faces[face_idx]`` (all when None) of world vertices ``Vw`` (3, V).
 
     faces: (3, F) int32 vertex indices (one row per corner); keys: (H*W,) uint64 output,
     afterwards each pixel holds ``bits(depth) << 32 | face`` of its nearest fragment,
@@ -298,9 +295,12 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     keys.fill(_EMPTY)
 
     # 1. vertices to the camera frame: p_c = R^T (p_w - t), then their pixels
+    #    (written out per coordinate: three contiguous arrays, no BLAS call)
     R, t = camera.pose[:3, :3], camera.pose[:3, 3]
-    Vc = (Vw - t) @ R
-    X, Y, Z = Vc[:, 0].copy(), Vc[:, 1].copy(), Vc[:, 2].copy()
+    dx, dy, dz = Vw[0] - t[0], Vw[1] - t[1], Vw[2] - t[2]
+    X = R[0, 0] * dx + R[1, 0] * dy + R[2, 0] * dz
+    Y = R[0, 1] * dx + R[1, 1] * dy + R[2, 1] * dz
+    Z = R[0, 2] * dx + R[1, 2] * dy + R[2, 2] * dz
     with np.errstate(divide="ignore", invalid="ignore"):
         U = f * X / Z + cx          # only used where Z >= near
         V = f * Y / Z + cy
@@ -346,7 +346,8 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     local = np.flatnonzero(whole)               # which kept triangle each screen triangle is
     if crossing.any():
         ci = np.flatnonzero(crossing)
-        tri = np.stack([Vc[i0[ci]], Vc[i1[ci]], Vc[i2[ci]]], axis=1)
+        corners = [np.stack([X[i[ci]], Y[i[ci]], Z[i[ci]]], axis=1) for i in (i0, i1, i2)]
+        tri = np.stack(corners, axis=1)
         tri, ci = _clip_near(tri, ci, near)
         uc = f * tri[:, :, 0] / tri[:, :, 2] + cx
         vc = f * tri[:, :, 1] / tri[:, :, 2] + cy
@@ -414,8 +415,8 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
         sp = span[lo:hi]
         sp[:, 0] = start
         rep = np.repeat(sp, n, axis=0)
-        offset = _ARANGE_F[:count] - rep[:, 0]        # 0, 1, 2, ... within each span
-        depth = rep[:, 1] * offset
+        depth = _ARANGE_F[:count] - rep[:, 0]        # offset 0, 1, 2, ... within each span
+        depth *= rep[:, 1]
         depth += rep[:, 2]                           # 1/z, linear along the span
         np.divide(np.float32(1.0), depth, out=depth)  # z along the optical axis
         # 9. depth test on the key bits(z) << 32 | face, written as two 32-bit halves
@@ -432,37 +433,37 @@ class Renderer:
 
     The merged geometry (local vertices, faces, colours, normals as float32/int32
     arrays) is rebuilt only when ``world.revision`` changes (objects added or removed),
-    world vertices and shaded colours only for objects whose pose changed, and the
-    per-frame buffers are reused, so rendering many frames of one world is fast.
+    world vertices and shaded colours only for objects whose pose changed (or all of
+    them when ``world.sky`` changes), and the per-frame buffers are reused, so
+    rendering many frames of one world is fast. Each world seen is cached (weakly:
+    a world that is deleted leaves the cache). Not thread-safe: use one Renderer per
+    thread.
     """
 
     def __init__(self) -> None:
-        self._world_ref = None
-        self._revision = None
-        self._pose_revision = None
-        self._geom: _Geometry | None = None
-        self._posed: _Posed | None = None
+        #: world -> [revision, geometry, pose_revision, posed snapshot]
+        self._worlds: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
         self._buffers: dict[int, np.ndarray] = {}
         self._sky_rays: dict[tuple, tuple] = {}
+        self._table_cache = None
 
     # -------------------------------------------------------------- caching
     def _scene(self, world: World) -> tuple[_Geometry, _Posed]:
-        same_world = self._world_ref is not None and self._world_ref() is world
-        if not same_world or self._revision != world.revision or self._geom is None:
-            self._geom = _build_geometry(world)
-            self._posed = None
-            self._world_ref = weakref.ref(world)
-            self._revision = world.revision
-        if self._posed is None or self._pose_revision != world.pose_revision:
-            self._posed = self._update_poses(world, self._geom, self._posed)
-            self._pose_revision = world.pose_revision
-        return self._geom, self._posed
+        entry = self._worlds.get(world)
+        if entry is None or entry[0] != world.revision:
+            entry = [world.revision, _build_geometry(world), None, None]
+            self._worlds[world] = entry
+        _, geom, pose_revision, posed = entry
+        if posed is None or pose_revision != world.pose_revision or posed.sky != world.sky:
+            entry[3] = self._update_poses(world, geom, posed)
+            entry[2] = world.pose_revision
+        return geom, entry[3]
 
     @staticmethod
     def _update_poses(world: World, g: _Geometry, old: _Posed | None) -> _Posed:
         objs = world.objects
-        if old is None:
-            Vw = np.empty(g.local_vertices.shape, dtype=np.float64)
+        if old is None or old.sky != world.sky:
+            Vw = np.empty((3, len(g.local_vertices)), dtype=np.float64)
             rgb = np.empty((g.faces.shape[1], 3), dtype=np.uint8)
             changed = range(len(objs))
         else:
@@ -471,7 +472,7 @@ class Renderer:
         for k in changed:
             T = objs[k].pose
             vs, fs = g.vslices[k], g.fslices[k]
-            Vw[vs] = g.local_vertices[vs].astype(np.float64) @ T[:3, :3].T + T[:3, 3]
+            Vw[:, vs] = T[:3, :3] @ g.local_vertices[vs].T.astype(np.float64) + T[:3, 3:4]
             normals = g.local_normals[fs] @ T[:3, :3].T.astype(np.float32)
             rgb[fs] = _shade(g.colors[fs], normals, g.face_closed[fs], world.sky)
         visible = tuple(bool(o.visible) for o in objs)
@@ -480,7 +481,7 @@ class Renderer:
         else:
             drawn = np.concatenate([np.arange(g.fslices[k].start, g.fslices[k].stop)
                                     for k in range(len(objs)) if visible[k]] or [np.zeros(0, int)])
-        return _Posed(poses=tuple(o.pose.copy() for o in objs), visible=visible,
+        return _Posed(poses=tuple(o.pose.copy() for o in objs), visible=visible, sky=world.sky,
                       world_vertices=Vw, face_rgb=rgb, faces_drawn=drawn)
 
     def _keys(self, n: int) -> np.ndarray:
@@ -489,8 +490,13 @@ class Renderer:
             buf = self._buffers[n] = np.empty(n, dtype=np.uint64)
         return buf
 
-    def _sky_levels(self, camera: Camera) -> np.ndarray:
-        """Sky gradient level 0..255 of every pixel: 255 * max(0, sin(elevation of its ray))."""
+    def _sky_levels(self, camera: Camera, row0: int, row1: int) -> np.ndarray:
+        """Sky gradient level 0..255 of the pixels of rows row0..row1-1 (int array):
+        ``255 * max(0, sin(elevation))`` of each pixel's ray in the world.
+
+        The ray of pixel (i, j) is ``R (x_j, y_i, 1)`` (camera axes to world), so the
+        sine of its elevation is ``(R[2,0] x_j + R[2,1] y_i + R[2,2]) / |(x_j, y_i, 1)|``.
+        """
         key = (camera.width, camera.height, camera.focal_px)
         rays = self._sky_rays.get(key)
         if rays is None:
@@ -499,11 +505,23 @@ class Renderer:
             yn = (np.arange(camera.height) + 0.5 - cy) / f
             inv_len = 1.0 / np.sqrt(xn[None, :] ** 2 + yn[:, None] ** 2 + 1.0)
             rays = self._sky_rays[key] = (xn.astype(np.float32), yn.astype(np.float32),
-                                          inv_len.astype(np.float32))
-        xn, yn, inv_len = rays
+                                          (inv_len * (_SKY_LEVELS - 1)).astype(np.float32))
+        xn, yn, scaled_inv_len = rays
         r = camera.pose[2, :3].astype(np.float32)   # world z of the camera axes
-        sin_elev = (r[0] * xn[None, :] + (r[1] * yn[:, None] + r[2])) * inv_len
-        return (np.clip(sin_elev, 0.0, 1.0) * (_SKY_LEVELS - 1) + 0.5).astype(np.intp)
+        level = r[0] * xn[None, :] + (r[1] * yn[row0:row1, None] + r[2])
+        level *= scaled_inv_len[row0:row1]
+        np.clip(level, 0.0, _SKY_LEVELS - 1, out=level)
+        level += 0.5
+        return level.astype(np.intp)
+
+    def _tables(self, world: World, g: _Geometry, posed: _Posed) -> tuple[np.ndarray, np.ndarray]:
+        """Colour (F + 256, 3) and id (F + 256,) tables: the faces, then the sky levels."""
+        cached = self._table_cache
+        if cached is None or cached[0] is not posed or cached[1] != world.sky:
+            rgb = np.concatenate([posed.face_rgb, _sky_gradient(world.sky)])
+            ids = np.concatenate([g.face_object, np.full(_SKY_LEVELS, -1, np.int32)])
+            cached = self._table_cache = (posed, world.sky, rgb, ids)
+        return cached[2], cached[3]
 
     # --------------------------------------------------------------- render
     def render(self, world: World, camera: Camera, effects: Effects | None = None) -> Frame:
@@ -519,19 +537,22 @@ class Renderer:
         keys = self._keys(H * W)
         _rasterise(posed.world_vertices, g.faces, posed.faces_drawn, g.face_closed, camera, keys)
 
-        # decode: the two 32-bit halves of each key are the depth bits and the face
-        halves = keys.view(np.uint32).reshape(H * W, 2)
-        sky = halves[:, _HI] == 0xFFFFFFFF          # no fragment: the key is still _EMPTY
-        depth = np.where(sky, np.float32(np.inf), halves[:, _HI].view(np.float32)).reshape(H, W)
-        # row index into the colour and id tables: faces first, then the sky gradient levels
-        index = halves[:, _LO].astype(np.intp)
-        n_faces = g.faces.shape[1]
-        np.copyto(index, self._sky_levels(camera).reshape(-1) + n_faces, where=sky)
-        table = np.concatenate([posed.face_rgb, _sky_gradient(world.sky)])
+        # decode: the two 32-bit halves of each key are the depth bits and the face;
+        # an empty pixel's key holds depth +inf and _NO_FACE
+        halves = keys.view(np.uint32).reshape(H, W, 2)
+        depth = halves[:, :, _HI].view(np.float32).copy()
+        index = halves[:, :, _LO].astype(np.intp)   # row of the colour and id tables
+        sky = index == _NO_FACE
+        rgb_table, id_table = self._tables(world, g, posed)
+        sky_rows = np.flatnonzero(sky.any(axis=1))
+        if len(sky_rows):                            # sky pixels index the gradient levels
+            r0, r1 = sky_rows[0], sky_rows[-1] + 1
+            levels = self._sky_levels(camera, r0, r1) + g.faces.shape[1]
+            np.copyto(index[r0:r1], levels, where=sky[r0:r1])
         rgb = np.empty((H, W, 3), dtype=np.uint8)
-        for ch in range(3):                          # one 1-D gather per channel is fastest
-            rgb[:, :, ch] = table[:, ch][index].reshape(H, W)
-        ids = np.concatenate([g.face_object, np.full(_SKY_LEVELS, -1, np.int32)])[index].reshape(H, W)
+        np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
+        ids = np.empty((H, W), dtype=np.int32)
+        np.take(id_table, index, out=ids, mode="clip")
         if effects is not None and effects.active:
             rgb = effects.apply(rgb)
 

@@ -482,3 +482,18 @@ def test_property_pixels_inside_projected_hull(tri, closed):
 
 def kind_of(tri: np.ndarray) -> str:
     return f"triangle {tri.tolist()}"
+
+
+def test_renderer_cache_across_worlds_and_sky_changes():
+    """One Renderer, two worlds in turn, and a new sky: each frame as if rendered fresh."""
+    a, b = box_world(), box_world()
+    b.set_pose("car", pose_from_xyz_euler(0, -3, CAR[2] / 2))
+    cam = Camera(160, 120).look_at((-15, 0, 4), (0, 0, 0.7))
+    shared = Renderer()
+    for _ in range(2):
+        for w in (a, b):
+            np.testing.assert_array_equal(shared.render(w, cam).rgb, Renderer().render(w, cam).rgb)
+    a.sky = Sky(ambient=1.0)                      # fully ambient: faces show their base colour
+    frame = shared.render(a, cam)
+    assert tuple(frame.rgb[frame.ids == a.object_ids["car"]][0]) == (30, 80, 200)
+    np.testing.assert_array_equal(frame.rgb, Renderer().render(a, cam).rgb)
