@@ -4,14 +4,17 @@ the fusion of a frame's boxes into one.
 - :class:`CascadeDetector`: our numpy sliding-window detector. It repeats
   ``cv::CascadeClassifier::detectMultiScale`` step by step so that the two agree: scales
   ``1, s, s^2, ...`` while the window fits (and within min/max size); at scale ``f`` the
-  image is resized to ``round(W_img/f) x round(H_img/f)`` (bilinear, as cv2) and the fixed
+  image is resized to ``round(W_img/f) x round(H_img/f)`` (bit-exact bilinear,
+  ``INTER_LINEAR_EXACT``: with plain ``INTER_LINEAR`` a few windows per scale differ from
+  OpenCV 5.1's own) and the fixed
   window slides with a step of 2 pixels below scale 2 and 1 pixel above; after a window
-  rejected by stage 0 the next one is skipped (``scan="opencv"``; ``scan="dense"``
+  rejected by stage 0 the next position is skipped (``scan="opencv"``; ``scan="dense"``
   evaluates every position instead); cv2 scans the rows in ``ceil(w_0/32)`` stripes
   (``w_0`` = positions across at the first scale) of ``ceil``-less height
   ``max((h_s/step + n - 1)/n, 1)*step`` (integer division), which can leave the last
   row(s) unscanned; we do the same; raw boxes are grouped by ``cv2.groupRectangles``
-  (eps 0.2) when ``min_neighbors > 0``.
+  (eps 0.2) when ``min_neighbors > 0``, then clipped to the image (cv2's ``clipObjects``:
+  a window scaled back may stick out by a pixel).
 - :class:`Cv2CascadeDetector`: ``cv2.CascadeClassifier`` on the same XML (fast).
 - :class:`matfly_core.detect.hog.HogDetector`: HOG + linear SVM.
 
@@ -32,7 +35,7 @@ from .model import Cascade, run_cascade
 from .windows import ImageWindows
 
 __all__ = ["Box", "Detector", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
-           "opencv_scales", "FUSIONS"]
+           "opencv_scales", "clip_boxes", "FUSIONS"]
 
 Box = tuple[int, int, int, int]
 FUSIONS = ("max", "average", "matfly")
@@ -82,7 +85,8 @@ def opencv_scales(image_size: tuple[int, int], window: tuple[int, int], scale_fa
 
 
 def _visited(reached: np.ndarray, n_x: int, step: int) -> np.ndarray:
-    """cv2's scan of one row: positions 0, step, ... skipping one after a stage-0 reject."""
+    """cv2's scan of one row of grid positions: after a window rejected by stage 0 (not one
+    rejected for low contrast) the next grid position is skipped."""
     vis = np.zeros(len(reached), bool)
     i = 0
     while i < len(reached):
@@ -101,6 +105,8 @@ class CascadeDetector:
             raise ValueError(f"scan {scan!r} not allowed; allowed: opencv, dense")
         self.cascade, self.scale_factor, self.min_neighbors = cascade, scale_factor, int(min_neighbors)
         self.min_size, self.max_size, self.scan, self.name = min_size, max_size, scan, name
+        import cv2
+        self.interpolation = cv2.INTER_LINEAR_EXACT  # what cv2 5.x's cascade uses (measured)
 
     def raw(self, image: np.ndarray) -> list[Box]:
         """All accepted windows (before grouping), in cv2's order per scale."""
@@ -114,7 +120,7 @@ class CascadeDetector:
             sz = (int(_cv_round(np.float32(Wi) / np.float32(sc))), int(_cv_round(np.float32(Hi) / np.float32(sc))))
             if sz[0] < W or sz[1] < H:
                 continue
-            img = gray if sz == (Wi, Hi) else cv2.resize(gray, sz, interpolation=cv2.INTER_LINEAR)
+            img = gray if sz == (Wi, Hi) else cv2.resize(gray, sz, interpolation=self.interpolation)
             step = 1 if sc >= 2 else (2 if self.scan == "opencv" else 1)
             work = (sz[0] + 1 - W, sz[1] + 1 - H)  # positions across / down
             y_end = work[1]
@@ -133,7 +139,7 @@ class CascadeDetector:
             reached = run_cascade(self.cascade, win).reshape(len(ys), len(xs))
             n = len(self.cascade.stages)
             acc = reached == n
-            if self.scan == "opencv" and step == 2:
+            if self.scan == "opencv":
                 for r in range(len(ys)):
                     acc[r] &= _visited(reached[r], len(xs), step)
             ww, hh = int(_cv_round(W * sc)), int(_cv_round(H * sc))
@@ -144,12 +150,14 @@ class CascadeDetector:
         return boxes
 
     def detect(self, image: np.ndarray) -> list[Box]:
+        """Boxes grouped (min_neighbors > 0) and clipped to the image, as cv2 returns them."""
         boxes = self.raw(image)
-        if self.min_neighbors <= 0 or not boxes:
-            return boxes
-        import cv2
-        grouped, _ = cv2.groupRectangles([list(b) for b in boxes], self.min_neighbors, 0.2)
-        return [tuple(int(v) for v in b) for b in grouped]
+        if self.min_neighbors > 0 and boxes:
+            import cv2
+            grouped, _ = cv2.groupRectangles([list(b) for b in boxes], self.min_neighbors, 0.2)
+            boxes = [tuple(int(v) for v in b) for b in grouped]
+        H, W = np.asarray(image).shape[:2]
+        return clip_boxes(boxes, (W, H))
 
 
 class Cv2CascadeDetector:
@@ -186,6 +194,17 @@ class Cv2CascadeDetector:
         r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,
                                      minNeighbors=self.min_neighbors, **kw)
         return [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
+
+
+def clip_boxes(boxes: list[Box], size: tuple[int, int]) -> list[Box]:
+    """Boxes intersected with the image (W, H); empty ones dropped (cv2's ``clipObjects``)."""
+    W, H = size
+    out = []
+    for x, y, w, h in boxes:
+        x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, W), min(y + h, H)
+        if x1 > x0 and y1 > y0:
+            out.append((x0, y0, x1 - x0, y1 - y0))
+    return out
 
 
 def fuse_boxes(boxes: list[Box], how: str = "max") -> Box | None:

@@ -192,13 +192,19 @@ def values_from_columns(cols: np.ndarray, cols_tilted: np.ndarray | None, inv_nf
 
 
 def values_at_windows(table: np.ndarray, table_tilted: np.ndarray | None, bases: np.ndarray,
-                      inv_nf: np.ndarray, f: HaarFeatures, stride: int) -> np.ndarray:
+                      inv_nf: np.ndarray, f: HaarFeatures, stride: int, off: np.ndarray | None = None) -> np.ndarray:
     """Feature values on windows of *one image*: (n_features, n_windows) float32.
 
     table, table_tilted: flat sum tables of the image (row ``stride`` = image width + 1);
-    bases: (m,) flat offset of each window's top-left corner; inv_nf: (m,) float32.
+    bases: (m,) flat offset of each window's top-left corner; inv_nf: (m,) float32;
+    off: :func:`corner_offsets` of ``f`` (computed when not given).
     """
-    off = corner_offsets(f, stride)
+    if off is None:
+        off = corner_offsets(f, stride)
+    if not f.tilted.any():  # one gather for every corner of every rect
+        c = table[off[..., None] + bases]
+        sums = c[:, :, 0] - c[:, :, 1] - c[:, :, 2] + c[:, :, 3]
+        return _combine(sums, f.weights) * inv_nf[None, :]
     sums = np.empty((len(f), 3, len(bases)), np.int64)
     for r in range(3):
         for src, sel in ((table, ~f.tilted), (table_tilted, f.tilted)):

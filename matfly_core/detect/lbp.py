@@ -91,9 +91,11 @@ def codes_from_columns(cols: np.ndarray, f: LBPFeatures, stride: int, chunk: int
     return out
 
 
-def codes_at_windows(table: np.ndarray, bases: np.ndarray, f: LBPFeatures, stride: int) -> np.ndarray:
+def codes_at_windows(table: np.ndarray, bases: np.ndarray, f: LBPFeatures, stride: int,
+                     off: np.ndarray | None = None) -> np.ndarray:
     """Codes on windows of one image (flat sum table, window top-left offsets) -> (n_f, m) uint8."""
-    off = lbp_corner_offsets(f, stride)
+    if off is None:
+        off = lbp_corner_offsets(f, stride)
     return _codes(table[off[..., None] + bases[None, None, None, :]])
 
 

@@ -49,7 +49,8 @@ class ImageWindows:
     """All (or the given) window positions of one grey image at its own scale.
 
     positions: (m, 2) int (x, y) of window top-left corners; default every position with
-    ``0 <= x <= W_img - W`` and ``0 <= y <= H_img - H``.
+    ``0 <= x <= W_img - W`` and ``0 <= y <= H_img - H``. :meth:`at` gives other positions
+    of the same image without recomputing its sum tables.
     """
 
     def __init__(self, gray: np.ndarray, window: tuple[int, int], features, kind: str,
@@ -61,45 +62,63 @@ class ImageWindows:
         W, H = window
         if Wi < W or Hi < H:
             raise ValueError(f"image {Wi}x{Hi} smaller than the window {W}x{H}")
+        self.gray, self.window, self.kind, self.features = gray, (W, H), kind, features
+        self.stride = Wi + 1
+        self._offsets: dict = {}  # feature indices -> corner offsets (shared by at())
+        self.table = integral(gray).ravel()
+        self.table_sq = integral_squared(gray).ravel() if kind == "HAAR" else None
+        self.table_tilted = integral_tilted(gray).ravel() if kind == "HAAR" and np.any(features.tilted) else None
         if positions is None:
             ys, xs = np.mgrid[0:Hi - H + 1, 0:Wi - W + 1]
             positions = np.stack([xs.ravel(), ys.ravel()], axis=1)
+        self._place(positions)
+
+    def at(self, positions: np.ndarray) -> "ImageWindows":
+        """The same image's windows at other positions (tables shared)."""
+        other = object.__new__(ImageWindows)
+        other.__dict__.update({k: v for k, v in self.__dict__.items()})
+        other._place(positions)
+        return other
+
+    def _place(self, positions) -> None:
+        W, H = self.window
         self.positions = np.asarray(positions, np.int64).reshape(-1, 2)
-        self.n, self.window, self.kind, self.features = len(self.positions), (W, H), kind, features
-        self.stride = Wi + 1
-        self.table = integral(gray).ravel()
+        self.n = len(self.positions)
         self.bases = self.positions[:, 0] + self.stride * self.positions[:, 1]
-        self.table_tilted = None
-        if kind == "HAAR":
-            sq = integral_squared(gray).ravel()
+        if self.kind == "HAAR":
             x, y, w, h = 1, 1, W - 2, H - 2
-            b = self.bases
-            s = self.table
+            b, st = self.bases, self.stride
+
             def rs(t):
-                return (t[b + x + w + self.stride * (y + h)] - t[b + x + w + self.stride * y]
-                        - t[b + x + self.stride * (y + h)] + t[b + x + self.stride * y])
+                return (t[b + x + w + st * (y + h)] - t[b + x + w + st * y]
+                        - t[b + x + st * (y + h)] + t[b + x + st * y])
             area = float(w * h)
-            sm, sqm = rs(s).astype(np.float64), rs(sq).astype(np.float64)
+            sm, sqm = rs(self.table).astype(np.float64), rs(self.table_sq).astype(np.float64)
             nf = area * sqm - sm * sm
             pos = nf > 0
             self.inv_nf = np.ones(self.n, np.float32)
             self.inv_nf[pos] = (1.0 / np.sqrt(nf[pos])).astype(np.float32)
             self.ok = pos & (area * self.inv_nf.astype(np.float64) < 0.1)
-            if np.any(features.tilted):
-                self.table_tilted = integral_tilted(gray).ravel()
         else:
             self.inv_nf, self.ok = np.ones(self.n, np.float32), np.ones(self.n, bool)
 
     def values(self, feature_idx, sel=None) -> np.ndarray:
         bases = self.bases if sel is None else self.bases[sel]
-        f = self.features.subset(feature_idx)
+        key = tuple(np.asarray(feature_idx).tolist())
+        hit = self._offsets.get(key)
+        if hit is None:
+            f = self.features.subset(feature_idx)
+            off = haar.corner_offsets(f, self.stride) if self.kind == "HAAR" else lbp.lbp_corner_offsets(f, self.stride)
+            hit = self._offsets[key] = (f, off)
+        f, off = hit
         if self.kind == "HAAR":
             inv = self.inv_nf if sel is None else self.inv_nf[sel]
-            return haar.values_at_windows(self.table, self.table_tilted, bases, inv, f, self.stride)
-        return lbp.codes_at_windows(self.table, bases, f, self.stride)
+            return haar.values_at_windows(self.table, self.table_tilted, bases, inv, f, self.stride, off)
+        return lbp.codes_at_windows(self.table, bases, f, self.stride, off)
 
-    def crops(self, gray: np.ndarray, sel) -> np.ndarray:
+    def crops(self, sel) -> np.ndarray:
         """(k, H, W) uint8 pixel crops of the selected windows (for negative mining)."""
         W, H = self.window
         p = self.positions[sel]
-        return np.stack([gray[y:y + H, x:x + W] for x, y in p]) if len(p) else np.zeros((0, H, W), np.uint8)
+        g = self.gray
+        return np.stack([g[y:y + H, x:x + W] for x, y in p]) if len(p) else np.zeros((0, H, W), np.uint8)
