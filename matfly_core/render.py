@@ -67,7 +67,7 @@ from .camera import Camera
 from .render_effects import Effects
 from .world import World
 
-__all__ = ["render", "Renderer", "Frame", "Effects"]
+__all__ = ["render", "Renderer", "Frame", "Effects", "tune_malloc"]
 
 #: face number of "no face" (sky) in a key's low half
 _NO_FACE = 0xFFFFFFFF
@@ -583,6 +583,27 @@ def _sky_gradient(sky) -> np.ndarray:
 
 
 _DEFAULT = Renderer()
+
+
+def tune_malloc() -> bool:
+    """Ask glibc to keep freed memory in the process (Linux; returns True when applied).
+
+    Each frame allocates and frees some large temporary arrays (the fragments). By
+    default glibc hands such memory back to the operating system, and the next frame
+    pays page faults to get it again; keeping it (raising ``M_MMAP_THRESHOLD`` and
+    ``M_TRIM_THRESHOLD`` to 1 GiB, like the environment variables
+    ``MALLOC_MMAP_THRESHOLD_`` / ``MALLOC_TRIM_THRESHOLD_``) renders faster. The cost:
+    the process keeps its peak heap size. Call it once in programs that render many
+    frames (benchmarks, dataset generation); it changes the whole process.
+    """
+    import ctypes
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+        ok = libc.mallopt(M_MMAP_THRESHOLD, 1 << 30) == 1
+        return bool(ok and libc.mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1)
+    except (OSError, AttributeError):
+        return False
 
 
 def render(world: World, camera: Camera, effects: Effects | None = None) -> Frame:

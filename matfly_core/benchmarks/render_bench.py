@@ -13,10 +13,14 @@ projection matrices built from our camera. A check that both images agree (the c
 pixels overlap) makes the comparison fair; its IoU is reported as a row.
 
 Peak memory: the largest tracemalloc peak of one render, and the process's peak RSS.
+
+Our frame rate is measured twice: first with glibc's default malloc settings (in
+``extra["fps_default_malloc"]``), then after :func:`matfly_core.render.tune_malloc`
+(freed memory kept in the process), which is the row's value; TinyRenderer runs in the
+same tuned process.
 """
 from __future__ import annotations
 
-import ctypes
 import os
 import resource
 import sys
@@ -31,26 +35,13 @@ import numpy as np  # noqa: E402
 from . import Row  # noqa: E402
 from ..camera import Camera, CameraMount  # noqa: E402
 from ..frames import pose_from_xyz_euler  # noqa: E402
-from ..render import Renderer  # noqa: E402
+from ..render import Renderer, tune_malloc  # noqa: E402
 from ..world import World  # noqa: E402
 
 SIZES = [(320, 240), (400, 300), (640, 480), (800, 600)]
 #: the issue's targets: ours / TinyRenderer frame rate at these sizes
 TARGETS = {(320, 240): 6.0, (640, 480): 8.0}
 START_POSE = pose_from_xyz_euler(-15.0, 0.0, 4.0)
-
-
-def tune_malloc() -> bool:
-    """Keep freed memory in the process (glibc): large per-frame temporaries are otherwise
-    returned to the OS and page-faulted back every frame. Returns True when applied."""
-    try:
-        libc = ctypes.CDLL("libc.so.6")
-    except OSError:
-        return False
-    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
-    ok = libc.mallopt(M_MMAP_THRESHOLD, 1 << 30) == 1
-    ok &= libc.mallopt(M_TRIM_THRESHOLD, 1 << 30) == 1
-    return bool(ok)
 
 
 def standin_world() -> World:
@@ -161,10 +152,20 @@ def _best_fps(fn, frames: int, batches: int) -> float:
 
 
 def run(quick: bool = False) -> list[Row]:
-    malloc_tuned = tune_malloc()
     world, world_name = bench_world()
     renderer = Renderer()
     mount = CameraMount()
+    rounds = 2 if quick else 6
+    # first our frame rate with glibc's default malloc settings (reported as extra) ...
+    default_malloc = {}
+    for (W, H) in SIZES:
+        camera = mount.place(Camera(W, H), START_POSE)
+        renderer.render(world, camera)
+        frames = max(3, int((12 if quick else 30) * 320 * 240 / (W * H)))
+        default_malloc[(W, H)] = max(_best_fps(lambda: renderer.render(world, camera), frames, 1)
+                                     for _ in range(max(2, rounds // 2)))
+    # ... then with freed memory kept in the process, for both renderers
+    malloc_tuned = tune_malloc()
     try:
         tiny = TinyRenderer(world)
     except ImportError:
@@ -174,7 +175,6 @@ def run(quick: bool = False) -> list[Row]:
     rows: list[Row] = []
     common = {"world": world_name, "triangles": world.triangle_count,
               "clock": "process CPU time, best batch", "malloc_tuned": malloc_tuned}
-    rounds = 2 if quick else 4
     peak_traced = 0
     for (W, H) in SIZES:
         camera = mount.place(Camera(W, H), START_POSE)
@@ -194,7 +194,8 @@ def run(quick: bool = False) -> list[Row]:
         tracemalloc.stop()
         peak_traced = max(peak_traced, peak)
         target = TARGETS.get((W, H))
-        extra = dict(common, peak_traced_MB=round(peak / 2**20, 1))
+        extra = dict(common, peak_traced_MB=round(peak / 2**20, 1),
+                     fps_default_malloc=round(default_malloc[(W, H)], 1))
         if tiny is None:
             rows.append(Row("render", f"{W}x{H}", "fps", ours, "frames/s", extra=extra))
             continue
