@@ -272,11 +272,20 @@ def _sort_by_v(u: list[np.ndarray], v: list[np.ndarray]) -> None:
         v[i], v[j] = np.where(swap, v[j], v[i]), np.where(swap, v[i], v[j])
 
 
-#: fragments are generated in chunks of at most this many (bounds memory, and keeps the
-#: float32 pixel offsets exact: float32 holds every integer up to 2**24)
+#: fragments are generated in chunks of about this many (a chunk may exceed it by one
+#: image row); this bounds the memory and keeps the float32 offsets exact (float32
+#: holds every integer up to 2**24)
 _CHUNK = 1 << 20
-_ARANGE_I = np.arange(_CHUNK, dtype=np.int32)
-_ARANGE_F = _ARANGE_I.astype(np.float32)
+_ARANGES = [np.arange(0, dtype=np.int32), np.arange(0, dtype=np.float32)]
+
+
+def _arange(count: int) -> tuple[np.ndarray, np.ndarray]:
+    """0, 1, ..., count - 1 as int32 and as float32 (views of buffers kept between frames)."""
+    if count > len(_ARANGES[0]):
+        n = max(count, 2 * len(_ARANGES[0]), 1 << 16)
+        _ARANGES[0] = np.arange(n, dtype=np.int32)
+        _ARANGES[1] = _ARANGES[0].astype(np.float32)
+    return _ARANGES[0][:count], _ARANGES[1][:count]
 _LO, _HI = (0, 1) if sys.byteorder == "little" else (1, 0)   # 32-bit halves of a uint64
 
 
@@ -410,12 +419,13 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
         count = int(n.sum())
         start = np.cumsum(n) - n            # first fragment of each span in this chunk
         # segmented arange: fragment k of the chunk is pixel pixel_first + (k - start)
+        index_i, index_f = _arange(count)
         pixel = np.repeat((pixel_first[lo:hi] - start).astype(np.int32), n)
-        pixel += _ARANGE_I[:count]
+        pixel += index_i
         sp = span[lo:hi]
         sp[:, 0] = start
         rep = np.repeat(sp, n, axis=0)
-        depth = _ARANGE_F[:count] - rep[:, 0]        # offset 0, 1, 2, ... within each span
+        depth = index_f - rep[:, 0]                  # offset 0, 1, 2, ... within each span
         depth *= rep[:, 1]
         depth += rep[:, 2]                           # 1/z, linear along the span
         np.divide(np.float32(1.0), depth, out=depth)  # z along the optical axis

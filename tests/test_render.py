@@ -497,3 +497,25 @@ def test_renderer_cache_across_worlds_and_sky_changes():
     frame = shared.render(a, cam)
     assert tuple(frame.rgb[frame.ids == a.object_ids["car"]][0]) == (30, 80, 200)
     np.testing.assert_array_equal(frame.rgb, Renderer().render(a, cam).rgb)
+
+
+def test_fragment_chunks_give_the_same_frame(monkeypatch):
+    """Fragments are generated in chunks; tiny chunks must give the identical frame."""
+    import matfly_core.render as render_module
+    w = box_world()
+    cam = CameraMount().place(Camera(160, 120), pose_from_xyz_euler(-15, 0, 4))
+    whole = Renderer().render(w, cam)
+    monkeypatch.setattr(render_module, "_CHUNK", 997)
+    monkeypatch.setattr(render_module, "_ARANGES", [np.arange(0, dtype=np.int32),
+                                                    np.arange(0, dtype=np.float32)])
+    chunked = Renderer().render(w, cam)
+    np.testing.assert_array_equal(whole.rgb, chunked.rgb)
+    np.testing.assert_array_equal(whole.depth, chunked.depth)
+    np.testing.assert_array_equal(whole.ids, chunked.ids)
+
+
+def test_objects_beyond_far_plane_are_culled():
+    w = World()
+    w.add("box", trimesh.creation.box((10, 10, 10)), pose_from_xyz_euler(0, 0, 100))
+    assert render(w, Camera(40, 30, far=50.0)).pixel_count(0) == 0
+    assert render(w, Camera(40, 30, far=500.0)).pixel_count(0) > 0
