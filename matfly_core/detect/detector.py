@@ -185,14 +185,26 @@ class Cv2CascadeDetector:
         self.scale_factor, self.min_neighbors = scale_factor, int(min_neighbors)
         self.min_size, self.max_size, self.name = min_size, max_size, name
 
-    def detect(self, image: np.ndarray) -> list[Box]:
+    def detect_scored(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
+        """The boxes of :meth:`detect` with a score each: the number of raw windows grouped
+        into the box (``detectMultiScale2``; raising ``min_neighbors`` trades recall for
+        precision, so ranking by it traces the precision-recall curve)."""
+        r, n = self.cc.detectMultiScale2(to_gray(image), scaleFactor=self.scale_factor,
+                                         minNeighbors=self.min_neighbors, **self._kw())
+        boxes = [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
+        return boxes, [float(v) for v in np.asarray(n).ravel()][:len(boxes)]
+
+    def _kw(self) -> dict:
         kw = {}
         if self.min_size:
             kw["minSize"] = tuple(int(v) for v in self.min_size)
         if self.max_size:
             kw["maxSize"] = tuple(int(v) for v in self.max_size)
+        return kw
+
+    def detect(self, image: np.ndarray) -> list[Box]:
         r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,
-                                     minNeighbors=self.min_neighbors, **kw)
+                                     minNeighbors=self.min_neighbors, **self._kw())
         return [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
 
 

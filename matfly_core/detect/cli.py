@@ -1,0 +1,212 @@
+"""``python -m matfly_core train DIR ...`` and ``python -m matfly_core compare-detectors DIR``.
+
+``train`` reads a dataset folder, trains one detector on it and writes it:
+Haar / LBP cascades as OpenCV cascade XML (``cv2.CascadeClassifier`` loads it), HOG as
+OpenCV's HOG file; a ``.report.json`` beside it says what each stage did.
+
+``compare-detectors`` holds out a seeded share of the positive and negative frames
+(``--holdout``), trains Haar, LBP and HOG (truth labels) and Haar on the automatic labels
+on the rest, and scores them on the held-out frames seen from flight-like poses (``beta >=
+--min-beta-eval`` degrees from the top, car at least the window size and at least 80 %
+visible): a table on screen and ``compare.json``.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import time
+from dataclasses import asdict, replace
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["register_cli", "parse_window", "split_frames"]
+
+
+def parse_window(text: str) -> tuple[int, int]:
+    """'48x32' -> (48, 32)."""
+    try:
+        w, h = (int(v) for v in str(text).lower().split("x"))
+    except ValueError:
+        raise ValueError(f"window {text!r} must look like WxH, e.g. 48x32") from None
+    if w < 6 or h < 6:
+        raise ValueError(f"window {text!r} too small (>= 6x6)")
+    return w, h
+
+
+def split_frames(paths: list[str], holdout: float, seed: int) -> tuple[set, set]:
+    """(train, test) path sets: a seeded ``holdout`` share goes to test."""
+    if not 0 <= holdout < 1:
+        raise ValueError(f"holdout {holdout!r} must be in [0, 1)")
+    rng = np.random.default_rng(seed + 7919)
+    order = rng.permutation(len(paths))
+    k = int(round(holdout * len(paths)))
+    test = {paths[i] for i in order[:k]}
+    return set(paths) - test, test
+
+
+def _dataset(root: str) -> Path:
+    p = Path(root)
+    if not p.is_dir():
+        raise ValueError(f"dataset folder {root!r} does not exist")
+    return p
+
+
+def _neg_paths(root: Path) -> list[str]:
+    from .data import NegativeImages
+    return NegativeImages(root).paths
+
+
+def train_detector(root: Path, feature: str, stages: int, labels: str, window, min_hit_rate: float,
+                   max_false_alarm: float, seed: int, pool: int, max_pos: int, max_neg: int, fit: str,
+                   min_beta: float | None, pos_paths=None, neg_paths=None, boost: str = "GAB", log=print):
+    """Train one detector; returns (object, report dict). Cascades: a Cascade; HOG: cv2.HOGDescriptor."""
+    from .data import NegativeImages, load_positives
+    pos = load_positives(root, labels, window, fit, min_beta, pos_paths)
+    negs = NegativeImages(root, sorted(neg_paths) if neg_paths is not None else None)
+    log(f"[train] {feature}: {len(pos.samples)} positives ({pos.skipped}), {len(negs)} negative images, "
+        f"window {window[0]}x{window[1]}")
+    if feature == "hog":
+        from .hog import HogParams, train_hog
+        hog, rep = train_hog(pos.samples, negs, HogParams(window=window, max_neg=max_neg, seed=seed), log=log)
+        return hog, rep
+    from .cascade import TrainParams, train_cascade
+    p = TrainParams(feature=feature, window=window, stages=stages, min_hit_rate=min_hit_rate,
+                    max_false_alarm=max_false_alarm, boost_type=boost, pool_size=pool, max_pos=max_pos,
+                    max_neg=max_neg, seed=seed)
+    c, rep = train_cascade(pos.samples, negs, p, log=log)
+    return c, {"summary": rep.summary(), "stop_reason": rep.stop_reason, "pool_size": rep.pool_size,
+               "n_features_total": rep.n_features_total, "stages": rep.stages, "params": rep.params}
+
+
+def _save(obj, feature: str, out: Path) -> None:
+    if feature == "hog":
+        from .hog import save_hog
+        save_hog(obj, out)
+    else:
+        from .opencv_xml import save_cascade
+        save_cascade(obj, out)
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from ..io import atomic_write_text
+    root = _dataset(args.dir)
+    window = parse_window(args.window)
+    if args.feature not in ("haar", "lbp", "hog"):
+        raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
+    t0 = time.perf_counter()
+    obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
+                              args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
+                              args.fit, args.min_beta, boost=args.boost)
+    out = Path(args.out)
+    _save(obj, args.feature, out)
+    rep["seconds"] = time.perf_counter() - t0
+    atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
+    print(f"[train] written {out} ({rep['seconds']:.1f} s)")
+    return 0
+
+
+def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float, min_visible: float = 0.8):
+    """Held-out frames (path, grey, truth box | None): flight-like positives and negatives."""
+    import cv2
+    out = []
+    W, H = window
+    with open(root / "labels_truth.csv", newline="") as f:
+        for r in csv.DictReader(f):
+            if r["path"] not in paths or r.get("x", "") == "":
+                continue
+            box = tuple(int(float(r[k])) for k in ("x", "y", "w", "h"))
+            beta = float(r.get("beta") or 90)
+            vis = float(r.get("visible_fraction") or 1)
+            if np.degrees(beta) < min_beta or vis < min_visible or box[2] < W or box[3] < H:
+                continue
+            out.append((r["path"], cv2.imread(str(root / r["path"]), cv2.IMREAD_GRAYSCALE), box))
+    for p in sorted(neg_paths):
+        out.append((p, cv2.imread(str(root / p), cv2.IMREAD_GRAYSCALE), None))
+    return out
+
+
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from ..io import atomic_write_text
+    from .data import read_labels
+    from .detector import Cv2CascadeDetector
+    from .evaluate import evaluate
+    from .hog import HogDetector
+    root = _dataset(args.dir)
+    window = parse_window(args.window)
+    pos_all = [r["path"] for r in read_labels(root, "truth")]
+    neg_all = _neg_paths(root)
+    if args.test:
+        test_root = _dataset(args.test)
+        pos_train, neg_train = set(pos_all), set(neg_all)
+        frames = _eval_frames(test_root, {r["path"] for r in read_labels(test_root, "truth")},
+                              set(_neg_paths(test_root)), window, args.min_beta_eval)
+    else:
+        pos_train, pos_test = split_frames(pos_all, args.holdout, args.seed)
+        neg_train, neg_test = split_frames(neg_all, args.holdout, args.seed + 1)
+        frames = _eval_frames(root, pos_test, neg_test, window, args.min_beta_eval)
+    if not frames:
+        raise ValueError("no held-out frames to evaluate on")
+    runs = [("haar", "truth"), ("lbp", "truth"), ("hog", "truth"), ("haar", "auto")]
+    out = Path(args.out)
+    results = []
+    for feature, labels in runs:
+        t0 = time.perf_counter()
+        obj, rep = train_detector(root, feature, args.stages, labels, window, args.min_hit_rate, args.max_false_alarm,
+                                  args.seed, args.pool, args.max_pos, args.max_neg, "pad", args.min_beta,
+                                  pos_train, neg_train)
+        t_train = time.perf_counter() - t0
+        path = out / f"{feature}_{labels}.xml"
+        _save(obj, feature, path)
+        det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
+        ev = evaluate(det, frames, args.fusion, name=f"{feature}/{labels}")
+        m = dict(ev.metrics, detector=feature, labels=labels, train_seconds=t_train,
+                 n_weak=(obj.n_weak if feature != "hog" else None))
+        results.append(m)
+        print(f"[compare] {feature}/{labels}: hit {m['hit_rate']:.3f}, false box (neg) {m['false_box_rate_neg']:.3f}, "
+              f"AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
+    head = ["detector", "labels", "hit_rate", "miss_rate", "false_box_rate_pos", "false_box_rate_neg",
+            "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
+    print("  ".join(h.ljust(10) for h in head))
+    for m in results:
+        print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(10) for h in head))
+    atomic_write_text(out / "compare.json", json.dumps({"args": vars(args) | {"func": None},
+                                                         "n_frames": len(frames), "results": results},
+                                                        indent=1, default=str))
+    print(f"[compare] written {out / 'compare.json'}")
+    return 0
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--stages", type=int, default=4, help="cascade stages at most (default 4)")
+    p.add_argument("--window", default="48x32", help="detection window WxH in pixels (default 48x32)")
+    p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
+    p.add_argument("--max-false-alarm", type=float, default=0.05, help="per stage (default 0.05)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--pool", type=int, default=20000, help="Haar/LBP features drawn for training (default 20000)")
+    p.add_argument("--max-pos", type=int, default=2000, help="positives per stage (default 2000)")
+    p.add_argument("--max-neg", type=int, default=4000, help="negative windows per stage (default 4000)")
+    p.add_argument("--min-beta", type=float, default=None,
+                   help="train only on positives at least this many degrees from the top of the hemisphere")
+
+
+def register_cli(sub) -> None:
+    p = sub.add_parser("train", help="train a Haar/LBP cascade (OpenCV XML) or a HOG detector on a dataset")
+    p.add_argument("dir", help="dataset folder (positives/, negatives/, labels_*.csv)")
+    p.add_argument("--feature", default="haar", help="haar | lbp | hog (default haar)")
+    p.add_argument("--labels", default="truth", choices=["truth", "auto"], help="corrected (truth) or automatic labels")
+    p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
+    p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
+    p.add_argument("--out", required=True, help="output file (.xml)")
+    _common(p)
+    p.set_defaults(func=_cmd_train)
+    q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")
+    q.add_argument("dir", help="dataset folder")
+    q.add_argument("--test", default=None, help="a separate test dataset folder (default: a held-out split)")
+    q.add_argument("--holdout", type=float, default=0.2, help="share of frames held out (default 0.2)")
+    q.add_argument("--min-beta-eval", type=float, default=60.0, help="flight-like test views: beta >= this (deg)")
+    q.add_argument("--fusion", default="max", choices=["max", "average", "matfly"])
+    q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
+    _common(q)
+    q.set_defaults(func=_cmd_compare)
