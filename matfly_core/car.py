@@ -704,8 +704,8 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
         x_r = Br * atan(vtr / (avr if avr > V_MIN else V_MIN))
         rf = fxf / lim_f
         rr = fxr / lim_r
-        fyf = -lim_f * sin(Cf_ * atan(x_f - Ef * (x_f - atan(x_f)))) * sqrt(max(1.0 - rf * rf, 0.0))
-        fyr = -lim_r * sin(Cr_ * atan(x_r - Er * (x_r - atan(x_r)))) * sqrt(max(1.0 - rr * rr, 0.0))
+        fyf = -lim_f * sin(Cf_ * atan(x_f - Ef * (x_f - atan(x_f)))) * sqrt(1.0 - rf * rf if rf * rf < 1.0 else 0.0)
+        fyr = -lim_r * sin(Cr_ * atan(x_r - Er * (x_r - atan(x_r)))) * sqrt(1.0 - rr * rr if rr * rr < 1.0 else 0.0)
         kv = k_aero * sqrt(vx * vx + vy * vy)
         lat_f = fxf * sd + fyf * cd
         return (fxf * cd - fyf * sd + fxr - kv * vx, lat_f + fyr - kv * vy,
@@ -734,6 +734,17 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
     k_ls, share_f = p.load_sensitivity, p.roll_share_front
     lt_gain = m * h / p.track  # total lateral load transfer per m/s^2 (N s^2/m)
     step_max = driver.steer_rate_max * dt
+    # parameters as plain locals (attribute look-ups cost in the loop)
+    lost_error, lost_slip = driver.lost_error, driver.lost_slip
+    la_min, la_time = driver.lookahead_min, driver.lookahead_time
+    max_steer, max_power = p.max_steer, p.max_power
+    kp_v, ki_v = driver.speed_kp, driver.speed_ki
+    esp_on, esp_ref, esp_db, esp_sth = esp.enabled, esp.ref_limit * mu * G, esp.deadband, esp.slip_threshold
+    k_yaw, k_slip, esp_share = esp.k_yaw, esp.k_slip, esp.brake_share / 2
+    fz_min = 0.05 * m * G
+    n_prof = len(prof_t)
+    project, point_at = path.project, path.point_at
+    pi, two_pi = math.pi, 2.0 * math.pi
     h2 = dt / 2
     h6 = dt / 6
     rec: list[tuple] = []
@@ -744,9 +755,9 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
         v = sqrt(vx * vx + vy * vy)
         c, s = cos(psi), sin(psi)
         # --- where are we on the path
-        s_c, lat_err, hint = path.project(X, Y, hint)
+        s_c, lat_err, hint = project(X, Y, hint)
         beta = atan2(vy, vx) if v > 0.5 else 0.0
-        if lost_time is None and steer is None and (abs(lat_err) > driver.lost_error or abs(beta) > driver.lost_slip):
+        if lost_time is None and steer is None and (abs(lat_err) > lost_error or abs(beta) > lost_slip):
             lost_time = t
         if k == n_steps:
             fr = forces(vx, vy, r)
@@ -758,20 +769,25 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
             delta_cmd = float(steer(t))
         elif lost_time is None:
             xr, yr = X - b * c, Y - b * s
-            ld = max(driver.lookahead_min, driver.lookahead_time * v)
-            gx, gy = path.point_at(s_c - b + ld)
+            ld = la_time * v
+            if ld < la_min:
+                ld = la_min
+            gx, gy = point_at(s_c - b + ld)
             dxg, dyg = gx - xr, gy - yr
             alpha = atan2(dyg, dxg) - psi
-            alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
-            d = max(sqrt(dxg * dxg + dyg * dyg), 1e-3)
+            alpha = (alpha + pi) % two_pi - pi
+            d = sqrt(dxg * dxg + dyg * dyg) + 1e-9
             # pure pursuit curvature 2 sin(alpha) / d, mapped to a steering angle with the
             # steady-state (understeer) steering map delta = (L + K_us v^2) kappa
             delta_cmd = atan((L + K_us * v * v) * 2.0 * sin(alpha) / d)
         else:
             delta_cmd = 0.0
-        delta_cmd = min(max(delta_cmd, -p.max_steer), p.max_steer)
-        target = a_steer * delta + (1 - a_steer) * delta_cmd
-        delta += min(max(target - delta, -step_max), step_max)
+        if delta_cmd > max_steer:
+            delta_cmd = max_steer
+        elif delta_cmd < -max_steer:
+            delta_cmd = -max_steer
+        dd = (1 - a_steer) * (delta_cmd - delta)
+        delta += step_max if dd > step_max else (-step_max if dd < -step_max else dd)
         cd, sd = cos(delta), sin(delta)
         # --- slope (3D roads): gravity along the car's x axis (m/s^2)
         g_along = 0.0
@@ -781,12 +797,21 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
             hd = heading_list[int(u_)]
             g_along = -G * gr / sqrt(1 + gr * gr) * cos(psi - hd)
         # --- axle loads with longitudinal load transfer
-        fzf = max(m * (G * b - ax_f * h) / L, 0.05 * m * G)
-        fzr = max(m * (G * a + ax_f * h) / L, 0.05 * m * G)
+        fzf = m * (G * b - ax_f * h) / L
+        fzr = m * (G * a + ax_f * h) / L
+        if fzf < fz_min:
+            fzf = fz_min
+        if fzr < fz_min:
+            fzr = fz_min
         # lateral load transfer: the outer wheel gains what the inner loses; with load-
         # sensitive friction the axle's peak force drops by k (2 dFz / Fz)^2
-        dq_f = min(2.0 * lt_gain * abs(ay_f) * share_f / fzf, 1.0)
-        dq_r = min(2.0 * lt_gain * abs(ay_f) * (1.0 - share_f) / fzr, 1.0)
+        lt = 2.0 * lt_gain * abs(ay_f)
+        dq_f = lt * share_f / fzf
+        dq_r = lt * (1.0 - share_f) / fzr
+        if dq_f > 1.0:
+            dq_f = 1.0
+        if dq_r > 1.0:
+            dq_r = 1.0
         lim_f = mu * fzf * (1.0 - k_ls * dq_f * dq_f)
         lim_r = mu * fzr * (1.0 - k_ls * dq_r * dq_r)
         # --- speed control / panic braking
@@ -795,7 +820,7 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
             i = bisect_right(prof_t, t) - 1
             if i < 0:
                 v_ref, a_ref = prof_v[0], 0.0
-            elif i >= len(prof_t) - 1:
+            elif i >= n_prof - 1:
                 v_ref, a_ref = prof_v[-1], 0.0
             else:
                 a_ref = (prof_v[i + 1] - prof_v[i]) / (prof_t[i + 1] - prof_t[i])
@@ -803,9 +828,9 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
             err = v_ref - v
             v_int += err * dt
             f_res = k_aero * v * v + crr * m * G - m * g_along
-            f_cmd = m * a_ref + f_res + m * (driver.speed_kp * err + driver.speed_ki * v_int)
+            f_cmd = m * a_ref + f_res + m * (kp_v * err + ki_v * v_int)
             if f_cmd >= 0:
-                fx_drive = min(f_cmd, p.max_power / max(v, 1.0), 0.95 * lim_f)
+                fx_drive = min(f_cmd, max_power / (v if v > 1.0 else 1.0), 0.95 * lim_f)
             else:
                 brake_f = -f_cmd * p.brake_front_share
                 brake_r = -f_cmd * (1 - p.brake_front_share)
@@ -815,18 +840,21 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
             brake_r = f_b * fzr / (fzf + fzr)
         # --- ESP: yaw-rate (and side-slip) control by braking one wheel
         esp_target = 0.0
-        if esp.enabled and v > 5.0 and not stopped:
+        if esp_on and v > 5.0 and not stopped:
             r_ref = v * delta / (L + K_us * v * v)
-            r_lim = esp.ref_limit * mu * G / v
-            r_ref = min(max(r_ref, -r_lim), r_lim)
+            r_lim = esp_ref / v
+            if r_ref > r_lim:
+                r_ref = r_lim
+            elif r_ref < -r_lim:
+                r_ref = -r_lim
             e = r - r_ref
-            e_db = math.copysign(max(abs(e) - esp.deadband, 0.0), e)
-            b_ex = math.copysign(max(abs(beta) - esp.slip_threshold, 0.0), beta)
-            m_cmd = -esp.k_yaw * e_db + esp.k_slip * b_ex
+            e_db = e - esp_db if e > esp_db else (e + esp_db if e < -esp_db else 0.0)
+            b_ex = beta - esp_sth if beta > esp_sth else (beta + esp_sth if beta < -esp_sth else 0.0)
+            m_cmd = -k_yaw * e_db + k_slip * b_ex
             if m_cmd != 0.0:
                 side = 1.0 if m_cmd > 0 else -1.0  # brake the left (+) or the right (-) wheel
                 front = (m_cmd * r) <= 0.0  # moment against the yaw (oversteer): front wheel
-                esp_target = min(abs(m_cmd) / half_track, esp.brake_share * (lim_f if front else lim_r) / 2)
+                esp_target = min(abs(m_cmd) / half_track, esp_share * (lim_f if front else lim_r))
                 if front != esp_front or side != esp_side:
                     esp_brake = 0.0  # another wheel: its pressure builds up from zero
                 esp_front, esp_side = front, side
@@ -849,17 +877,17 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
         ax_f += (FX * im - ax_f) * a_ax
         ay_f += (FY * im - ay_f) * a_ax
         p2, u2, w2, r2 = psi + h2 * r, vx + h2 * k1u, vy + h2 * k1v, r + h2 * k1r
-        FX, FY, MZ = forces(u2, w2, r2)[:3]
+        FX, FY, MZ, _, _, _, _ = forces(u2, w2, r2)
         c2, s2 = cos(p2), sin(p2)
         k2X, k2Y = u2 * c2 - w2 * s2, u2 * s2 + w2 * c2
         k2u, k2v, k2r = FX * im + r2 * w2 + g_along, FY * im - r2 * u2, MZ * iIz
         p3, u3, w3, r3 = psi + h2 * r2, vx + h2 * k2u, vy + h2 * k2v, r + h2 * k2r
-        FX, FY, MZ = forces(u3, w3, r3)[:3]
+        FX, FY, MZ, _, _, _, _ = forces(u3, w3, r3)
         c3, s3 = cos(p3), sin(p3)
         k3X, k3Y = u3 * c3 - w3 * s3, u3 * s3 + w3 * c3
         k3u, k3v, k3r = FX * im + r3 * w3 + g_along, FY * im - r3 * u3, MZ * iIz
         p4, u4, w4, r4 = psi + dt * r3, vx + dt * k3u, vy + dt * k3v, r + dt * k3r
-        FX, FY, MZ = forces(u4, w4, r4)[:3]
+        FX, FY, MZ, _, _, _, _ = forces(u4, w4, r4)
         c4, s4 = cos(p4), sin(p4)
         k4X, k4Y = u4 * c4 - w4 * s4, u4 * s4 + w4 * c4
         k4u, k4v, k4r = FX * im + r4 * w4 + g_along, FY * im - r4 * u4, MZ * iIz
