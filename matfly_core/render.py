@@ -401,15 +401,14 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     if len(has) == 0:
         return
     j0, n_px, row, yc = j0[has], (j1 - j0)[has], row[has], yc[has]
+    # per span: 1/z at its first pixel centre, its step per pixel d(1/z)/du, its face
+    w_first = (qa[has] * (j0 + 0.5) + qb[has] * yc + qc[has]).astype(np.float32)
+    w_step = qa[has].astype(np.float32)
     face = src[np.repeat(local, n_rows)[has]].astype(np.uint32)
-    w_first = qa[has] * (j0 + 0.5) + qb[has] * yc + qc[has]     # 1/z at the first pixel
-    span = np.empty((len(has), 4), dtype=np.float32)            # per span, repeated below
-    span[:, 1] = qa[has]                                        # d(1/z)/du: step per pixel
-    span[:, 2] = w_first
-    span[:, 3] = face.view(np.float32)          # the face's 32 bits, carried unchanged
     pixel_first = row * W + j0
 
-    # 8. fragments, a chunk of spans at a time
+    # 8. fragments, a chunk of spans at a time (np.repeat of one value per span is a
+    #    fast fill; separate contiguous arrays beat one repeated table here)
     ends = np.cumsum(n_px)
     cuts = np.searchsorted(ends, np.arange(_CHUNK, ends[-1], _CHUNK), side="right")
     for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(n_px)]):
@@ -418,22 +417,19 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
         n = n_px[lo:hi]
         count = int(n.sum())
         start = np.cumsum(n) - n            # first fragment of each span in this chunk
-        # segmented arange: fragment k of the chunk is pixel pixel_first + (k - start)
         index_i, index_f = _arange(count)
+        # segmented arange: fragment k of the chunk is pixel pixel_first + (k - start)
         pixel = np.repeat((pixel_first[lo:hi] - start).astype(np.int32), n)
         pixel += index_i
-        sp = span[lo:hi]
-        sp[:, 0] = start
-        rep = np.repeat(sp, n, axis=0)
-        depth = index_f - rep[:, 0]                  # offset 0, 1, 2, ... within each span
-        depth *= rep[:, 1]
-        depth += rep[:, 2]                           # 1/z, linear along the span
+        depth = index_f - np.repeat(start.astype(np.float32), n)   # 0, 1, 2, ... per span
+        depth *= np.repeat(w_step[lo:hi], n)
+        depth += np.repeat(w_first[lo:hi], n)          # 1/z, linear along the span
         np.divide(np.float32(1.0), depth, out=depth)  # z along the optical axis
         # 9. depth test on the key bits(z) << 32 | face, written as two 32-bit halves
         key = np.empty(count, dtype=np.uint64)
         halves = key.view(np.uint32).reshape(count, 2)
         halves[:, _HI] = depth.view(np.uint32)
-        halves[:, _LO] = rep[:, 3].view(np.uint32)
+        halves[:, _LO] = np.repeat(face[lo:hi], n)
         np.minimum.at(keys, pixel, key)
 
 
