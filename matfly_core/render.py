@@ -12,8 +12,10 @@ The pipeline, for one frame
    the view frustum (behind the near plane, beyond the far plane, or beyond one of
    the four side planes ``x = +-z W/(2f)``, ``y = +-z H/(2f)``), or, for closed meshes,
    when it faces away from the camera: with its normal ``n = (p1 - p0) x (p2 - p0)``
-   (outward for counter-clockwise winding), it is a back face when ``n . p0 >= 0``
-   (the camera centre, the origin, is behind its plane).
+   (outward for counter-clockwise winding), it is a back face when ``n . p0 > 0``
+   (the camera centre, the origin, is behind its plane).  A triangle with
+   ``n . p0 = 0`` is seen edge-on and covers no pixel.  The far plane only culls
+   whole triangles (a triangle reaching past it is drawn entirely).
 3. **Clip at the near plane** ``z = near``.  Projection divides by z, so every point
    must have ``z >= near > 0``.  A triangle with one vertex behind becomes a
    quadrilateral (two triangles), one with two vertices behind a smaller triangle.
@@ -39,9 +41,10 @@ The pipeline, for one frame
    the seam is lost or drawn twice.  The row covers columns j with
    ``x_left <= j + 0.5 < x_right`` (left edge and top included, right and bottom
    excluded: the top-left rule).
-8. **Fragments.**  The spans are expanded into one fragment per covered pixel with a
-   single ``np.repeat`` and an ``arange`` (a "segmented arange"); each fragment gets
-   its pixel index and its depth ``z = 1 / (a u + b v + c)`` in float32.
+8. **Fragments.**  The spans are expanded into one fragment per covered pixel with
+   ``np.repeat`` (one value per span) and an ``arange`` (a "segmented arange"); each
+   fragment gets its pixel index and its depth ``z = 1 / (w0 + a k)`` in float32,
+   with w0 the span's 1/z at its first pixel and k = 0, 1, 2, ... along the span.
 9. **Depth test.**  A fragment's key is the 64-bit integer ``bits(z) << 32 | face``.
    A positive float32's bit pattern orders like its value, so the smallest key of a
    pixel is its nearest fragment, and ``np.minimum.at(keys, pixel, key)`` is the whole
@@ -49,11 +52,13 @@ The pipeline, for one frame
 10. **Shade and sky.**  Faces are flat shaded with Lambert's law,
     ``colour * (ambient + (1 - ambient) max(0, n . sun))`` (``|n . sun|`` for open
     meshes, which are seen from both sides), computed once per pose, not per frame.
-    A sky pixel gets the gradient from the horizon colour to the zenith colour by the
-    elevation of its ray in the world, so it is right for any camera tilt.
+    A sky pixel gets ``horizon + s (zenith - horizon)`` with ``s = max(0, sin(e))``,
+    e the elevation of its ray in the world (so it is right for any camera tilt and
+    roll; below the horizon it is the horizon colour).
 
-Use :func:`render` (a shared :class:`Renderer` that caches the world's arrays), or
-your own :class:`Renderer` when you render several worlds in turn.
+Use :func:`render` (a shared :class:`Renderer` that caches each world's arrays), or
+your own :class:`Renderer` (one per thread). Programs that render many frames go
+faster after :func:`tune_malloc`.
 """
 from __future__ import annotations
 
@@ -85,6 +90,9 @@ class Frame:
     depth: (H, W) float32 distance along the optical axis, metres (``np.inf`` for sky).
     ids: (H, W) int32 object id of every pixel (-1 for sky).
     camera: the :class:`~matfly_core.camera.Camera` it was rendered with.
+
+    Frames come from :func:`render`; ``solo_counter(object_id)`` is the renderer's
+    callback that counts an object's pixels when it is drawn alone.
     """
 
     def __init__(self, rgb: np.ndarray, depth: np.ndarray, ids: np.ndarray, camera: Camera,
@@ -95,6 +103,10 @@ class Frame:
         self.camera = camera
         self._solo_counter = solo_counter
         self._solo: dict[int, int] = {}
+
+    def __repr__(self) -> str:
+        h, w = self.ids.shape
+        return f"Frame({w}x{h}, {len(np.unique(self.ids[self.ids >= 0]))} objects visible)"
 
     @staticmethod
     def _check_id(object_id) -> int:
