@@ -125,17 +125,16 @@ def test_tracking_synthetic_car_at_15m_standoff():
     assert np.abs(log.state[:, 2] - 4.0).max() < 0.5
 
 
-def test_tracking_the_real_car_if_present():
+def test_tracking_the_esp_on_car():
+    """The car model's ESP-on double lane change (ground truth), followed at 15 m."""
     car_mod = pytest.importorskip("matfly_core.car")
-    scen = pytest.importorskip("matfly_core.scenarios")
-    try:
-        car = scen.get_scenario("object_tracking").cars[0].trajectory  # planned API
-    except Exception:
-        pytest.skip(f"scenario API not as expected ({car_mod.__name__} present)")
-    ref = StandoffReference(car)
-    log = simulate(FlightController(P), ref, float(np.asarray(car.t)[-1]), state0=ref.start_state())
+    car = car_mod.double_lane_change(esp=True)
+    ref = StandoffReference(car, standoff=15.0, height=4.0)
+    log = simulate(FlightController(P), ref, min(33.0, float(car.t[-1])), state0=ref.start_state())
+    assert log.ok, log.message
     err = ref.standoff_error(log)
-    assert log.ok and np.sqrt(np.mean(err[log.t > 3.0] ** 2)) < 0.5
+    assert np.sqrt(np.mean(err[log.t > 3.0] ** 2)) < 0.5
+    assert log.tilt_deg.max() < 30.0
 
 
 def test_diverging_flights_end_with_a_status():
@@ -170,3 +169,12 @@ def test_bad_simulate_inputs():
         c.update(np.full(12, np.nan), Reference(0, 0, 4), 5e-3)
     with pytest.raises(ValueError, match="feedforward"):
         StandoffReference(synthetic_car_path(5.0), feedforward="yes")
+
+
+def test_motor_lag_is_flown_and_still_settles():
+    # a 30 ms first-order motor lag (a typical small brushless motor) leaves the loop stable
+    lagged = Quadrotor(P.with_(motor_tau=0.03))
+    log = simulate(FlightController(P), Reference(1.0, 0.0, 4.0), 6.0, state0=hover_state(), quad=lagged)
+    ideal = simulate(FlightController(P), Reference(1.0, 0.0, 4.0), 6.0, state0=hover_state())
+    assert log.ok and settling_time(log.t, log.state[:, 0], 1.0, 0.0) < 5.0
+    assert np.abs(log.state[:, 6:8] - ideal.state[:, 6:8]).max() > 1e-4   # the lag did change the flight
