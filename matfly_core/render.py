@@ -395,13 +395,11 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
         s02 = (ux2 - ux0) / (vy2 - vy0)
         s01 = np.where(vy1 > vy0, (ux1 - ux0) / (vy1 - vy0), 0.0)
         s12 = np.where(vy2 > vy1, (ux2 - ux1) / (vy2 - vy1), 0.0)
-    tri_data = np.stack([ux0, vy0, ux1, vy1, s02, s01, s12,
-                         pa[local], pb[local], pc[local]], axis=1)
-    pairs = np.repeat(tri_data, n_rows, axis=0)
     first = np.cumsum(n_rows) - n_rows
-    row = np.arange(len(pairs)) - np.repeat(first - r0, n_rows)
+    row = np.arange(int(n_rows.sum())) - np.repeat(first - r0, n_rows)
     yc = row + 0.5
-    px0, py0, px1, py1, ps02, ps01, ps12, qa, qb, qc = pairs.T
+    px0, py0, px1, py1, ps02, ps01, ps12, qa, qb, qc = [
+        np.repeat(c, n_rows) for c in (ux0, vy0, ux1, vy1, s02, s01, s12, pa[local], pb[local], pc[local])]
 
     # 7. spans [x_left, x_right) on the row's centre line; every edge evaluated from its
     #    upper end, so neighbours sharing an edge get the identical crossing
