@@ -88,11 +88,15 @@ class LabelParams:
         out (far trees, the horizon, the road's far end) can only confuse. 1 = whole image.
     open_px: size of the square structuring element of a morphological open done before
         the close, pixels (3); 0 or 1 turns it off. It cuts lines one or two pixels thin
-        (lane markings, the road's edge, a fence) that would tie the car to the road.
+        (lane markings, the road's edge, a tree's trunk) that would tie the car to the road
+        or to a tree behind it; the chosen blob's box is then measured on the mask before
+        the open, within ``open_px`` of the blob, so the car keeps its own thin rims.
     close_frac: size of the elliptic structuring element of the morphological close, as a
-        fraction of the shorter image side (0.02: 6 px at 300 px); 0 turns it off. The close
-        joins the car's parts (windows, wheels, body) across thin gaps where a few of its
-        pixels have the gray of the road and went to the background.
+        fraction of the shorter image side (0.04: 12 px at 300 px); 0 turns it off. The close
+        joins the car's parts (roof, windows, wheels, shaded sides) across gaps where some
+        of its pixels have the gray of the road and went to the background. The sizes 3 px
+        and 0.04 came from a scan over open 0-7 px and close 0-0.06 on every third positive
+        of the seed-0 dataset (chapter 03), and are checked on a dataset of another seed.
     fill_holes: fill the holes of the foreground (``scipy.ndimage.binary_fill_holes``):
         car pixels enclosed by car pixels belong to the car whatever their gray.
     min_area_frac, max_area_frac: blob area range as a fraction of the image (0.002-0.35:
@@ -114,8 +118,8 @@ class LabelParams:
     foreground: str = "border"
     centre_patch: float = 0.04
     roi_frac: float = 0.6
-    open_px: int = 0
-    close_frac: float = 0.02
+    open_px: int = 3
+    close_frac: float = 0.04
     fill_holes: bool = True
     min_area_frac: float = 0.002
     max_area_frac: float = 0.35
