@@ -305,6 +305,11 @@ class FlightController:
             self.law_y = PIDAxis(pos.kp, pos.ki, pos.kd, lim)
         self.max_tilt = math.radians(self.gains.max_tilt_deg)
         self.last: ControlOutput | None = None
+        pr = self.params
+        # constants of the hot path: mass, gravity, thrust limit, mixer-inverse factors,
+        # squared rotor limits
+        self._k = (pr.m, pr.g, pr.max_thrust, 1.0 / (4.0 * pr.b), 1.0 / (2.0 * pr.b * pr.l),
+                   1.0 / (4.0 * pr.d), pr.omega_min ** 2, pr.omega_max ** 2)
 
     def reset(self) -> None:
         """Clear the integrators."""
@@ -323,16 +328,20 @@ class FlightController:
 
     def _update(self, s: Sequence[float], ref: Reference, dt: float) -> list[float]:
         """Plain-float update (no checks): returns the 4 rotor speeds; sets ``last``."""
-        p, g = self.params, self.gains.attitude
+        g = self.gains.attitude
+        m, grav, max_thrust, k_t, k_rp, k_y, lo, hi = self._k
         x, y, z, vx, vy, vz, phi, th, psi, pr, qr, rr = s
         cf, sf = math.cos(phi), math.sin(phi)
         ct, st = math.cos(th), math.sin(th)
         cp, sp = math.cos(psi), math.sin(psi)
         # altitude PD with gravity (and feed-forward) compensation, divided by the tilt
-        tilt_c = max(cf * ct, 0.5)
-        u_T = (p.m * (p.g + ref.az) + g.kp_z * (ref.z - z) + g.kd_z * (ref.vz - vz)) / tilt_c
-        sat_T = not 0.0 <= u_T <= p.max_thrust
-        u_T = min(max(u_T, 0.0), p.max_thrust)
+        tilt_c = cf * ct if cf * ct > 0.5 else 0.5
+        u_T = (m * (grav + ref.az) + g.kp_z * (ref.z - z) + g.kd_z * (ref.vz - vz)) / tilt_c
+        sat = False
+        if u_T < 0.0:
+            u_T, sat = 0.0, True
+        elif u_T > max_thrust:
+            u_T, sat = max_thrust, True
         # integral backstepping (or PID) on x and y -> desired world accelerations
         a_x = self.law_x.accel(ref.x - x, ref.vx - vx, ref.ax, dt)
         a_y = self.law_y.accel(ref.y - y, ref.vy - vy, ref.ay, dt)
@@ -340,13 +349,13 @@ class FlightController:
         a_left = -sp * a_x + cp * a_y
         lim = self.max_tilt
         if u_T > 1e-9:
-            theta_ref = p.m / u_T * a_fwd      # paper: theta_ref = m/u_T [...]
-            phi_ref = -p.m / u_T * a_left      # paper: phi_ref = -m/u_T [...]
+            theta_ref = m / u_T * a_fwd        # paper: theta_ref = m/u_T [...]
+            phi_ref = -m / u_T * a_left        # paper: phi_ref = -m/u_T [...]
             # tilt limit, the heading axis first (it holds the stand-off distance):
             # |theta_ref| <= lim, then |phi_ref| <= sqrt(lim^2 - theta_ref^2)
-            theta_ref = min(max(theta_ref, -lim), lim)
-            lim_phi = math.sqrt(max(lim * lim - theta_ref * theta_ref, 0.0))
-            phi_ref = min(max(phi_ref, -lim_phi), lim_phi)
+            theta_ref = -lim if theta_ref < -lim else (lim if theta_ref > lim else theta_ref)
+            lim_phi = math.sqrt(lim * lim - theta_ref * theta_ref)
+            phi_ref = -lim_phi if phi_ref < -lim_phi else (lim_phi if phi_ref > lim_phi else phi_ref)
         else:
             theta_ref = phi_ref = 0.0
         # Euler-angle rates from body rates (ZYX kinematics)
@@ -358,8 +367,16 @@ class FlightController:
         u_phi = g.kp_phi * (phi_ref - phi) - g.kd_phi * dphi
         u_theta = g.kp_theta * (theta_ref - th) - g.kd_theta * dth
         u_psi = g.kp_psi * e_psi + g.kd_psi * (ref.yaw_rate - dpsi)
-        w, sat = self.quad._clip(self.quad._omega_sq(u_T, u_phi, u_theta, u_psi))
-        self.last = ControlOutput(u_T, u_phi, u_theta, u_psi, phi_ref, theta_ref, sat or sat_T)
+        # mixer inverse (chapter 06), each Omega_i^2 clipped to the rotor limits
+        t_, r_, q_, y_ = u_T * k_t, u_phi * k_rp, u_theta * k_rp, u_psi * k_y
+        w = []
+        for sq in (t_ - q_ - y_, t_ - r_ + y_, t_ + q_ - y_, t_ + r_ + y_):
+            if sq < lo:
+                sq, sat = lo, True
+            elif sq > hi:
+                sq, sat = hi, True
+            w.append(math.sqrt(sq))
+        self.last = ControlOutput(u_T, u_phi, u_theta, u_psi, phi_ref, theta_ref, sat)
         return w
 
 

@@ -178,3 +178,18 @@ def test_motor_lag_is_flown_and_still_settles():
     ideal = simulate(FlightController(P), Reference(1.0, 0.0, 4.0), 6.0, state0=hover_state())
     assert log.ok and settling_time(log.t, log.state[:, 0], 1.0, 0.0) < 5.0
     assert np.abs(log.state[:, 6:8] - ideal.state[:, 6:8]).max() > 1e-4   # the lag did change the flight
+
+
+def test_controller_mixer_inverse_matches_quadrotor_unmix():
+    # the controller inlines the mixer inverse for speed; it must equal Quadrotor.unmix
+    c = FlightController(P)
+    q = Quadrotor(P)
+    rng = np.random.default_rng(2)
+    for _ in range(50):
+        s = hover_state(*rng.uniform(-3, 3, 2), 4.0 + rng.uniform(-2, 2))
+        s[6:12] = rng.uniform(-0.3, 0.3, 6)
+        w = c.update(s, Reference(*rng.uniform(-5, 5, 3), yaw=rng.uniform(-3, 3)), 5e-3)
+        out = c.last
+        ref_mix = q.unmix(out.u_T, out.u_phi, out.u_theta, out.u_psi)
+        np.testing.assert_allclose(w, ref_mix.rotor_speeds, rtol=1e-12)
+        assert out.saturated >= ref_mix.saturated
