@@ -500,10 +500,11 @@ class Renderer:
         return _Posed(poses=tuple(o.pose.copy() for o in objs), visible=visible, sky=world.sky,
                       world_vertices=Vw, face_rgb=rgb, faces_drawn=drawn)
 
-    def _keys(self, n: int) -> np.ndarray:
-        buf = self._buffers.get(n)
+    def _keys(self, n: int, purpose: str = "frame") -> np.ndarray:
+        """A key buffer of n pixels kept between frames (one per purpose)."""
+        buf = self._buffers.get((purpose, n))
         if buf is None:
-            buf = self._buffers[n] = np.empty(n, dtype=np.uint64)
+            buf = self._buffers[(purpose, n)] = np.empty(n, dtype=np.uint64)
         return buf
 
     def _sky_levels(self, camera: Camera, row0: int, row1: int) -> np.ndarray:
@@ -572,19 +573,15 @@ class Renderer:
         if effects is not None and effects.active:
             rgb = effects.apply(rgb)
 
-        faces, closed = g.faces, g.face_closed
-        face_object, drawn = g.face_object, posed.faces_drawn
-        Vw = posed.world_vertices
-
         def solo_count(object_id: int) -> int:
             """Pixels of ``object_id`` rendered alone (same snapshot, same camera)."""
-            sel = np.flatnonzero(face_object == object_id)
-            if drawn is not None:
-                sel = np.intersect1d(sel, drawn)
-            if len(sel) == 0:
-                return 0
-            buf = np.empty(H * W, dtype=np.uint64)
-            _rasterise(Vw, faces, sel, closed, camera, buf)
+            k = np.flatnonzero(g.object_ids == object_id)
+            if len(k) == 0 or not posed.visible[k[0]]:
+                return 0                        # not in the world, or hidden
+            fs = g.fslices[k[0]]
+            buf = self._keys(H * W, "solo")
+            _rasterise(posed.world_vertices, g.faces, np.arange(fs.start, fs.stop), g.face_closed,
+                       camera, buf)
             return int(np.count_nonzero(buf != _EMPTY))
 
         return Frame(rgb, depth, ids, camera, solo_count)
