@@ -858,7 +858,9 @@ def simulate(params: CarParams = CarParams(), esp: EspParams | bool = True,
                 if front != esp_front or side != esp_side:
                     esp_brake = 0.0  # another wheel: its pressure builds up from zero
                 esp_front, esp_side = front, side
-                fx_drive = 0.0  # engine intervention
+                if fx_drive > 0.0:
+                    fx_drive = 0.0  # engine intervention
+                    v_int -= err * dt  # anti wind-up: no speed integral while the engine is cut
         esp_brake = a_brake * esp_brake + (1 - a_brake) * esp_target
         mz_extra = 0.0
         if esp_brake > 1.0:

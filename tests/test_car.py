@@ -64,8 +64,9 @@ def test_esp_off_loses_path_in_second_half_and_stops(esp_off):
     # it brakes to a stop past the exit gate (MAT-Fly: x = 313.8 m, 5.0 m aside, t ~ 30 s)
     assert esp_off.speed[-1] < 0.05
     assert car.GATES[2].x_to < esp_off.x[-1] < 360.0
-    t_stop = esp_off.t[np.argmax(esp_off.speed < 0.05)]
-    assert t_stop < 32.0
+    stopped = (esp_off.t > lost) & (esp_off.speed < 0.05)
+    assert stopped.any()
+    assert esp_off.t[np.argmax(stopped)] < 32.0
 
 
 def test_only_the_esp_switch_differs(esp_on, esp_off):
