@@ -19,22 +19,30 @@ with peak ``D = mu Fz`` and ``B C D`` = the axle's cornering stiffness (scaled w
 slip angle ``al = atan(v_lat / |v_long|)`` in the wheel frame. Combined slip: the
 longitudinal force (drive, brakes) is capped at ``mu Fz`` and the lateral force is scaled
 by ``sqrt(1 - (Fx / mu Fz)^2)`` (friction circle), so ``|F| <= mu Fz`` always. Axle loads
-include the longitudinal load transfer ``m ax h / L``. Aerodynamic drag ``0.5 rho CdA |v| v``
-and rolling resistance ``c_rr Fz`` oppose the motion. Drive is front-wheel, limited by
-engine power; service brakes split 70/30 front/rear.
+include the longitudinal load transfer ``m ax h / L``; the lateral load transfer
+``m ay h / t`` (split by the roll-stiffness share) lowers an axle's peak force by
+``k (2 dFz / Fz)^2`` through the tyres' load sensitivity ``k`` - the lighter rear axle
+loses more, which is what lets the car oversteer at the limit. Aerodynamic drag
+``0.5 rho CdA |v| v`` and rolling resistance ``c_rr Fz`` oppose the motion. Drive is
+front-wheel, limited by engine power; service brakes split 70/30 front/rear. Gravity
+along a sloping road (3D paths) enters as ``-g sin(grade)`` along the car's x axis.
 
-Integrator: classical RK4 at a fixed 5 ms step, inputs held over the step. RK4 because
-the tyre slip dynamics are fast at low speed (eigenvalues ~ (Cf + Cr) / (m vx)): RK4's
-stability limit (|lambda dt| < 2.8) covers them down to ~1 m/s with 5 ms, where explicit
-Euler would need 1 ms; below 1 m/s the slip-angle denominator is floored at 1 m/s
-(the usual low-speed fix). 5 ms is 10x finer than the 20 Hz vision loop.
+Integrator: classical RK4 at a fixed 10 ms step (the driver and the ESP run every step:
+100 Hz, the loop rate of production ESP units), inputs held over the step. RK4 because the
+tyre slip dynamics are fast at low speed (eigenvalues ~ (Cf + Cr) / (m vx) ~ 150 /s at
+1 m/s): RK4's stability limit (|lambda dt| < 2.8) covers them at 10 ms, where explicit
+Euler would need ~1 ms; below 1 m/s the slip-angle denominator is floored at 1 m/s (the
+usual low-speed fix). A 2.5 ms run of the lane change agrees within 2 cm laterally and
+0.2 m along the road (tests/test_car.py).
 
 Driver
 ------
 Steering: **pure pursuit** with a speed-scheduled look-ahead (``l_d = max(l_min, T v)``),
-steering from the rear axle towards the path point ``l_d`` ahead:
-``delta = atan(2 L sin(alpha) / l_d)``, then a first-order steering lag (the driver's arm
-and the steering system) and a steering-rate limit. Why pure pursuit: it is what a human
+steering from the rear axle towards the path point ``l_d`` ahead: the curvature
+``kappa = 2 sin(alpha) / l_d``, turned into a road-wheel angle with the steady-state
+steering map ``delta = atan((L + K_us v^2) kappa)`` (the driver knows his car's linear
+understeer), then a first-order steering lag (the driver's arm and the steering system)
+and a steering-rate limit. Why pure pursuit: it is what a human
 does (look ahead ~0.5 s, aim there), it has one geometric parameter, and - unlike Stanley
 or a yaw-rate feedback law - it does not feed back the car's yaw rate, so it does not
 secretly stabilise a car that is oversteering. Stabilising the car is the ESP's job, and
@@ -57,13 +65,16 @@ build-up lag. While it brakes, the engine torque is cut.
 
 Why the ESP-off car loses the path
 ----------------------------------
-At 80 km/h the ISO double lane change needs ~0.7-0.9 g. With the manoeuvre's road friction
-(``LANE_CHANGE_MU``, a wet road) the second steering reversal drives the rear axle past the
-peak of its tyre curve; the car oversteers, the driver's pure pursuit (and its steering
-lag) cannot catch the growing yaw, and the car spins out of the exit lane. With ESP the
-outer front wheel is braked as soon as the yaw rate overshoots its reference, which keeps
-the rear axle below saturation. No parameter differs between the two runs except the ESP
-switch.
+At 80 km/h the centre line through the ISO gates needs ~0.67 g. With the manoeuvre's road
+friction (``LANE_CHANGE_MU`` = 0.78, a wet road) the last steering reversal (into the exit
+lane) drives the rear axle past the peak of its tyre curve; the car oversteers, the
+driver's pure pursuit (with its 80 ms lag) cannot catch the growing yaw, and the car spins
+out after the exit gate, then brakes to a stop (x ~ 312 m, 4.8 m to the right, t ~ 28 s;
+MAT-Fly: 313.8 m, 5.0 m, ~30 s). With ESP the outer front wheel is braked as soon as the yaw
+rate overshoots its reference, which keeps the rear axle below saturation. No parameter
+differs between the two runs except the ESP switch. The contrast holds for mu = 0.70-0.80;
+on dry asphalt the ESP-off car keeps control in this closed-loop test (but spins in the
+open-loop sine-with-dwell test of UN R140 / FMVSS 126, see the chapter).
 """
 from __future__ import annotations
 

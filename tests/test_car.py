@@ -105,6 +105,34 @@ def test_integrator_converges():
     assert np.max(np.abs(coarse.x - xi)) < 0.3
 
 
+def _sine_with_dwell(t, A=0.10, t0=1.0, f=0.7, dwell=0.5):
+    tau = t - t0
+    if tau < 0:
+        return 0.0
+    if tau < 0.75 / f:
+        return A * np.sin(2 * np.pi * f * tau)
+    if tau < 0.75 / f + dwell:
+        return -A
+    if tau < 1 / f + dwell:
+        return A * np.sin(2 * np.pi * f * (tau - dwell))
+    return 0.0
+
+
+def test_sine_with_dwell_esp_criterion():
+    # reference: the UN R140 / FMVSS 126 ESC criterion - yaw rate 1 s after the steering
+    # ends below 35 % of its peak, 1.75 s after below 20 % - at 80 km/h on a dry road
+    t_end = 1.0 + 1 / 0.7 + 0.5
+    prof = car.SpeedProfile([0.0, 1.0], [22.2, 22.2])
+    ratios = {}
+    for esp in (True, False):
+        tr = car.simulate(car.CarParams(mu=1.0), esp, profile=prof, path=STRAIGHT,
+                          duration=t_end + 2.0, steer=_sine_with_dwell, initial_speed=22.2)
+        peak = np.max(np.abs(tr.yaw_rate))
+        ratios[esp] = (abs(tr.at(t_end + 1.0, "yaw_rate")) / peak, abs(tr.at(t_end + 1.75, "yaw_rate")) / peak)
+    assert ratios[True][0] < 0.35 and ratios[True][1] < 0.20
+    assert ratios[False][0] > 0.35 or ratios[False][1] > 0.20
+
+
 # ------------------------------------------------------------------ model checks
 @pytest.mark.parametrize("speed", [10.0, 20.0, 30.0])
 def test_steady_state_yaw_rate_matches_linear_bicycle_model(speed):
