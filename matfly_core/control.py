@@ -25,7 +25,7 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass, field, fields, replace
-from typing import Callable, Protocol, Sequence, Union
+from typing import Protocol, Sequence, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
