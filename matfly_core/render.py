@@ -459,7 +459,7 @@ class Renderer:
     def __init__(self) -> None:
         #: world -> [revision, geometry, pose_revision, posed snapshot]
         self._worlds: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
-        self._buffers: dict[int, np.ndarray] = {}
+        self._buffers: dict[tuple[str, int], np.ndarray] = {}
         self._sky_rays: dict[tuple, tuple] = {}
         self._table_cache = None
 

@@ -55,7 +55,9 @@ class Effects:
     vignetting: darkening at the image corners, 0-1: the brightness is multiplied by
         ``1 - vignetting * r^2`` with r the distance from the centre divided by the
         half-diagonal (so the corners lose ``vignetting`` of their light).
-    seed: seed of the noise; the same seed gives the same bytes.
+    seed: seed of the noise; the same seed gives the same bytes (and the same noise
+        pattern in every frame: for fresh noise per frame use e.g.
+        ``dataclasses.replace(effects, seed=effects.seed + frame_index)``).
     """
 
     noise_sigma: float = 0.0
