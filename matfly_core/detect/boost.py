@@ -32,6 +32,7 @@ the best two-way partition (optimal for squared loss, Breiman et al. 1984).
 """
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -121,19 +122,32 @@ class Histograms:
     (feature, bin) form a sparse 0/1 matrix ((n_features*256) x n), one for the positives
     and one for the negatives, so all weight histograms of a round are two sparse
     matrix-vector products (no sort per round): ``W = M+ w+ + M- w-``, ``S = M+ w+ - M- w-``.
+    The features are split into ``n_parts`` blocks handled by as many threads (scipy and
+    numpy release the GIL); the result does not depend on the number of parts.
     """
 
-    def __init__(self, B: np.ndarray, y: np.ndarray) -> None:
+    def __init__(self, B: np.ndarray, y: np.ndarray, n_parts: int | None = None) -> None:
+        from concurrent.futures import ThreadPoolExecutor
         if B.dtype != np.uint8 or B.ndim != 2:
             raise ValueError(f"bins must be a (n_features, n) uint8 array, got {B.dtype} {B.shape}")
         self.pos = np.flatnonzero(y == 1)
         self.neg = np.flatnonzero(y != 1)
-        self.Mp, cp = self._matrix(B[:, self.pos])
-        self.Mn, cn = self._matrix(B[:, self.neg])
-        self.counts = cp + cn
-        ccum = np.cumsum(self.counts, axis=1)[:, :-1]
-        self.ordered_ok = (ccum > 0) & (ccum < self.counts.sum(axis=1, keepdims=True))
+        n_parts = n_parts or min(2, os.cpu_count() or 1)
+        edges = np.linspace(0, len(B), n_parts + 1).astype(int)
+        self.bounds = [(int(edges[i]), int(edges[i + 1])) for i in range(n_parts) if edges[i + 1] > edges[i]]
+        with ThreadPoolExecutor(len(self.bounds)) as ex:
+            self.parts = list(ex.map(lambda ab: self._part(B[ab[0]:ab[1]]), self.bounds))
+        self.counts = np.concatenate([p[2] for p in self.parts])
+        self.ordered_ok = np.concatenate([p[3] for p in self.parts])
         self.shape = B.shape
+
+    def _part(self, B: np.ndarray):
+        Mp, cp = self._matrix(B[:, self.pos])
+        Mn, cn = self._matrix(B[:, self.neg])
+        counts = cp + cn
+        ccum = np.cumsum(counts, axis=1)[:, :-1]
+        ok = (ccum > 0) & (ccum < counts.sum(axis=1, keepdims=True))
+        return Mp, Mn, counts, ok
 
     @staticmethod
     def _matrix(B: np.ndarray):
@@ -148,11 +162,39 @@ class Histograms:
         M = csr_matrix((np.ones(n_f * n, np.float32), order.ravel(), indptr), shape=(n_f * 256, n))
         return M, counts
 
+    def _part_weights(self, k: int, wp: np.ndarray, wn: np.ndarray):
+        Mp, Mn = self.parts[k][0], self.parts[k][1]
+        hp = (Mp @ wp).astype(np.float64).reshape(-1, 256)
+        hn = (Mn @ wn).astype(np.float64).reshape(-1, 256)
+        return hp + hn, hp - hn
+
     def weights(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(n_features, 256) float64 sums of ``w`` and of ``w t`` per bin (t = +1 / -1)."""
-        hp = (self.Mp @ w[self.pos].astype(np.float32)).astype(np.float64).reshape(-1, 256)
-        hn = (self.Mn @ w[self.neg].astype(np.float32)).astype(np.float64).reshape(-1, 256)
-        return hp + hn, hp - hn
+        wp, wn = w[self.pos].astype(np.float32), w[self.neg].astype(np.float32)
+        hs = [self._part_weights(k, wp, wn) for k in range(len(self.parts))]
+        return np.concatenate([h[0] for h in hs]), np.concatenate([h[1] for h in hs])
+
+    def best(self, w: np.ndarray, kind: str, categorical: bool):
+        """Best split over all features for weights ``w``: (feature, split, score), split =
+        last left bin (ordered) or the left codes (categorical)."""
+        from concurrent.futures import ThreadPoolExecutor
+        wp, wn = w[self.pos].astype(np.float32), w[self.neg].astype(np.float32)
+
+        def one(k):
+            hw, hs = self._part_weights(k, wp, wn)
+            if categorical:
+                return best_split_categorical(hw, hs, self.parts[k][2], kind)
+            return best_split_ordered(hw, hs, self.parts[k][3], kind)
+        if len(self.parts) == 1:
+            res = [one(0)]
+        else:
+            with ThreadPoolExecutor(len(self.parts)) as ex:
+                res = list(ex.map(one, range(len(self.parts))))
+        best = (-1, None, -np.inf)
+        for (a, _), (f, split, score) in zip(self.bounds, res):
+            if f >= 0 and score > best[2]:  # strict: the lowest feature index wins a tie
+                best = (a + f, split, score)
+        return best
 
 
 def bin_values(X: np.ndarray, n_bins: int = 256) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -290,17 +332,15 @@ def train_stage(X: np.ndarray, y: np.ndarray, params: BoostParams = BoostParams(
     kind = params.boost_type
     while len(res.stumps) < params.max_weak_count:
         wtr = _trim(w, params.weight_trim_rate)
-        hw, hs = hist.weights(wtr)
+        f, split, score = hist.best(wtr, kind, categorical)
+        if f < 0:
+            break
         if categorical:
-            f, left_codes, score = best_split_categorical(hw, hs, hist.counts, kind)
-            if f < 0:
-                break
+            left_codes = split
             go_left = left_codes[X[f]]
             thr = 0.0
         else:
-            f, bb, score = best_split_ordered(hw, hs, hist.ordered_ok, kind)
-            if f < 0:
-                break
+            bb = split
             left_side = B[f] <= bb
             thr = float(_midpoint(X[f][left_side].max(), X[f][~left_side].min()))
             go_left = X[f] < np.float32(thr)

@@ -119,8 +119,11 @@ def _kind(params: TrainParams) -> str:
 def mine_negatives(cascade: Cascade, negatives, n: int, rng: np.random.Generator, batch: int = 4096,
                    max_scanned: int = 30_000_000, per_image: int | None = None) -> tuple[np.ndarray, int, float]:
     """Up to ``n`` negative windows (k, H, W) uint8 that ``cascade`` accepts, the number
-    of windows tried and the share of them accepted (the cascade's false-alarm rate). Each pick: a random image, a random scale (window 1x up to the
-    image), a random grid offset; at most ``per_image`` windows kept from one pick so the
+    of windows tried and the share of them accepted (the cascade's false-alarm rate).
+
+    Each pick: a random image, a random scale (window 1x up to the image), a grid of every
+    window position with a random step (1-3 px) and offset, all evaluated; at most
+    ``per_image`` accepted windows (a random choice) are kept from one pick so that the
     negatives come from many images."""
     import cv2
     W, H = cascade.window
@@ -141,26 +144,17 @@ def mine_negatives(cascade: Cascade, negatives, n: int, rng: np.random.Generator
         im = img if sz == (Wi, Hi) else cv2.resize(img, sz, interpolation=cv2.INTER_LINEAR_EXACT)
         step = int(rng.integers(1, 4))
         ox, oy = int(rng.integers(step)), int(rng.integers(step))
-        ys, xs = np.mgrid[oy:sz[1] - H + 1:step, ox:sz[0] - W + 1:step]
-        pos = np.stack([xs.ravel(), ys.ravel()], 1)
-        pos = pos[rng.permutation(len(pos))]
-        kept, b = 0, max(1024, per_image * 4)
-        start = 0
-        image_win = ImageWindows(im, (W, H), cascade.features, cascade.feature_type, pos[:0])
-        while start < len(pos) and kept < per_image and got < n and scanned < max_scanned:
-            chunk = pos[start:start + b]
-            start += len(chunk)
-            win = image_win.at(chunk)
-            reached = run_cascade(cascade, win)
-            scanned += int(win.ok.sum())   # windows cv2 rejects outright are not false alarms
-            acc = np.flatnonzero(reached == n_st)
-            accepted += len(acc)
-            acc = acc[:min(per_image - kept, n - got)]
-            if len(acc):
-                out.append(win.crops(acc))
-                kept += len(acc)
-                got += len(acc)
-            b = min(b * 4, batch)
+        grid = ImageWindows.on_grid(im, (W, H), cascade.features, cascade.feature_type, ox, oy, step)
+        if grid.n == 0:
+            continue
+        reached = run_cascade(cascade, grid)  # stage by stage, whole-grid slices while many survive
+        scanned += int(grid.ok.sum())         # windows cv2 rejects outright are not false alarms
+        acc = np.flatnonzero(reached == n_st)
+        accepted += len(acc)
+        if len(acc):
+            acc = rng.permutation(acc)[:min(per_image, n - got)]
+            out.append(grid.crops(np.sort(acc)))
+            got += len(acc)
     samples = np.concatenate(out) if out else np.zeros((0, H, W), np.uint8)
     return samples, scanned, accepted / max(scanned, 1)
 

@@ -133,9 +133,8 @@ class CascadeDetector:
             ys = np.arange(0, y_end, step)
             if not len(xs) or not len(ys):
                 continue
-            gx, gy = np.meshgrid(xs, ys)
-            win = ImageWindows(img, (W, H), self.cascade.features, self.cascade.feature_type,
-                               np.stack([gx.ravel(), gy.ravel()], 1))
+            win = ImageWindows.on_grid(img, (W, H), self.cascade.features, self.cascade.feature_type,
+                                       0, 0, step, len(xs), len(ys))
             reached = run_cascade(self.cascade, win).reshape(len(ys), len(xs))
             n = len(self.cascade.stages)
             acc = reached == n

@@ -164,30 +164,40 @@ def _combine(sums: np.ndarray, weights: np.ndarray) -> np.ndarray:
 
 
 def values_from_columns(cols: np.ndarray, cols_tilted: np.ndarray | None, inv_nf: np.ndarray,
-                        f: HaarFeatures, stride: int, chunk: int = 512) -> np.ndarray:
+                        f: HaarFeatures, stride: int, chunk: int = 256) -> np.ndarray:
     """Feature values of many *samples*: (n_features, n_samples) float32.
 
-    cols: (P, n) sum tables of the samples, one column per sample (row = flat table index,
-    ``P = (H+1)*(W+1)``), so that one feature corner is one contiguous row gather.
-    inv_nf: (n,) float32 per-sample ``1/nf``.
+    cols: (P, n) int32 sum tables of the samples, one column per sample (row = flat table
+    index, ``P = (H+1)*(W+1)``), so that one feature corner is one contiguous row gather.
+    inv_nf: (n,) float32 per-sample ``1/nf``. Rect sums stay int32 (a 48 x 32 window sums to
+    at most 391,680) and are combined in float32 as OpenCV does.
     """
     n = cols.shape[1]
     out = np.empty((len(f), n), np.float32)
     off = corner_offsets(f, stride)
+    w = f.weights.astype(np.float32)
     for a in range(0, len(f), chunk):
         b = min(a + chunk, len(f))
-        o = off[a:b]
-        sums = np.empty((b - a, 3, n), np.int64)
+        acc = np.zeros((b - a, n), np.float32)
         tl = f.tilted[a:b]
         for r in range(3):
-            for src, sel in ((cols, ~tl), (cols_tilted, tl)):
+            used = w[a:b, r] != 0
+            for src, sel in ((cols, ~tl & used), (cols_tilted, tl & used)):
                 if not sel.any():
                     continue
                 if src is None:
                     raise ValueError("tilted features need tilted sum tables")
-                oo = o[sel, r]
-                sums[sel, r] = (src[oo[:, 0]].astype(np.int64) - src[oo[:, 1]] - src[oo[:, 2]] + src[oo[:, 3]])
-        out[a:b] = _combine(sums, f.weights[a:b]) * inv_nf[None, :]
+                oo = off[a:b][sel, r]
+                s = src[oo[:, 0]] - src[oo[:, 1]]
+                s -= src[oo[:, 2]]
+                s += src[oo[:, 3]]
+                term = w[a:b][sel, r, None] * s.astype(np.float32)
+                if sel.all():
+                    acc += term
+                else:
+                    acc[sel] += term
+        acc *= inv_nf[None, :]
+        out[a:b] = acc
     return out
 
 

@@ -55,6 +55,7 @@ class ImageWindows:
 
     def __init__(self, gray: np.ndarray, window: tuple[int, int], features, kind: str,
                  positions: np.ndarray | None = None) -> None:
+        self.grid = None
         gray = np.asarray(gray)
         if gray.ndim != 2 or gray.dtype != np.uint8:
             raise ValueError(f"image must be a 2-D uint8 grey image, got {gray.dtype} {gray.shape}")
@@ -73,12 +74,43 @@ class ImageWindows:
             positions = np.stack([xs.ravel(), ys.ravel()], axis=1)
         self._place(positions)
 
+    @classmethod
+    def on_grid(cls, gray: np.ndarray, window: tuple[int, int], features, kind: str,
+                x0: int = 0, y0: int = 0, step: int = 1, nx: int | None = None, ny: int | None = None) -> "ImageWindows":
+        """Windows at ``x0 + step*i``, ``y0 + step*j`` (row-major, y outer). Evaluating all
+        of them at once uses whole-grid array slices of the sum tables instead of per-window
+        look-ups (same arithmetic, much faster)."""
+        Hi, Wi = np.asarray(gray).shape
+        W, H = window
+        nx = nx if nx is not None else max(0, (Wi - W - x0) // step + 1)
+        ny = ny if ny is not None else max(0, (Hi - H - y0) // step + 1)
+        xs, ys = x0 + step * np.arange(nx), y0 + step * np.arange(ny)
+        gx, gy = np.meshgrid(xs, ys)
+        self = cls(gray, window, features, kind, np.stack([gx.ravel(), gy.ravel()], 1))
+        self.grid = (x0, y0, step, nx, ny)
+        return self
+
     def at(self, positions: np.ndarray) -> "ImageWindows":
         """The same image's windows at other positions (tables shared)."""
         other = object.__new__(ImageWindows)
         other.__dict__.update({k: v for k, v in self.__dict__.items()})
+        other.grid = None
         other._place(positions)
         return other
+
+    def _dense(self, off: np.ndarray, table: np.ndarray) -> np.ndarray:
+        """Table values at flat offsets ``off`` (any shape) for every grid window:
+        off.shape + (n,), by slicing the 2-D table once per distinct offset."""
+        x0, y0, step, nx, ny = self.grid
+        T = table.reshape(-1, self.stride)
+        base = y0 * self.stride + x0
+        out = np.empty(off.shape + (self.n,), table.dtype)
+        flat_off = off.reshape(-1)
+        flat_out = out.reshape(len(flat_off), self.n)
+        for i, o in enumerate(flat_off):
+            dy, dx = divmod(int(o) + base, self.stride)
+            flat_out[i] = T[dy:dy + step * (ny - 1) + 1:step, dx:dx + step * (nx - 1) + 1:step].ravel()
+        return out
 
     def _place(self, positions) -> None:
         W, H = self.window
@@ -111,6 +143,15 @@ class ImageWindows:
             off = haar.corner_offsets(f, self.stride) if self.kind == "HAAR" else lbp.lbp_corner_offsets(f, self.stride)
             hit = self._offsets[key] = (f, off)
         f, off = hit
+        dense = self.grid is not None and (sel is None or len(sel) > self.n // 4)
+        if dense and self.kind == "HAAR" and not f.tilted.any():
+            c = self._dense(off, self.table)
+            sums = c[:, :, 0] - c[:, :, 1] - c[:, :, 2] + c[:, :, 3]
+            vals = haar._combine(sums, f.weights) * self.inv_nf[None, :]
+            return vals if sel is None else vals[:, sel]
+        if dense and self.kind == "LBP":
+            codes = lbp._codes(self._dense(off, self.table))
+            return codes if sel is None else codes[:, sel]
         if self.kind == "HAAR":
             inv = self.inv_nf if sel is None else self.inv_nf[sel]
             return haar.values_at_windows(self.table, self.table_tilted, bases, inv, f, self.stride, off)

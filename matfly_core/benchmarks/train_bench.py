@@ -1,0 +1,92 @@
+"""Training and detection speed of the cascade trainer (issue 6).
+
+Full run: a 4-stage Haar cascade with the trainer's defaults on the default dataset
+(``runs/data/default``, the paper's size: 2626 positives, 10504 negative images), in a
+child process so its peak memory is its own; then detection time per 400 x 300 frame with
+``cv2.CascadeClassifier`` on the XML and with our numpy detector. Quick run: a toy dataset
+(``matfly_core.detect.synthetic``) and a 2-stage cascade, a smoke test of the same path.
+Targets (issue 6): training < 10 min and < 8 GB on this 2-core machine; cv2 detection
+< 10 ms per frame. OpenCV's own ``opencv_traincascade`` (not in the pip wheels) is the peer
+quoted in the issue: 3 stages on 700 positives / 1400 negatives took 15.7 min and 19 GB.
+"""
+from __future__ import annotations
+
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import Row
+
+DEFAULT_DATA = Path("runs/data/default")
+
+
+def _train_child(data: Path, out: Path, extra: list[str]) -> tuple[float, float, dict]:
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    t0 = time.perf_counter()
+    cmd = [sys.executable, "-m", "matfly_core", "train", str(data), "--feature", "haar", "--out", str(out), *extra]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if r.returncode != 0:
+        raise RuntimeError(f"training failed: {r.stderr[-2000:]}")
+    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    rep = json.loads(out.with_suffix(".report.json").read_text())
+    rep["log"] = r.stdout[-4000:]
+    return dt, max(peak_kb, before) / 1024 / 1024, rep
+
+
+def _frames(data: Path, n: int) -> list[np.ndarray]:
+    import cv2
+    paths = sorted((data / "positives").glob("*.png"))[::max(1, len(list((data / "positives").glob("*.png"))) // n)][:n]
+    return [cv2.imread(str(p), cv2.IMREAD_GRAYSCALE) for p in paths]
+
+
+def run(quick: bool = False) -> list[Row]:
+    from ..detect.detector import CascadeDetector, Cv2CascadeDetector
+    from ..detect.opencv_xml import load_cascade
+    rows: list[Row] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        if quick or not (DEFAULT_DATA / "meta.json").is_file():
+            from ..detect.synthetic import write_synthetic_dataset
+            data = write_synthetic_dataset(tmp / "toy", 60, 60, size=(400, 300), seed=0, box_width=(60, 200))
+            case, extra = "toy 60+60, 2 stages", ["--stages", "2", "--pool", "3000", "--max-neg", "500"]
+        else:
+            data, case, extra = DEFAULT_DATA, "default dataset, 4 stages, defaults", ["--stages", "4"]
+        out = tmp / "haar.xml"
+        dt, peak_gb, rep = _train_child(data, out, extra)
+        full = case.startswith("default")
+        rows.append(Row("train", case, "training time", dt / 60, "min",
+                        peer="opencv_traincascade 3.4 (issue: 3 stages, 700+1400 samples)", peer_value=15.7,
+                        ratio=15.7 / (dt / 60), target="< 10 min" if full else None, ok=(dt < 600) if full else None,
+                        extra={"stop_reason": rep.get("stop_reason"), "pool_size": rep.get("pool_size"),
+                               "n_features_total": rep.get("n_features_total")}))
+        rows.append(Row("train", case, "peak memory", peak_gb, "GB", peer="opencv_traincascade 3.4 (issue)",
+                        peer_value=19.0, ratio=19.0 / max(peak_gb, 1e-9), target="< 8 GB" if full else None,
+                        ok=(peak_gb < 8) if full else None))
+        rows.append(Row("train", case, "feature pool", float(rep.get("pool_size", 0)), "features",
+                        extra={"of": rep.get("n_features_total")}))
+        for s in rep.get("stages", []):
+            rows.append(Row("train", case, f"stage {s['stage']} mining", s["t_mining"], "s",
+                            extra={"n_neg": s["n_neg"], "acceptance": s["acceptance"], "scanned": s["scanned"]}))
+            rows.append(Row("train", case, f"stage {s['stage']} boosting", s["t_boost"] + s["t_features"], "s",
+                            extra={"n_weak": s["n_weak"], "hit_rate": s["hit_rate"], "false_alarm": s["false_alarm"],
+                                   "t_features": s["t_features"]}))
+        frames = _frames(data, 10 if quick else 40)
+        cv_det = Cv2CascadeDetector(out)
+        np_det = CascadeDetector(load_cascade(out))
+        for det, name, target in ((cv_det, "cv2 detectMultiScale", "< 10 ms"), (np_det, "numpy detector", None)):
+            det.detect(frames[0])
+            t0 = time.perf_counter()
+            for f in frames[: (len(frames) if name.startswith("cv2") else 5)]:
+                det.detect(f)
+            ms = 1000 * (time.perf_counter() - t0) / (len(frames) if name.startswith("cv2") else min(5, len(frames)))
+            rows.append(Row("train", f"{frames[0].shape[1]}x{frames[0].shape[0]} frame", f"detection, {name}", ms, "ms",
+                            target=target, ok=(ms < 10) if target and full else None))
+    return rows
