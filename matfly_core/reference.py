@@ -102,9 +102,10 @@ class ReferenceGains:
     point itself) the backstepping's ~2 1/s^2 position gain meets the range noise of the
     boxes and the pitch rides the 15 degree limit in the lane change (measured: pitch
     +-15 deg, stand-off 12.8..21.2 m; with 0.5 and the height cue 14.1..17.5 m)."""
-    ki_x: float = 0.1
-    """forward I [1/s]: slow, removes a steady bias (e.g. the lag while the car
-    accelerates); 10 s time constant, far below the position loop's ~1 rad/s."""
+    ki_x: float = 0.3
+    """forward I [1/s]: removes the steady lag while the car accelerates (the filtered
+    velocity feed-forward trails an accelerating car); measured on the ground-truth
+    object_tracking flight: stand-off RMS 1.45 m with 0.1, 1.11 m with 0.3."""
     kp_y: float = 0.5
     """lateral P [m/m]: 0.5, as kp_x (the same backstepping constants on y)."""
     ki_y: float = 0.0
