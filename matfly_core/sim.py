@@ -50,7 +50,8 @@ from .track import iou as box_iou
 
 __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "SelectorVision",
            "FlightResult", "fly", "write_flight", "fly_cli", "register_cli", "default_blocks",
-           "DEFAULT_CASCADE", "VISION_MODES", "BLOCK_NAMES", "load_cascade_detector"]
+           "DEFAULT_CASCADE", "VISION_MODES", "BLOCK_NAMES", "load_cascade_detector",
+           "default_reference_gains", "loop_flight_gains"]
 
 REPO = Path(__file__).resolve().parent.parent
 #: the small cascade shipped with the repository (built by ``assets/build_cascade.py``)
@@ -61,6 +62,22 @@ BLOCK_NAMES = ("scene", "render", "detect", "track", "reference", "control", "dy
 
 
 # ----------------------------------------------------------------------------- config
+def default_reference_gains(vision: str) -> ReferenceGains:
+    """The book's reference gains for a vision mode: the same loops, the range read from
+    the box height with ground-truth boxes and from the box area with CAMShift windows.
+
+    The tight box's height barely changes when the car is seen obliquely (its width takes
+    the car's side in); a CAMShift window's height is the vertical spread of the body's
+    colour, which the masked glass and roof make view-dependent, while its area stays
+    1.46 +- 0.13 x the true box's (``matfly_core.track``). Measured on the 33 s
+    object_tracking flight (stand-off after 3 s, min..max): ground truth 14.6..17.4 m with
+    the height cue, 12.9..21.1 m with the area cue; cascade + CAMShift 8.3..17.3 m with
+    the height cue, 13.5..16.9 m with the area cue."""
+    if vision not in VISION_MODES:
+        raise ValueError(f"unknown vision mode {vision!r}; allowed: {', '.join(VISION_MODES)}")
+    return ReferenceGains() if vision == "ground_truth" else ReferenceGains(range_cue="area")
+
+
 def loop_flight_gains() -> FlightGains:
     """The flight controller's default gains with the tilt limit lowered to 15 degrees.
 
@@ -87,7 +104,8 @@ class FlightConfig:
     vision_dt: camera + vision + reference generator step [s] (20 Hz);
     standoff: horizontal distance to keep [m]; start_height: above the car's ground [m];
     area_ref: reference box area [px^2 at 800 x 600] or None (calibrated on the first box);
-    reference_gains, flight_gains: the gain sets; unstable_tilt_deg: tilt that ends
+    reference_gains (None: :func:`default_reference_gains` of the vision mode),
+    flight_gains (default :func:`loop_flight_gains`): the gain sets; unstable_tilt_deg: tilt that ends
     the flight as "unstable" [deg]; lost_timeout_s: no box for longer ends it as
     "lost_target" [s]; fusion: the detector's many-to-one box rule ("max" | "average").
     """
@@ -105,7 +123,7 @@ class FlightConfig:
     standoff: float = 15.0
     start_height: float = 4.0
     area_ref: Optional[float] = None
-    reference_gains: ReferenceGains = field(default_factory=ReferenceGains)
+    reference_gains: Optional[ReferenceGains] = None
     flight_gains: FlightGains = field(default_factory=lambda: loop_flight_gains())
     unstable_tilt_deg: float = 60.0
     lost_timeout_s: float = 2.0
@@ -137,6 +155,8 @@ class FlightConfig:
         for what, n in (("control_dt / dt", n_sub), ("vision_dt / control_dt", n_ctrl)):
             if abs(n - round(n)) > 1e-9 or round(n) < 1:
                 raise ValueError(f"{what} must be a whole number >= 1, got {n!r}")
+        if self.reference_gains is None:
+            object.__setattr__(self, "reference_gains", default_reference_gains(self.vision))
         if not isinstance(self.reference_gains, ReferenceGains):
             raise ValueError("reference_gains must be a ReferenceGains")
         if not isinstance(self.flight_gains, FlightGains):
@@ -152,6 +172,24 @@ class FlightConfig:
 
     def with_(self, **changes) -> "FlightConfig":
         return replace(self, **changes)
+
+    @classmethod
+    def for_scenario(cls, scenario: str, **changes) -> "FlightConfig":
+        """The book's configuration of a scenario (``changes`` override it).
+
+        speed_change: the flight controller without a tilt limit (MAT-Fly's has none:
+        ``max_tilt_deg`` 85) and the flight declared "unstable" once the tilt passes 25
+        degrees. 25 degrees is the eye-in-hand envelope: the camera looks 15 degrees down,
+        a 25 degree nose-down pitch turns its axis 40 degrees down, and the car (about 12
+        degrees below the horizon) then lies 28 degrees above the axis, outside the 22.5
+        degree half field of view: the vision loop has lost its target, the drone keeps
+        tilting after it. The other scenarios use the defaults (15 degree tilt limit,
+        60 degree "unstable" limit)."""
+        base: dict = {}
+        if scenario == "speed_change":
+            base = dict(flight_gains=FlightGains.default().with_(max_tilt_deg=85.0), unstable_tilt_deg=25.0)
+        base.update(changes)
+        return cls(scenario=scenario, **base)
 
     def as_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in fields(self)}
@@ -255,7 +293,12 @@ def load_cascade_detector(path: str | os.PathLike | None, width: int = 400, heig
     except Exception as exc:                  # noqa: BLE001 - any parse failure is bad input
         raise ValueError(f"detector file {str(p)!r} is not an OpenCV cascade XML: {exc}") from None
     min_side = max(8, int(round(min(width, height) * 0.04)))
-    return Cv2CascadeDetector(p, scale_factor=1.1, min_neighbors=3, min_size=(min_side, min_side))
+    # min_neighbors 16: the shipped 5-stage cascade fires on the car at many neighbouring
+    # windows, on clutter at a few. Measured on 88 flight-like views of the lane change
+    # (10-18 m behind, 4-5 m up, 400 x 300): misses / false boxes / max-fused IoU >= 0.3
+    # = 0 / 37 / 72 % with 3 neighbours, 0 / 5 / 94 % with 12, 0 / 4 / 95 % with 16,
+    # 2 / 3 / 97 % with 24.
+    return Cv2CascadeDetector(p, scale_factor=1.1, min_neighbors=16, min_size=(min_side, min_side))
 
 
 # ----------------------------------------------------------------------------- blocks
@@ -785,15 +828,15 @@ def _add_args(p: argparse.ArgumentParser) -> None:
 def config_from_args(args: argparse.Namespace) -> FlightConfig:
     if args.gains not in ("default", "paper"):
         raise ValueError(f"--gains must be 'default' or 'paper', got {args.gains!r}")
-    gains = ReferenceGains() if args.gains == "default" else ReferenceGains.paper()
+    gains = None if args.gains == "default" else ReferenceGains.paper()
     sp = {}
     if args.offset is not None:
         if args.scenario != "two_cars":
             raise ValueError("--offset is a two_cars option")
         sp["offset"] = args.offset
-    return FlightConfig(scenario=args.scenario, vision=args.vision, detector=args.detector,
-                        duration=args.duration, seed=args.seed, width=args.width, height=args.height,
-                        reference_gains=gains, scenario_params=sp)
+    return FlightConfig.for_scenario(args.scenario, vision=args.vision, detector=args.detector,
+                                     duration=args.duration, seed=args.seed, width=args.width,
+                                     height=args.height, reference_gains=gains, scenario_params=sp)
 
 
 def _cmd(args: argparse.Namespace) -> int:
