@@ -166,7 +166,8 @@ class FrameSequence:
     times: (N,) s. rgb: N images (H, W, 3) uint8. truth: N true boxes ``(x, y, w, h)`` of
     the followed car's visible pixels (None where it is not seen). visible: (N,) visible
     fraction of the followed car (0..1). cameras: the N cameras. car_id / other_id: object
-    ids (other_id None without a crossing car).
+    ids (other_id None without a crossing car). other_pixels: (N,) pixels of the crossing
+    car in each frame (None without one).
     """
 
     times: np.ndarray
@@ -176,6 +177,7 @@ class FrameSequence:
     cameras: list
     car_id: int
     other_id: Optional[int] = None
+    other_pixels: Optional[np.ndarray] = None
 
     def __len__(self) -> int:
         return len(self.rgb)
@@ -204,7 +206,7 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
             from .scene import add_car
             add_car(world, crossing.name, crossing.color)
         other_id = world.object(crossing.name).id
-    rgb, truth, vis = [], [], []
+    rgb, truth, vis, other_px = [], [], [], []
     for k, (tk, cam) in enumerate(zip(t, cams)):
         world.set_pose(car_name, traj.pose(float(tk)))
         if crossing is not None:
@@ -214,7 +216,10 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
         rgb.append(frame.rgb)
         truth.append(frame.bbox(car_id))
         vis.append(frame.visible_fraction(car_id))
-    return FrameSequence(t, rgb, truth, np.asarray(vis), cams, car_id, other_id)
+        if other_id is not None:
+            other_px.append(frame.pixel_count(other_id))
+    return FrameSequence(t, rgb, truth, np.asarray(vis), cams, car_id, other_id,
+                         np.asarray(other_px) if other_id is not None else None)
 
 
 # ----------------------------------------------------------------------------------------
@@ -379,7 +384,8 @@ def criterion_signals(run: Run, image_shape: Sequence[int]) -> dict[str, np.ndar
 
 def plot_timeline(ax, times: ArrayLike, run: Run, annotate: bool = True, max_notes: int = 8):
     """Draw the selector's source per frame on ``ax`` (y: none / tracker / detector) and,
-    with ``annotate``, the flags of the first ``max_notes`` re-detections and losses."""
+    with ``annotate``, the flags of the first ``max_notes`` re-detections and losses (a run
+    of frames with the same source and flags is labelled once, at its start)."""
     t = np.asarray(times, dtype=float)
     lv = np.array([SOURCE_LEVEL[s] for s in run.source])
     colors = {"none": "tab:red", "tracker": "tab:blue", "detector": "tab:orange"}
@@ -392,7 +398,8 @@ def plot_timeline(ax, times: ArrayLike, run: Run, annotate: bool = True, max_not
     ax.set_xlabel("t (s)")
     notes = 0
     for k, s in enumerate(run.source):
-        if annotate and s != "tracker" and notes < max_notes:
+        repeat = k > 0 and run.source[k - 1] == s and run.flags[k - 1] == run.flags[k]
+        if annotate and s != "tracker" and not repeat and notes < max_notes:
             label = ", ".join(sorted(run.flags[k])) or s
             ax.annotate(label, (t[k], lv[k]), xytext=(0, 8 + 10 * (notes % 3)),
                         textcoords="offset points", fontsize=7, rotation=0, ha="left",

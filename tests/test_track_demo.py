@@ -125,6 +125,7 @@ def test_crossing_car_hides_part_of_the_followed_car(crossing_sequence):
     assert 0.3 < seq.visible[k_min] < 0.9                     # partly hidden, never gone
     assert abs(seq.times[k_min] - 2.0) < 0.3                  # around t_cross
     assert seq.visible[0] > 0.99 and seq.visible[-1] > 0.99   # nothing in front at the ends
+    assert seq.other_pixels.shape == (40,) and seq.other_pixels[k_min] > 0
 
 
 def test_run_selector_matches_the_selector_driven_by_hand(crossing_sequence):
