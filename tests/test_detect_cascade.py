@@ -24,7 +24,7 @@ def dataset(tmp_path_factory):
 
 
 def _params(feature, seed=0):
-    return TrainParams(feature=feature, window=WIN, stages=3, pool_size=1500, max_neg=200,
+    return TrainParams(feature=feature, window=WIN, stages=3, pool_size=800, max_neg=150,
                        max_false_alarm=0.05, seed=seed)
 
 

@@ -62,7 +62,7 @@ class TrainParams:
     max_pos: int = 2000
     max_neg: int = 4000
     neg_batch: int = 65536
-    max_scanned: int = 30_000_000
+    max_scanned: int = 20_000_000
     haar_mode: str = "BASIC"
     seed: int = 0
 
@@ -116,45 +116,63 @@ def _kind(params: TrainParams) -> str:
     return "HAAR" if params.feature == "haar" else "LBP"
 
 
-def mine_negatives(cascade: Cascade, negatives, n: int, rng: np.random.Generator, batch: int = 4096,
-                   max_scanned: int = 30_000_000, per_image: int | None = None) -> tuple[np.ndarray, int, float]:
+def mine_negatives(cascade: Cascade, negatives, n: int, rng: np.random.Generator, batch: int = 0,
+                   max_scanned: int = 30_000_000, per_image: int | None = None,
+                   pyramid_step: float = 1.25) -> tuple[np.ndarray, int, float]:
     """Up to ``n`` negative windows (k, H, W) uint8 that ``cascade`` accepts, the number
     of windows tried and the share of them accepted (the cascade's false-alarm rate).
 
-    Each pick: a random image, a random scale (window 1x up to the image), a grid of every
-    window position with a random step (1-3 px) and offset, all evaluated; at most
-    ``per_image`` accepted windows (a random choice) are kept from one pick so that the
-    negatives come from many images."""
+    Each pick: a random image, scanned over a pyramid of scales (``s0 * 1.25^k``, ``s0``
+    random in [1, 1.25), while the window fits; visited in random order, and only until
+    ``4 * per_image`` windows were accepted) on a grid of window positions with a random
+    step (1-2 px) and offset, every window evaluated (whole-grid slices while many
+    survive); at most ``per_image`` of the accepted windows (a random choice) are kept from
+    one pick so that the negatives come from many images. Windows cv2 rejects outright
+    (contrast) are not counted as tried.
+    """
     import cv2
     W, H = cascade.window
-    per_image = per_image or max(1, n // 100)
+    per_image = per_image or max(5, n // 100)
     out, got, scanned, accepted, tries = [], 0, 0, 0, 0
     n_st = len(cascade.stages)
+    cache: dict = {}
     while got < n and scanned < max_scanned:
         tries += 1
         if tries > 50 * len(negatives) + 1000 and scanned == 0:
             raise ValueError(f"negative images smaller than the {W}x{H} window")
         img = negatives[int(rng.integers(len(negatives)))]
         Hi, Wi = img.shape
-        smax = min(Wi / W, Hi / H)
-        if smax < 1:
-            continue
-        s = float(np.exp(rng.uniform(0, np.log(smax))))
-        sz = (max(W, int(round(Wi / s))), max(H, int(round(Hi / s))))
-        im = img if sz == (Wi, Hi) else cv2.resize(img, sz, interpolation=cv2.INTER_LINEAR_EXACT)
-        step = int(rng.integers(1, 4))
-        ox, oy = int(rng.integers(step)), int(rng.integers(step))
-        grid = ImageWindows.on_grid(im, (W, H), cascade.features, cascade.feature_type, ox, oy, step)
-        if grid.n == 0:
-            continue
-        reached = run_cascade(cascade, grid)  # stage by stage, whole-grid slices while many survive
-        scanned += int(grid.ok.sum())         # windows cv2 rejects outright are not false alarms
-        acc = np.flatnonzero(reached == n_st)
-        accepted += len(acc)
-        if len(acc):
-            acc = rng.permutation(acc)[:min(per_image, n - got)]
-            out.append(grid.crops(np.sort(acc)))
-            got += len(acc)
+        step = int(rng.integers(1, 3))
+        sc = float(rng.uniform(1.0, pyramid_step))
+        found = []  # (ImageWindows, accepted indices)
+        scales = []
+        while Wi / sc >= W and Hi / sc >= H:
+            scales.append(sc)
+            sc *= pyramid_step
+        n_found = 0
+        for sc in rng.permutation(scales):   # random order: stop early when acceptance is high
+            if n_found >= 4 * per_image:
+                break
+            sz = (int(round(Wi / sc)), int(round(Hi / sc)))
+            im = img if sz == (Wi, Hi) else cv2.resize(img, sz, interpolation=cv2.INTER_LINEAR_EXACT)
+            ox, oy = int(rng.integers(step)), int(rng.integers(step))
+            grid = ImageWindows.on_grid(im, (W, H), cascade.features, cascade.feature_type, ox, oy, step,
+                                        cache=cache)
+            if grid.n == 0:
+                continue
+            reached = run_cascade(cascade, grid)
+            scanned += int(grid.ok.sum())
+            acc = np.flatnonzero(reached == n_st)
+            accepted += len(acc)
+            if len(acc):
+                found.append((grid, acc))
+                n_found += len(acc)
+        if found:
+            allw = np.concatenate([np.stack([np.full(len(a), k), a], 1) for k, (_, a) in enumerate(found)])
+            pick = allw[np.sort(rng.permutation(len(allw))[:min(per_image, n - got)])]
+            for k in np.unique(pick[:, 0]):
+                out.append(found[int(k)][0].crops(pick[pick[:, 0] == k, 1]))
+            got += len(pick)
     samples = np.concatenate(out) if out else np.zeros((0, H, W), np.uint8)
     return samples, scanned, accepted / max(scanned, 1)
 

@@ -54,7 +54,7 @@ class ImageWindows:
     """
 
     def __init__(self, gray: np.ndarray, window: tuple[int, int], features, kind: str,
-                 positions: np.ndarray | None = None) -> None:
+                 positions: np.ndarray | None = None, cache: dict | None = None) -> None:
         self.grid = None
         gray = np.asarray(gray)
         if gray.ndim != 2 or gray.dtype != np.uint8:
@@ -65,7 +65,7 @@ class ImageWindows:
             raise ValueError(f"image {Wi}x{Hi} smaller than the window {W}x{H}")
         self.gray, self.window, self.kind, self.features = gray, (W, H), kind, features
         self.stride = Wi + 1
-        self._offsets: dict = {}  # feature indices -> corner offsets (shared by at())
+        self._offsets: dict = {} if cache is None else cache  # (stride, features) -> offsets
         self.table = integral(gray).ravel()
         self.table_sq = integral_squared(gray).ravel() if kind == "HAAR" else None
         self.table_tilted = integral_tilted(gray).ravel() if kind == "HAAR" and np.any(features.tilted) else None
@@ -76,7 +76,8 @@ class ImageWindows:
 
     @classmethod
     def on_grid(cls, gray: np.ndarray, window: tuple[int, int], features, kind: str,
-                x0: int = 0, y0: int = 0, step: int = 1, nx: int | None = None, ny: int | None = None) -> "ImageWindows":
+                x0: int = 0, y0: int = 0, step: int = 1, nx: int | None = None, ny: int | None = None,
+                cache: dict | None = None) -> "ImageWindows":
         """Windows at ``x0 + step*i``, ``y0 + step*j`` (row-major, y outer). Evaluating all
         of them at once uses whole-grid array slices of the sum tables instead of per-window
         look-ups (same arithmetic, much faster)."""
@@ -86,7 +87,7 @@ class ImageWindows:
         ny = ny if ny is not None else max(0, (Hi - H - y0) // step + 1)
         xs, ys = x0 + step * np.arange(nx), y0 + step * np.arange(ny)
         gx, gy = np.meshgrid(xs, ys)
-        self = cls(gray, window, features, kind, np.stack([gx.ravel(), gy.ravel()], 1))
+        self = cls(gray, window, features, kind, np.stack([gx.ravel(), gy.ravel()], 1), cache)
         self.grid = (x0, y0, step, nx, ny)
         return self
 
@@ -136,7 +137,7 @@ class ImageWindows:
 
     def values(self, feature_idx, sel=None) -> np.ndarray:
         bases = self.bases if sel is None else self.bases[sel]
-        key = tuple(np.asarray(feature_idx).tolist())
+        key = (self.stride, tuple(np.asarray(feature_idx).tolist()))
         hit = self._offsets.get(key)
         if hit is None:
             f = self.features.subset(feature_idx)

@@ -1,0 +1,52 @@
+"""The train / compare-detectors commands on a toy dataset: the XML they write loads in
+cv2.CascadeClassifier (the reference reader), HOG files load in cv2.HOGDescriptor, and bad
+input exits with code 2 and one error line, leaving no output file."""
+import json
+
+import cv2
+import pytest
+
+from matfly_core.cli import main
+from matfly_core.detect.cli import parse_window, split_frames
+from matfly_core.detect.synthetic import write_synthetic_dataset
+
+
+@pytest.fixture(scope="module")
+def toy(tmp_path_factory):
+    return write_synthetic_dataset(tmp_path_factory.mktemp("toycli"), n_pos=30, n_neg=20, seed=3)
+
+
+def test_train_haar_writes_loadable_xml_and_report(toy, tmp_path):
+    out = tmp_path / "haar.xml"
+    rc = main(["train", str(toy), "--feature", "haar", "--stages", "2", "--window", "24x16", "--pool", "800",
+               "--max-neg", "150", "--seed", "1", "--out", str(out)])
+    assert rc == 0
+    assert not cv2.CascadeClassifier(str(out)).empty()
+    rep = json.loads(out.with_suffix(".report.json").read_text())
+    assert rep["pool_size"] == 800 and len(rep["stages"]) >= 1
+
+
+def test_train_hog_writes_loadable_file(toy, tmp_path):
+    out = tmp_path / "hog.xml"
+    assert main(["train", str(toy), "--feature", "hog", "--window", "24x16", "--max-neg", "150", "--out", str(out)]) == 0
+    h = cv2.HOGDescriptor()
+    assert h.load(str(out)) and len(h.svmDetector) == h.getDescriptorSize() + 1
+
+
+def test_bad_input_exits_2_without_output(toy, tmp_path, capsys):
+    out = tmp_path / "x.xml"
+    assert main(["train", str(tmp_path / "nope"), "--out", str(out)]) == 2
+    assert main(["train", str(toy), "--feature", "sift", "--out", str(out)]) == 2
+    assert main(["train", str(toy), "--window", "48by32", "--out", str(out)]) == 2
+    assert main(["train", str(toy), "--window", "300x200", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 4
+    assert not out.exists()
+
+
+def test_helpers():
+    assert parse_window("48x32") == (48, 32)
+    with pytest.raises(ValueError):
+        parse_window("4x3")
+    tr, te = split_frames([f"p{i}" for i in range(50)], 0.2, 0)
+    assert len(te) == 10 and not tr & te and split_frames([f"p{i}" for i in range(50)], 0.2, 0)[1] == te
