@@ -72,7 +72,7 @@ F_PAPER_PX = Camera.paper().focal_px
 PAPER_AREA_REF = 30000.0
 
 _FLOATS = ("kp_psi", "ki_psi", "kp_theta", "ki_theta", "kp_x", "ki_x", "kp_y", "ki_y",
-           "kp_z", "ki_z", "kd_z", "ff_alpha", "ff_beta", "integral_limit", "coast_s", "max_offset_m", "trail_speed")
+           "kp_z", "ki_z", "kd_z", "ff_alpha", "ff_beta", "integral_limit", "coast_s", "max_offset_m", "trail_speed", "ff_max_accel", "range_gate")
 
 
 @dataclass(frozen=True)
@@ -137,6 +137,18 @@ class ReferenceGains:
     """beta of the target's alpha-beta filter [-] (velocity correction share); with
     alpha 0.35 a critically-damped-like filter of ~0.4 s time constant at 20 Hz that
     averages the area-based range noise (+-6 % per frame for a CAMShift window)."""
+    ff_max_accel: float = 4.0
+    """bound on the change of the estimated target velocity [m/s^2]: 4 m/s^2 (0.4 g) is
+    more than the car does; it keeps a burst of box-size noise from reaching the
+    backstepping's velocity term (gain 2.5 1/s) as a jump of several m/s."""
+    range_gate: float = 0.15
+    """a range measurement more than this share away from the predicted range is
+    replaced by the prediction for that frame [-]: at 20 Hz the true range changes by a
+    few % per frame, while a CAMShift window lagging a pitch-induced image motion reads
+    it 20-50 % off (measured in the two_cars flight)."""
+    gate_frames: int = 6
+    """at most this many frames in a row are gated (0.3 s at 20 Hz), so that the range
+    estimate re-locks on the measurements when the prediction has drifted."""
     integral_limit: float = 1e6
     """bound on each integral (anti-windup), in the integral's own unit"""
     coast_s: float = 1.0
@@ -157,10 +169,12 @@ class ReferenceGains:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ValueError(f"ReferenceGains.{name} must be a finite number, got {v!r}")
-            if name in ("integral_limit", "max_offset_m") and v <= 0:
+            if name in ("integral_limit", "max_offset_m", "ff_max_accel", "range_gate") and v <= 0:
                 raise ValueError(f"ReferenceGains.{name} must be > 0, got {v!r}")
             if name == "coast_s" and v < 0:
                 raise ValueError(f"ReferenceGains.coast_s must be >= 0 s, got {v!r}")
+        if isinstance(self.gate_frames, bool) or not isinstance(self.gate_frames, int) or self.gate_frames < 0:
+            raise ValueError(f"gate_frames must be an integer >= 0, got {self.gate_frames!r}")
         if not (0.0 < self.ff_alpha <= 1.0 and 0.0 <= self.ff_beta <= 2.0):
             raise ValueError(f"ff_alpha must be in (0, 1] and ff_beta in [0, 2], got "
                              f"{self.ff_alpha!r}, {self.ff_beta!r}")
@@ -179,7 +193,8 @@ class ReferenceGains:
         10 s per 0.05 s frame (a defect): in real time this set trails the car."""
         return cls(kp_psi=1e-5, ki_psi=1e-3, kp_theta=1e-5, ki_theta=1e-3, kp_x=1e-6, ki_x=6e-6,
                    kp_y=1e-2, ki_y=1e-2, kp_z=15.0, ki_z=57.5, kd_z=3.75, x_error="area", range_cue="area",
-                   derotate=False, feedforward=False, max_offset_m=1e6)
+                   derotate=False, feedforward=False, max_offset_m=1e6,
+                   range_gate=1e6, ff_max_accel=1e6)
 
     def with_(self, **changes) -> "ReferenceGains":
         """A copy with some fields changed (validated again)."""
@@ -261,6 +276,7 @@ class ReferenceGenerator:
         self.target_v = np.zeros(2)
         self.target_z = math.nan
         self.lost_for = 0.0
+        self.gated = 0
         self.last: Reference | None = None
         self.psi_r = 0.0
         self.z_r = 0.0
@@ -326,11 +342,18 @@ class ReferenceGenerator:
             self.range_ref = self.d_ref / max(math.cos(elev), 1e-3)
         rng = self.range_ref * math.sqrt(self.area_ref / size)
         cut = x <= 0 or y <= 0 or x + w >= W or y + h >= H
-        if cut and self.target_xy is not None and self.lost_for <= g.coast_s:
-            # a box cut by the image edge is too small: keep the predicted target range
+        if self.target_xy is not None and self.lost_for <= g.coast_s:
             pred = self.target_xy + self.target_v * dt
-            d_pred = math.hypot(pred[0] - C[0], pred[1] - C[1])
-            rng = d_pred / max(math.cos(elev), 1e-3)
+            rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / max(math.cos(elev), 1e-3)
+            # a box cut by the image edge is too small, and a range jumping by more than
+            # range_gate in one frame is a window that lags a fast image motion (the
+            # eye-in-hand camera pitches): keep the predicted range for this frame
+            # (at most gate_frames frames in a row, then the measurement is believed again)
+            if (cut or abs(rng - rng_pred) > g.range_gate * rng_pred) and self.gated < g.gate_frames:
+                rng = rng_pred
+                self.gated += 1
+            else:
+                self.gated = 0
         d_h = rng * math.cos(elev)
         d_fwd, d_left = d_h * math.cos(bearing), d_h * math.sin(bearing)
         # target estimate (alpha-beta filter on the horizontal position)
@@ -342,7 +365,11 @@ class ReferenceGenerator:
             pred = self.target_xy + self.target_v * dt
             r = meas - pred
             self.target_xy = pred + g.ff_alpha * r
-            self.target_v = self.target_v + (g.ff_beta / dt) * r
+            dv = (g.ff_beta / dt) * r
+            n = float(np.hypot(*dv))
+            if n > g.ff_max_accel * dt:             # no car changes speed faster
+                dv *= g.ff_max_accel * dt / n
+            self.target_v = self.target_v + dv
         self.target_z = C[2] + rng * math.sin(elev)
         self.lost_for = 0.0
         # attitude part (PI, forward Euler)
