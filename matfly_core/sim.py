@@ -51,7 +51,7 @@ from .track import iou as box_iou
 __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "SelectorVision",
            "FlightResult", "fly", "write_flight", "fly_cli", "register_cli", "default_blocks",
            "DEFAULT_CASCADE", "VISION_MODES", "BLOCK_NAMES", "load_cascade_detector",
-           "default_reference_gains", "loop_flight_gains"]
+           "default_reference_gains", "loop_flight_gains", "DragQuadrotor", "SPEED_CHANGE_CDA"]
 
 REPO = Path(__file__).resolve().parent.parent
 #: the small cascade shipped with the repository (built by ``assets/build_cascade.py``)
@@ -107,7 +107,9 @@ class FlightConfig:
     reference_gains (None: :func:`default_reference_gains` of the vision mode),
     flight_gains (default :func:`loop_flight_gains`): the gain sets; unstable_tilt_deg: tilt that ends
     the flight as "unstable" [deg]; lost_timeout_s: no box for longer ends it as
-    "lost_target" [s]; fusion: the detector's many-to-one box rule ("max" | "average").
+    "lost_target" [s]; fusion: the detector's many-to-one box rule ("max" | "average");
+    air_drag_cda: drag area C_d A of the airframe [m^2] (0: no air drag, the drone model
+    as it is; > 0 wraps the vehicle in :class:`DragQuadrotor`).
     """
 
     scenario: str = "object_tracking"
@@ -128,6 +130,7 @@ class FlightConfig:
     unstable_tilt_deg: float = 60.0
     lost_timeout_s: float = 2.0
     fusion: str = "max"
+    air_drag_cda: float = 0.0
     scenario_params: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -165,6 +168,9 @@ class FlightConfig:
             raise ValueError(f"unstable_tilt_deg must be < 90, got {self.unstable_tilt_deg!r}")
         if self.area_ref is not None and not (math.isfinite(self.area_ref) and self.area_ref > 0):
             raise ValueError(f"area_ref must be None or a finite area > 0 px^2, got {self.area_ref!r}")
+        v = self.air_drag_cda
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ValueError(f"air_drag_cda must be a finite number >= 0 (m^2), got {v!r}")
         if self.fusion not in ("max", "average", "matfly"):
             raise ValueError(f"fusion must be 'max', 'average' or 'matfly', got {self.fusion!r}")
         if not isinstance(self.scenario_params, dict):
@@ -183,11 +189,17 @@ class FlightConfig:
         a 25 degree nose-down pitch turns its axis 40 degrees down, and the car (about 12
         degrees below the horizon) then lies 28 degrees above the axis, outside the 22.5
         degree half field of view: the vision loop has lost its target, the drone keeps
-        tilting after it. The other scenarios use the defaults (15 degree tilt limit,
-        60 degree "unstable" limit)."""
+        tilting after it. And the airframe's drag (C_d A = :data:`SPEED_CHANGE_CDA`): at
+        the lap's 37 m/s the drag alone asks for atan(0.5 rho C_d A v^2 / m g) = 40 degrees
+        of tilt (14 at the 20 m/s cruise); without drag this drone (thrust-to-weight 4.9)
+        follows the speed-up at 19 degrees and the flight ends "ok". Measured (ground
+        truth vision): C_d A 0.005 m^2 -> "ok" (the drone falls behind, 74 m), 0.0065 ->
+        "unstable" at 30.4 s (the speed-up runs 26-31 s), 0.008 -> "unstable" at 18.7 s. The other scenarios use the defaults (15 degree tilt limit,
+        60 degree "unstable" limit, no drag)."""
         base: dict = {}
         if scenario == "speed_change":
-            base = dict(flight_gains=FlightGains.default().with_(max_tilt_deg=85.0), unstable_tilt_deg=25.0)
+            base = dict(flight_gains=FlightGains.default().with_(max_tilt_deg=85.0), unstable_tilt_deg=25.0,
+                        air_drag_cda=SPEED_CHANGE_CDA)
         base.update(changes)
         return cls(scenario=scenario, **base)
 
@@ -302,6 +314,36 @@ def load_cascade_detector(path: str | os.PathLike | None, width: int = 400, heig
 
 
 # ----------------------------------------------------------------------------- blocks
+#: drag area of the 0.65 kg airframe in the speed_change configuration [m^2] (a small quad
+#: seen edge-on: about 0.02 m^2 of frontal area, C_d ~ 0.3)
+SPEED_CHANGE_CDA = 0.0065
+
+
+class DragQuadrotor:
+    """A vehicle block: the quad-rotor with quadratic air drag ``F = -1/2 rho C_d A |v| v``.
+
+    The drag is applied after each RK4 step of the wrapped model as an implicit (always
+    stable) velocity update ``v <- v / (1 + k |v| h)``, k = rho C_d A / (2 m): first-order
+    operator splitting, exact enough at the 1 kHz step. cda [m^2]; rho [kg/m^3]."""
+
+    def __init__(self, quad: Quadrotor, cda: float, rho: float = 1.2) -> None:
+        if not (math.isfinite(cda) and cda >= 0 and math.isfinite(rho) and rho > 0):
+            raise ValueError(f"cda must be >= 0 m^2 and rho > 0 kg/m^3, got {cda!r}, {rho!r}")
+        self.quad, self.params = quad, quad.params
+        self.k = 0.5 * rho * cda / quad.params.m
+
+    def _inputs(self, *w):
+        return self.quad._inputs(*w)
+
+    def _rk4_full(self, s, inputs, h):
+        n = self.quad._rk4_full(s, inputs, h)
+        vx, vy, vz = n[3], n[4], n[5]
+        f = 1.0 / (1.0 + self.k * math.sqrt(vx * vx + vy * vy + vz * vz) * h)
+        n = list(n)
+        n[3], n[4], n[5] = vx * f, vy * f, vz * f
+        return n
+
+
 @dataclass
 class Blocks:
     """The replaceable parts of the loop (see the module doc). None = the default."""
@@ -346,6 +388,8 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
         b.controller = FlightController(gains=config.flight_gains)
     if b.vehicle is None:
         b.vehicle = Quadrotor(b.controller.params)
+        if config.air_drag_cda > 0:
+            b.vehicle = DragQuadrotor(b.vehicle, config.air_drag_cda)
     return b
 
 

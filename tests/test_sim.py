@@ -200,3 +200,28 @@ def test_replay_html_opens_in_headless_chromium(short_flight, tmp_path):
     # not blank: many distinct colours, and the sky/ground split of the scene
     assert len(np.unique(img.reshape(-1, 3) // 8, axis=0)) > 50
     assert img.std() > 10
+
+
+def test_drag_vehicle_matches_the_analytic_quadratic_drag_decay():
+    """Hovering rotors, horizontal speed v0: with quadratic drag only, dv/dt = -k v^2 gives
+    v(t) = v0 / (1 + k v0 t) (analytic), k = rho C_d A / (2 m)."""
+    from matfly_core.drone import Quadrotor
+    from matfly_core.sim import DragQuadrotor
+    q = Quadrotor()
+    veh = DragQuadrotor(q, cda=0.01)
+    s = [0.0, 0.0, 10.0, 20.0, 0.0, 0.0] + [0.0] * 6
+    inputs = veh._inputs(*q.hover_rotor_speeds())
+    h, n = 1e-3, 2000
+    for _ in range(n):
+        s = veh._rk4_full(s, inputs, h)
+    k = 0.5 * 1.2 * 0.01 / q.params.m
+    assert s[3] == pytest.approx(20.0 / (1 + k * 20.0 * n * h), rel=2e-3)
+    with pytest.raises(ValueError):
+        FlightConfig(air_drag_cda=-1.0)
+
+
+def test_speed_change_configuration():
+    cfg = FlightConfig.for_scenario("speed_change")
+    assert cfg.flight_gains.max_tilt_deg == 85.0 and cfg.unstable_tilt_deg == 25.0
+    assert cfg.air_drag_cda > 0
+    assert FlightConfig.for_scenario("object_tracking") == FlightConfig()
