@@ -62,13 +62,15 @@ def run(quick: bool = False) -> list[Row]:
         out = tmp / "haar.xml"
         dt, peak_gb, rep = _train_child(data, out, extra)
         full = case.startswith("default")
-        rows.append(Row("train", case, "training time", dt / 60, "min",
-                        peer="opencv_traincascade 3.4 (issue: 3 stages, 700+1400 samples)", peer_value=15.7,
-                        ratio=15.7 / (dt / 60), target="< 10 min" if full else None, ok=(dt < 600) if full else None,
+        peer = "opencv_traincascade 3.4 (quoted in issue 6: 3 stages, 700+1400 samples)" if full else None
+        rows.append(Row("train", case, "training time", dt / 60, "min", peer=peer,
+                        peer_value=15.7 if full else None, ratio=15.7 / (dt / 60) if full else None,
+                        target="< 10 min" if full else None, ok=(dt < 600) if full else None,
                         extra={"stop_reason": rep.get("stop_reason"), "pool_size": rep.get("pool_size"),
                                "n_features_total": rep.get("n_features_total")}))
-        rows.append(Row("train", case, "peak memory", peak_gb, "GB", peer="opencv_traincascade 3.4 (issue)",
-                        peer_value=19.0, ratio=19.0 / max(peak_gb, 1e-9), target="< 8 GB" if full else None,
+        rows.append(Row("train", case, "peak memory", peak_gb, "GB", peer=peer,
+                        peer_value=19.0 if full else None, ratio=19.0 / max(peak_gb, 1e-9) if full else None,
+                        target="< 8 GB" if full else None,
                         ok=(peak_gb < 8) if full else None))
         rows.append(Row("train", case, "feature pool", float(rep.get("pool_size", 0)), "features",
                         extra={"of": rep.get("n_features_total")}))
