@@ -56,12 +56,12 @@ def cascade_to_xml(c: Cascade) -> str:
     out = ['<?xml version="1.0"?>', "<opencv_storage>", "<cascade>",
            "  <stageType>BOOST</stageType>", f"  <featureType>{c.feature_type}</featureType>",
            f"  <height>{H}</height>", f"  <width>{W}</width>", "  <stageParams>"]
-    for k, v in sp.items():
-        out.append(f"    <{k}>{_f(v) if isinstance(v, float) else v}</{k}>")
+    for k, v in sp.items():  # training settings: doubles, written as such
+        out.append(f"    <{k}>{repr(float(v)) if isinstance(v, float) else v}</{k}>")
     out.append("  </stageParams>")
     out.append("  <featureParams>")
     for k, v in fp.items():
-        out.append(f"    <{k}>{_f(v) if isinstance(v, float) else v}</{k}>")
+        out.append(f"    <{k}>{repr(float(v)) if isinstance(v, float) else v}</{k}>")
     out.append("  </featureParams>")
     out.append(f"  <stageNum>{len(c.stages)}</stageNum>")
     out.append("  <stages>")
