@@ -38,7 +38,7 @@ It is written into ``DIR/.partial-<fingerprint>/`` and moved into place at the e
 ``meta.json`` arrives last and marks the dataset complete. An interrupted run with the same
 parameters resumes from the chunks already written (their PNG hashes are verified); a
 folder holding a different dataset is refused unless ``force``. Frames are rendered by a
-process pool (fork); every frame depends only on its index and the seed, so the bytes do
+process pool (fork, or spawn inside a Jupyter kernel); every frame depends only on its index and the seed, so the bytes do
 not depend on the number of workers.
 """
 from __future__ import annotations
@@ -347,6 +347,28 @@ def _fingerprint(params: AcquireParams, whash: str, renderer_name: str) -> str:
 _STATE: dict = {}   # set in the parent before the pool forks; read by the workers
 
 
+def _init_worker(state: dict) -> None:
+    """Pool initializer for spawned workers: receive the parent's state by pickle."""
+    _STATE.clear()
+    _STATE.update(state)
+
+
+def _worker_pool(n_workers: int):
+    """A process pool whose workers see ``_STATE``.
+
+    Forking is cheap (the workers inherit ``_STATE``), but forking a process that runs other
+    threads - a Jupyter kernel does (its I/O and heartbeat threads) - can deadlock the child
+    on a lock held at the moment of the fork. So fork only a single-threaded process;
+    otherwise spawn fresh interpreters and hand them the state by pickle. Both give the same
+    bytes: every frame depends only on its index and the seed.
+    """
+    import multiprocessing as mp
+    import threading
+    if threading.active_count() == 1 and "fork" in mp.get_all_start_methods():
+        return mp.get_context("fork").Pool(n_workers)
+    return mp.get_context("spawn").Pool(n_workers, initializer=_init_worker, initargs=(dict(_STATE),))
+
+
 def _png_bytes(rgb: np.ndarray) -> bytes:
     ok, buf = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2BGR), PNG_PARAMS)
     if not ok:
@@ -365,7 +387,6 @@ def _render_chunk(task: tuple[str, int, int]) -> dict:
     kind, start, stop = task
     st = _STATE
     world, render, part = st["world"], st["render"], st["partial"]
-    cv2.setNumThreads(1)
     frames = []
     for k in range(start, stop):
         if kind == "pos":
@@ -595,9 +616,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
                 records[(t[0], t[1])] = rec
                 bar.update(t[2] - t[1])
         else:
-            import multiprocessing as mp
-            ctx = mp.get_context("fork")
-            with ctx.Pool(n_workers) as pool:
+            with _worker_pool(n_workers) as pool:
                 for rec in pool.imap_unordered(_render_chunk, todo, chunksize=1):
                     records[(rec["kind"], rec["start"])] = rec
                     bar.update(rec["stop"] - rec["start"])

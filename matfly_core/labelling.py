@@ -24,6 +24,7 @@ class ``gray <= t`` and the bright class ``gray > t`` (the convention of
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import io
 import json
@@ -663,8 +664,24 @@ def _read_rgb(path: Path) -> np.ndarray:
 _JOB: dict = {}   # the labelling job, set before the pool forks
 
 
-def _label_chunk(span: tuple[int, int]) -> list[tuple]:
+@contextlib.contextmanager
+def cv2_single_threaded():
+    """OpenCV's own thread pool off while forked workers run, restored afterwards.
+
+    A child forked while OpenCV's worker threads exist inherits a pool whose threads are
+    gone: its first parallel OpenCV call (or ``cv2.setNumThreads``) then waits for them
+    forever. Shrinking the pool to one thread in the parent *before* forking avoids that
+    (and the workers are the parallelism anyway).
+    """
+    prev = cv2.getNumThreads()
     cv2.setNumThreads(1)
+    try:
+        yield
+    finally:
+        cv2.setNumThreads(prev)
+
+
+def _label_chunk(span: tuple[int, int]) -> list[tuple]:
     root, paths, params = _JOB["root"], _JOB["paths"], _JOB["params"]
     out = []
     for p in paths[span[0]:span[1]]:
@@ -701,7 +718,7 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
                 bar.update(sp[1] - sp[0])
         else:
             import multiprocessing as mp
-            with mp.get_context("fork").Pool(min(n_workers, len(spans))) as pool:
+            with cv2_single_threaded(), mp.get_context("fork").Pool(min(n_workers, len(spans))) as pool:
                 for sp, part in zip(spans, pool.imap(_label_chunk, spans)):
                     results.extend(part)
                     bar.update(sp[1] - sp[0])
