@@ -57,8 +57,9 @@ REPO = Path(__file__).resolve().parent.parent
 #: the small cascade shipped with the repository (built by ``assets/build_cascade.py``)
 DEFAULT_CASCADE = REPO / "assets" / "cascades" / "car_400x300.xml"
 VISION_MODES = ("ground_truth", "cascade")
-#: per-frame timing columns of the log, seconds
-BLOCK_NAMES = ("scene", "render", "detect", "track", "reference", "control", "dynamics")
+#: per-frame timing columns of the log, seconds ("truth": the ground-truth bookkeeping of the
+#: log - every car's true box and the followed car's visible share - not part of the loop)
+BLOCK_NAMES = ("scene", "render", "detect", "track", "reference", "control", "dynamics", "truth")
 
 
 # ----------------------------------------------------------------------------- config
@@ -481,8 +482,11 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
         frame = renderer.render(world, cam)
         t2 = time.perf_counter()
         tm[0], tm[1] = t1 - t0, t2 - t1
+        t_truth = time.perf_counter()
         truth_all = [frame.bbox(i) for i in car_ids]
         truth = truth_all[car_names.index(followed)]
+        visible = frame.visible_fraction(target_id) if truth is not None else 0.0
+        tm[7] = time.perf_counter() - t_truth
         obs = vision.observe(frame, target_id)
         tm[2], tm[3] = obs.t_detect, obs.t_track
         t3 = time.perf_counter()
@@ -512,7 +516,7 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
         L["range_m"].append(rout.range_m)
         L["target_estimate"].append(rout.target)
         L["lost"].append(rout.lost)
-        L["visible_fraction"].append(frame.visible_fraction(target_id) if truth is not None else 0.0)
+        L["visible_fraction"].append(visible)
         if on_frame is not None:
             on_frame(k, frame, obs, truth, rout)
         no_box = no_box + 1 if obs.box is None else 0
