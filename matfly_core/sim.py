@@ -737,7 +737,7 @@ def plot_trajectory(result: FlightResult, path: Path) -> Path:
     R = log["reference"]
     fig = Figure(figsize=(9, 7.5), dpi=100)
     ax1, ax2, ax3 = fig.add_subplot(3, 1, 1), fig.add_subplot(3, 1, 2), fig.add_subplot(3, 1, 3)
-    names = list(log["car_names"])
+    names = [str(n) for n in log["car_names"]]
     for j, n in enumerate(names):
         P = log["cars_position"][:, j]
         ax1.plot(P[:, 0], P[:, 1], color="tab:blue" if n == result.summary["followed_car"] else "tab:olive",
