@@ -14,9 +14,9 @@ of the drone (forward h = (cos psi, sin psi, 0), left l = (-sin psi, cos psi, 0)
 
 **Position part**:
 
-    e_x  = d_fwd - d_ref   [m]          (paper: A_ref - A [px^2])
-    x_r  = K_P_x e_x + K_I_x sum(e_x) dt             metres ahead of the drone (along h)
-    y_r  = K_P_y e_y + K_I_y sum(e_y) dt             metres to its left (along l), e_y = d_left
+    (e_x, e_y) = stand-off point - drone, in the heading frame [m]   (paper: e_x = A_ref - A [px^2])
+    x_r  = K_P_x e_x + K_I_x sum(e_x) dt             metres ahead of the drone (along h), |x_r| <= max_offset_m
+    y_r  = K_P_y e_y + K_I_y sum(e_y) dt             metres to its left (along l), |y_r| <= max_offset_m
     z_r  = z_0 + K_P_z theta_r + K_I_z sum(theta_r) dt + K_D_z d(theta_r)/dt     altitude [m]
 
     reference position = drone + x_r h + y_r l (horizontal), altitude z_r, yaw psi_r,
