@@ -135,20 +135,26 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from .hog import HogDetector
     root = _dataset(args.dir)
     window = parse_window(args.window)
+    eval_size = parse_window(args.eval_min_size) if args.eval_min_size else window
     pos_all = [r["path"] for r in read_labels(root, "truth")]
     neg_all = _neg_paths(root)
     if args.test:
         test_root = _dataset(args.test)
         pos_train, neg_train = set(pos_all), set(neg_all)
         frames = _eval_frames(test_root, {r["path"] for r in read_labels(test_root, "truth")},
-                              set(_neg_paths(test_root)), window, args.min_beta_eval)
+                              set(_neg_paths(test_root)), eval_size, args.min_beta_eval)
     else:
         pos_train, pos_test = split_frames(pos_all, args.holdout, args.seed)
         neg_train, neg_test = split_frames(neg_all, args.holdout, args.seed + 1)
-        frames = _eval_frames(root, pos_test, neg_test, window, args.min_beta_eval)
+        frames = _eval_frames(root, pos_test, neg_test, eval_size, args.min_beta_eval)
     if not frames:
         raise ValueError("no held-out frames to evaluate on")
-    runs = [("haar", "truth"), ("lbp", "truth"), ("hog", "truth"), ("haar", "auto")]
+    runs = []
+    for item in args.runs.split(","):
+        feature, _, labels = item.strip().partition(":")
+        if feature not in ("haar", "lbp", "hog") or labels not in ("truth", "auto"):
+            raise ValueError(f"--runs item {item!r} must be FEATURE:LABELS with haar|lbp|hog and truth|auto")
+        runs.append((feature, labels))
     out = Path(args.out)
     results = []
     for feature, labels in runs:
@@ -161,7 +167,9 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         _save(obj, feature, path)
         det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
         ev = evaluate(det, frames, args.fusion, name=f"{feature}/{labels}")
+        other = {f: evaluate(det, frames, f).metrics["hit_rate"] for f in ("max", "average", "matfly") if f != args.fusion}
         m = dict(ev.metrics, detector=feature, labels=labels, train_seconds=t_train,
+                 hit_rate_other_fusions=other,
                  n_weak=(obj.n_weak if feature != "hog" else None))
         results.append(m)
         print(f"[compare] {feature}/{labels}: hit {m['hit_rate']:.3f}, false box (neg) {m['false_box_rate_neg']:.3f}, "
@@ -207,6 +215,10 @@ def register_cli(sub) -> None:
     q.add_argument("--holdout", type=float, default=0.2, help="share of frames held out (default 0.2)")
     q.add_argument("--min-beta-eval", type=float, default=60.0, help="flight-like test views: beta >= this (deg)")
     q.add_argument("--fusion", default="max", choices=["max", "average", "matfly"])
+    q.add_argument("--runs", default="haar:truth,lbp:truth,hog:truth,haar:auto",
+                   help="detectors to train and score, FEATURE:LABELS comma-separated")
+    q.add_argument("--eval-min-size", default=None,
+                   help="test positives: car at least this WxH (default: the window)")
     q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
     _common(q)
     q.set_defaults(func=_cmd_compare)

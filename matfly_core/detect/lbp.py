@@ -77,17 +77,17 @@ def _codes(corner_vals: np.ndarray) -> np.ndarray:
     centre = cell[:, 1, 1]
     code = np.zeros(centre.shape, np.uint8)
     for r, col, bit in _BIT_CELLS:
-        code |= np.where(cell[:, r, col] >= centre, np.uint8(bit), np.uint8(0))
+        code |= (cell[:, r, col] >= centre).view(np.uint8) * np.uint8(bit)
     return code
 
 
-def codes_from_columns(cols: np.ndarray, f: LBPFeatures, stride: int, chunk: int = 512) -> np.ndarray:
+def codes_from_columns(cols: np.ndarray, f: LBPFeatures, stride: int, chunk: int = 128) -> np.ndarray:
     """Codes of many samples: cols (P, n) sum tables one column per sample -> (n_features, n) uint8."""
     off = lbp_corner_offsets(f, stride)
     out = np.empty((len(f), cols.shape[1]), np.uint8)
     for a in range(0, len(f), chunk):
         b = min(a + chunk, len(f))
-        out[a:b] = _codes(cols[off[a:b]].astype(np.int64))
+        out[a:b] = _codes(cols[off[a:b]])  # int32 sums: a window sums to < 2^31
     return out
 
 
