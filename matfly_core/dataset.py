@@ -34,12 +34,12 @@ On disk (:func:`acquire`), a folder a person can browse::
     negatives.txt              one negative path a line
     meta.json                  parameters, camera, car, poses, seed, versions, fingerprint
 
-It is written into ``DIR/.partial-<fingerprint>/`` and moved into place at the end;
+It is written into ``DIR/.partial-<hash>/`` and moved into place at the end;
 ``meta.json`` arrives last and marks the dataset complete. An interrupted run with the same
 parameters resumes from the chunks already written (their PNG hashes are verified); a
 folder holding a different dataset is refused unless ``force``. Frames are rendered by a
-process pool (fork, or spawn inside a Jupyter kernel); every frame depends only on its index and the seed, so the bytes do
-not depend on the number of workers.
+process pool (fork, or spawn inside a Jupyter kernel); every frame depends only on its
+index and the seed, so the bytes do not depend on the number of workers.
 """
 from __future__ import annotations
 
@@ -338,6 +338,17 @@ def _versions() -> dict:
             "format": DATASET_FORMAT}
 
 
+def _code_sha(renderer) -> str:
+    """sha256 of this module's source and of the renderer's module source."""
+    import sys
+    h = hashlib.sha256(Path(__file__).read_bytes())
+    mod = sys.modules.get(getattr(renderer, "__module__", ""), None)
+    f = getattr(mod, "__file__", None)
+    if f and Path(f).is_file():
+        h.update(Path(f).read_bytes())
+    return h.hexdigest()
+
+
 def _fingerprint(params: AcquireParams, whash: str, renderer_name: str) -> str:
     doc = {"params": asdict(params), "world": whash, "versions": _versions(), "renderer": renderer_name}
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
@@ -582,7 +593,9 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
         raise ValueError(f"{str(out)!r} holds dataset files but no meta.json (not made by acquire, or "
                          f"damaged); choose another folder or pass --force to replace them")
 
-    part = out / f".partial-{fp[:16]}"
+    # the partial folder is named by the fingerprint *and* the code that renders, so a run
+    # resumed after the library changed restarts instead of mixing old and new frames
+    part = out / f".partial-{hashlib.sha256((fp + _code_sha(renderer)).encode()).hexdigest()[:16]}"
     out.mkdir(parents=True, exist_ok=True)
     _clean_partials(out, keep=part.name)
     for sub in ("positives", "negatives", "chunks"):
@@ -616,7 +629,8 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
                 records[(t[0], t[1])] = rec
                 bar.update(t[2] - t[1])
         else:
-            with _worker_pool(n_workers) as pool:
+            from .labelling import cv2_single_threaded
+            with cv2_single_threaded(), _worker_pool(n_workers) as pool:
                 for rec in pool.imap_unordered(_render_chunk, todo, chunksize=1):
                     records[(rec["kind"], rec["start"])] = rec
                     bar.update(rec["stop"] - rec["start"])

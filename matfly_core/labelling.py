@@ -681,6 +681,22 @@ def cv2_single_threaded():
         cv2.setNumThreads(prev)
 
 
+def _init_job(job: dict) -> None:
+    _JOB.clear()
+    _JOB.update(job)
+
+
+def _job_pool(n_workers: int):
+    """Fork when this process runs no other thread (cheap, the workers inherit ``_JOB``);
+    otherwise (a Jupyter kernel runs I/O threads, and forking a threaded process can leave
+    a lock held forever in the child) spawn fresh workers and send them the job."""
+    import multiprocessing as mp
+    import threading
+    if threading.active_count() == 1 and "fork" in mp.get_all_start_methods():
+        return mp.get_context("fork").Pool(n_workers)
+    return mp.get_context("spawn").Pool(n_workers, initializer=_init_job, initargs=(dict(_JOB),))
+
+
 def _label_chunk(span: tuple[int, int]) -> list[tuple]:
     root, paths, params = _JOB["root"], _JOB["paths"], _JOB["params"]
     out = []
@@ -717,8 +733,7 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
                 results.extend(_label_chunk(sp))
                 bar.update(sp[1] - sp[0])
         else:
-            import multiprocessing as mp
-            with cv2_single_threaded(), mp.get_context("fork").Pool(min(n_workers, len(spans))) as pool:
+            with cv2_single_threaded(), _job_pool(min(n_workers, len(spans))) as pool:
                 for sp, part in zip(spans, pool.imap(_label_chunk, spans)):
                     results.extend(part)
                     bar.update(sp[1] - sp[0])
