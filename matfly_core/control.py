@@ -642,3 +642,11 @@ class StandoffReference:
         s[0:3] = self.ref_xyz[0]
         s[8] = self.yaw_ref
         return s
+
+
+# The image-based reference generator of the paper (e_u, e_v and the box area -> x_r, y_r,
+# z_r, yaw_r) is the outer loop of this controller; it lives in matfly_core.reference and
+# is re-exported here, where the design places it. (Imported last: it builds on Reference.)
+from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput  # noqa: E402
+
+__all__ += ["ReferenceGains", "ReferenceGenerator", "ReferenceOutput"]

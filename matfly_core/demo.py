@@ -1,20 +1,20 @@
 """``python -m matfly_core demo``: the headless main job (``make demo``).
 
-For now it shows the world and the camera: the drone's start view (4 m up, 15 m behind
-the parked car, the camera on its :class:`~matfly_core.camera.CameraMount`), its depth
-and object-id images, a fly-around (the drone circling the car at 15 m radius and 4 m
-height, looking at it), a video of the fly-around, and a MeshCat scene (static HTML, no
-server) with the drone and its camera frustum flying the same circle. The closed-loop
-chapter turns this into the full flight.
+The object-tracking example end to end: the blue ESP-on car drives the ISO double lane
+change while the drone, starting 4 m up and 15 m behind it, finds it with the shipped Haar
+cascade (``assets/cascades/car_400x300.xml``), tracks it with CAMShift and follows it for
+33 s (:func:`matfly_core.sim.write_flight`). Beside the flight it renders a preview of the
+world and the camera (:func:`run_demo`): the start view, its depth and object ids, a
+fly-around of the parked car, and a MeshCat scene.
 
 Output folder (``--out``, default ``runs/demo``)::
 
-    start_view.png   start_depth.png   start_ids.png
-    flyaround/frame_000.png ...        flyaround.mp4 (H.264, yuv420p) or flyaround.gif
-    scene.html       summary.json
+    log.npz  summary.json  onboard.mp4  replay.html  trajectory.png      (the flight)
+    world/start_view.png  world/start_depth.png  world/start_ids.png
+    world/flyaround/frame_000.png ...  world/flyaround.mp4  world/scene.html  world/summary.json
 
-The folder is written under a temporary name next to the target and renamed at the
-end, replacing the old folder whole, so a rerun never mixes old and new results and an
+Everything is written under a temporary name next to the target and renamed at the end,
+replacing the old folder whole, so a rerun never mixes old and new results and an
 interrupted run leaves the previous results intact.
 """
 from __future__ import annotations
@@ -31,8 +31,9 @@ import numpy as np
 
 from .camera import Camera, CameraMount
 from .frames import pose_from_xyz_euler
+from .io import fresh_tmp_dir, replace_dir
 
-__all__ = ["DemoParams", "run_demo", "register_cli", "colorize_depth", "colorize_ids",
+__all__ = ["DemoParams", "run_demo", "run_main_job", "register_cli", "colorize_depth", "colorize_ids",
            "flyaround_poses", "START_POSE"]
 
 #: the drone's start pose: 15 m behind the car (at the origin), 4 m up, facing +X
@@ -144,26 +145,8 @@ def _write_video(path_mp4: Path, frames: list[np.ndarray], fps: float) -> Path:
         return gif
 
 
-def _fresh_tmp_dir(out: Path) -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir()
-    return tmp
 
 
-def _replace_dir(tmp: Path, out: Path) -> None:
-    """Put ``tmp`` in the place of ``out`` (the old folder is removed whole)."""
-    old = None
-    if out.exists():
-        old = out.parent / f".{out.name}.old-{os.getpid()}"
-        if old.exists():
-            shutil.rmtree(old)
-        os.replace(out, old)
-    os.replace(tmp, out)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
 
 
 def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
@@ -180,7 +163,7 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
     if out.exists() and not out.is_dir():
         raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
     say = print if verbose else (lambda *a, **k: None)
-    tmp = _fresh_tmp_dir(out)
+    tmp = fresh_tmp_dir(out)
     try:
         world = default_world(seed=params.seed)
         car_id = world.object_ids["car"]
@@ -242,7 +225,7 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
         }
         summary["files"] = sorted(set(summary["files"]) | {"summary.json"})
         (tmp / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
-        _replace_dir(tmp, out)
+        replace_dir(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
@@ -250,25 +233,62 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
     return summary
 
 
+def run_main_job(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
+                 vision: str = "cascade", duration: float | None = None,
+                 verbose: bool = False) -> dict:
+    """The object-tracking flight plus the world preview in ``out`` (see the module doc);
+    returns the flight's summary. Bad input fails before anything is flown or written."""
+    from .sim import FlightConfig, default_blocks, write_flight
+
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
+    kw = {} if duration is None else {"duration": duration}
+    config = FlightConfig(scenario="object_tracking", vision=vision, width=params.width,
+                          height=params.height, seed=params.seed, **kw)
+    default_blocks(config)                       # validate the whole loop before writing
+    tmp = fresh_tmp_dir(out)
+    try:
+        result = write_flight(config, tmp, progress=verbose)
+        run_demo(tmp / "world", params, verbose=verbose)
+        replace_dir(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return result.summary
+
+
 # --------------------------------------------------------------------- command line
 def _cmd(args: argparse.Namespace) -> int:
     params = DemoParams(width=args.width, height=args.height, frames=args.frames, fps=args.fps,
                         seed=args.seed)
-    summary = run_demo(args.out, params, verbose=True)
-    print(json.dumps({k: summary[k] for k in ("frames", "fps", "triangles", "render_ms_per_frame",
-                                              "start_car_bbox", "video")}))
+    if args.preview_only:
+        summary = run_demo(args.out, params, verbose=True)
+        print(json.dumps({k: summary[k] for k in ("frames", "fps", "triangles", "render_ms_per_frame",
+                                                  "start_car_bbox", "video")}))
+        return 0
+    summary = run_main_job(args.out, params, vision=args.vision, duration=args.duration, verbose=True)
+    keys = ("status", "ended_at_s", "sim_s", "wall_s", "tracked_fraction", "standoff_rms_m")
+    print(json.dumps({k: summary.get(k) for k in keys}))
+    print(f"wrote {args.out}/ (flight: summary.json, log.npz, onboard.mp4, replay.html, "
+          f"trajectory.png; world preview: world/)")
     return 0
 
 
 def register_cli(subparsers) -> None:
     """Add the ``demo`` sub-command."""
     d = DemoParams()
-    p = subparsers.add_parser("demo", help="the main job, headless: start view, fly-around, 3D scene in runs/demo/",
+    p = subparsers.add_parser("demo", help="the main job, headless: the object-tracking flight and a world preview in runs/demo/",
                               description=__doc__.split("\n\n")[0])
     p.add_argument("--out", default="runs/demo", help="output folder (replaced whole), default runs/demo")
     p.add_argument("--width", type=int, default=d.width, help="image width, pixels")
     p.add_argument("--height", type=int, default=d.height, help="image height, pixels")
     p.add_argument("--frames", type=int, default=d.frames, help="fly-around frames (one circle)")
     p.add_argument("--fps", type=float, default=d.fps, help="video / animation frame rate")
-    p.add_argument("--seed", type=int, default=d.seed, help="seed of the world's clutter")
+    p.add_argument("--seed", type=int, default=d.seed, help="seed of the world's clutter and the flight")
+    p.add_argument("--vision", choices=("cascade", "ground_truth"), default="cascade",
+                   help="the flight's vision: the shipped cascade + CAMShift (default) or true boxes")
+    p.add_argument("--duration", type=float, default=None, help="flight length, s (default: the scenario's 33 s)")
+    p.add_argument("--preview-only", action="store_true",
+                   help="only the world preview (start view, fly-around, 3D scene), no flight")
     p.set_defaults(func=_cmd)

@@ -1,7 +1,8 @@
-"""Atomic file writes: a temporary name in the same folder, then a rename."""
+"""Atomic writes: a temporary name in the same folder, then a rename (files and whole folders)."""
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from pathlib import Path
 from typing import Callable
@@ -42,3 +43,30 @@ def atomic_write_with(path: str | Path, writer: Callable[[str], object], suffix:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def fresh_tmp_dir(out: str | Path) -> Path:
+    """An empty temporary folder beside ``out`` (``.NAME.tmp-PID``), to fill and then
+    :func:`replace_dir` into place."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir()
+    return tmp
+
+
+def replace_dir(tmp: str | Path, out: str | Path) -> None:
+    """Put folder ``tmp`` in the place of ``out``; the old ``out`` is removed whole, so a
+    rerun never mixes old and new results."""
+    tmp, out = Path(tmp), Path(out)
+    old = None
+    if out.exists():
+        old = out.parent / f".{out.name}.old-{os.getpid()}"
+        if old.exists():
+            shutil.rmtree(old)
+        os.replace(out, old)
+    os.replace(tmp, out)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)

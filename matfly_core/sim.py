@@ -46,6 +46,7 @@ from .control import FlightController, FlightGains, Reference
 from .drone import Quadrotor
 from .frames import euler_zyx_to_matrix
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
+from .io import fresh_tmp_dir, replace_dir
 from .track import iou as box_iou
 
 __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "SelectorVision",
@@ -797,25 +798,8 @@ def save_replay(result: FlightResult, path: Path, rate: float = 10.0) -> Path:
     return path
 
 
-def _fresh_tmp(out: Path) -> Path:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir()
-    return tmp
 
 
-def _replace_dir(tmp: Path, out: Path) -> None:
-    old = None
-    if out.exists():
-        old = out.parent / f".{out.name}.old-{os.getpid()}"
-        if old.exists():
-            shutil.rmtree(old)
-        os.replace(out, old)
-    os.replace(tmp, out)
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
 
 
 def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | None = None,
@@ -828,7 +812,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     if out.exists() and not out.is_dir():
         raise ValueError(f"flight output {str(out)!r} exists and is not a folder")
     b = default_blocks(config, blocks)              # all bad input fails here
-    tmp = _fresh_tmp(out)
+    tmp = fresh_tmp_dir(out)
     try:
         sink = _VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
         try:
@@ -847,7 +831,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
         res.summary["files"] = sorted(p.name for p in tmp.iterdir()) + ["summary.json"]
         (tmp / "summary.json").write_text(json.dumps(res.summary, indent=2, default=_json_default) + "\n",
                                           encoding="utf-8")
-        _replace_dir(tmp, out)
+        replace_dir(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
