@@ -95,12 +95,14 @@ class TwoCarsParams:
     """A red ESP-on car (followed) and a yellow ESP-off car offset from it.
 
     offset: a name of :data:`VR_OFFSETS` ("same", "ahead", "side", "ahead_left") or a
-    VR-axes triple [x, y_up, z] (m).
+    VR-axes triple [x, y_up, z] (m). Default "ahead_left" (0.5 m ahead, 2.5 m to the left):
+    the offset with which the yellow car hides about half of the followed red car in the
+    onboard view during the lane change, so the selector has an occlusion to recover from.
     """
 
     seed: int = 0
     duration: float = 33.0
-    offset: str | tuple[float, float, float] = "ahead"
+    offset: str | tuple[float, float, float] = "ahead_left"
     mu: float = _car.LANE_CHANGE_MU
     top_speed: float = 22.2
 
