@@ -94,3 +94,14 @@ def test_bad_boost_params():
         BoostParams(min_hit_rate=1.5)
     with pytest.raises(ValueError, match="positives and negatives"):
         train_stage(np.zeros((2, 5), np.float32), np.ones(5))
+
+
+def test_weight_trimming_keeps_the_heaviest_share():
+    from matfly_core.detect.boost import _trim
+    rng = np.random.default_rng(4)
+    w = rng.exponential(size=500)
+    t = _trim(w, 0.95)
+    kept = t > 0
+    assert t[kept].sum() >= 0.95 * w.sum()                 # at least the asked share survives
+    assert w[kept].min() >= w[~kept].max()                  # and it is the heaviest samples
+    assert np.array_equal(_trim(w, 1.0), w)
