@@ -200,5 +200,8 @@ def test_fusion_rules():
     assert fuse_boxes(boxes, "matfly") == (2, 2, 20, 20)   # (5,5,30,8) is not taller; (1,1,15,25) not wider
     assert fuse_boxes(boxes, "average") == (2, 2, 19, 16)
     assert fuse_boxes([], "max") is None
+    assert fuse_boxes(boxes, "strongest", [1, 5, 2, 3]) == (5, 5, 30, 8)
+    with pytest.raises(ValueError, match="score"):
+        fuse_boxes(boxes, "strongest")
     with pytest.raises(ValueError):
         fuse_boxes(boxes, "median")

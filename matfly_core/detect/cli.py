@@ -167,7 +167,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         _save(obj, feature, path)
         det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
         ev = evaluate(det, frames, args.fusion, name=f"{feature}/{labels}")
-        other = {f: evaluate(det, frames, f).metrics["hit_rate"] for f in ("max", "average", "matfly") if f != args.fusion}
+        other = {f: evaluate(det, frames, f).metrics["hit_rate"]
+                 for f in ("max", "average", "matfly", "strongest") if f != args.fusion}
         m = dict(ev.metrics, detector=feature, labels=labels, train_seconds=t_train,
                  hit_rate_other_fusions=other,
                  n_weak=(obj.n_weak if feature != "hog" else None))
@@ -214,7 +215,7 @@ def register_cli(sub) -> None:
     q.add_argument("--test", default=None, help="a separate test dataset folder (default: a held-out split)")
     q.add_argument("--holdout", type=float, default=0.2, help="share of frames held out (default 0.2)")
     q.add_argument("--min-beta-eval", type=float, default=60.0, help="flight-like test views: beta >= this (deg)")
-    q.add_argument("--fusion", default="max", choices=["max", "average", "matfly"])
+    q.add_argument("--fusion", default="max", choices=["max", "average", "matfly", "strongest"])
     q.add_argument("--runs", default="haar:truth,lbp:truth,hog:truth,haar:auto",
                    help="detectors to train and score, FEATURE:LABELS comma-separated")
     q.add_argument("--eval-min-size", default=None,

@@ -20,7 +20,8 @@ the fusion of a frame's boxes into one.
 
 Fusion (:func:`fuse_boxes`): the paper keeps one box per frame, the "maximum" (largest)
 or the "average" box; MAT-Fly's code keeps a box only if both its width and height are
-larger than those of the box kept so far (``"matfly"``).
+larger than those of the box kept so far (``"matfly"``); ``"strongest"`` keeps the box
+that groups the most raw windows (ours, not the paper's).
 """
 from __future__ import annotations
 
@@ -38,7 +39,7 @@ __all__ = ["Box", "Detector", "CascadeDetector", "Cv2CascadeDetector", "fuse_box
            "opencv_scales", "clip_boxes", "FUSIONS"]
 
 Box = tuple[int, int, int, int]
-FUSIONS = ("max", "average", "matfly")
+FUSIONS = ("max", "average", "matfly", "strongest")
 
 
 class Detector(Protocol):
@@ -218,9 +219,10 @@ def clip_boxes(boxes: list[Box], size: tuple[int, int]) -> list[Box]:
     return out
 
 
-def fuse_boxes(boxes: list[Box], how: str = "max") -> Box | None:
-    """One box from a frame's boxes: "max" (largest area), "average" (mean x, y, w, h) or
-    "matfly" (scan in order, keep a box only if both its width and height are larger)."""
+def fuse_boxes(boxes: list[Box], how: str = "max", scores: list[float] | None = None) -> Box | None:
+    """One box from a frame's boxes: "max" (largest area), "average" (mean x, y, w, h),
+    "matfly" (scan in order, keep a box only if both its width and height are larger) or
+    "strongest" (the highest score, e.g. the most raw windows grouped; needs ``scores``)."""
     if how not in FUSIONS:
         raise ValueError(f"fusion {how!r} not allowed; allowed: {', '.join(FUSIONS)}")
     boxes = [tuple(int(v) for v in b) for b in boxes]
@@ -231,6 +233,10 @@ def fuse_boxes(boxes: list[Box], how: str = "max") -> Box | None:
     if how == "average":
         a = np.mean(np.array(boxes, float), axis=0)
         return tuple(int(v) for v in np.rint(a))
+    if how == "strongest":
+        if scores is None or len(scores) != len(boxes):
+            raise ValueError("fusion 'strongest' needs one score per box")
+        return boxes[int(np.argmax(scores))]
     best = boxes[0]
     for b in boxes[1:]:
         if b[2] > best[2] and b[3] > best[3]:

@@ -92,7 +92,7 @@ def evaluate(detector, frames, fusion: str = "max", iou_threshold: float = 0.5, 
             matched |= ok
             scores.append(float(sc[k]))
             tps.append(bool(ok))
-        fused = fuse_boxes(boxes, fusion)
+        fused = fuse_boxes(boxes, fusion, sc)
         v = iou(fused, truth) if (fused is not None and truth is not None) else 0.0
         if truth is None:
             outcome = "false_box" if fused is not None else "clean"
