@@ -645,8 +645,14 @@ class StandoffReference:
 
 
 # The image-based reference generator of the paper (e_u, e_v and the box area -> x_r, y_r,
-# z_r, yaw_r) is the outer loop of this controller; it lives in matfly_core.reference and
-# is re-exported here, where the design places it. (Imported last: it builds on Reference.)
-from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput  # noqa: E402
+# z_r, yaw_r) is the outer loop of this controller; it lives in matfly_core.reference (which
+# builds on Reference above) and is reachable from here, where the design places it.
+_FROM_REFERENCE = ("ReferenceGains", "ReferenceGenerator", "ReferenceOutput")
+__all__ += list(_FROM_REFERENCE)
 
-__all__ += ["ReferenceGains", "ReferenceGenerator", "ReferenceOutput"]
+
+def __getattr__(name: str):
+    if name in _FROM_REFERENCE:
+        from . import reference
+        return getattr(reference, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

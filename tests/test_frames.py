@@ -27,7 +27,8 @@ def test_matrix_to_euler_round_trip(roll, pitch, yaw):
     np.testing.assert_allclose(frames.euler_zyx_to_matrix(r2, p2, y2), R, atol=1e-9)
     # and agrees with scipy's decomposition
     ys, ps, rs = Rotation.from_matrix(R).as_euler("ZYX")
-    np.testing.assert_allclose([r2, p2, y2], [rs, ps, ys], atol=1e-7)
+    diff = np.array([r2 - rs, p2 - ps, y2 - ys])
+    np.testing.assert_allclose((diff + np.pi) % (2 * np.pi) - np.pi, 0.0, atol=1e-7)  # +-pi are one angle
 
 
 def test_gimbal_lock_is_defined():
