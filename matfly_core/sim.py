@@ -861,6 +861,8 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
     if args.gains not in ("default", "paper"):
         raise ValueError(f"--gains must be 'default' or 'paper', got {args.gains!r}")
     gains = None if args.gains == "default" else ReferenceGains.paper()
+    if args.detector is not None and args.vision != "cascade":
+        raise ValueError(f"--detector is used by --vision cascade only, got --vision {args.vision}")
     sp = {}
     if args.offset is not None:
         if args.scenario != "two_cars":
