@@ -7,7 +7,8 @@ import cv2
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.detect.cli import parse_window, split_frames
+from matfly_core.detect.cli import DEFAULT_WINDOW, parse_window, split_frames
+from matfly_core.detect.hog import HogParams, hog_window
 from matfly_core.detect.synthetic import write_synthetic_dataset
 
 
@@ -50,3 +51,16 @@ def test_helpers():
         parse_window("4x3")
     tr, te = split_frames([f"p{i}" for i in range(50)], 0.2, 0)
     assert len(te) == 10 and not tr & te and split_frames([f"p{i}" for i in range(50)], 0.2, 0)[1] == te
+
+
+def test_hog_beside_the_default_cascade_window(toy, tmp_path):
+    # the default cascade window (44x24) is off HOG's 8-px grid: train grows it to the
+    # smallest valid one, which cv2.HOGDescriptor (the reference) then reports
+    assert hog_window(DEFAULT_WINDOW) == (48, 24)
+    assert hog_window((48, 32)) == (48, 32) and hog_window((17, 25)) == (24, 32)
+    with pytest.raises(ValueError):
+        HogParams(window=DEFAULT_WINDOW)
+    out = tmp_path / "hog.xml"
+    assert main(["train", str(toy), "--feature", "hog", "--max-neg", "150", "--out", str(out)]) == 0
+    h = cv2.HOGDescriptor()
+    assert h.load(str(out)) and tuple(h.winSize) == (48, 24)

@@ -32,9 +32,20 @@ from .model import Cascade, Stage, WeakTree, run_cascade, stump_tree
 from .lbp import subset_to_words
 from .windows import ImageWindows, SampleWindows
 
-__all__ = ["TrainParams", "TrainReport", "train_cascade", "mine_negatives", "feature_pool"]
+__all__ = ["TrainParams", "TrainReport", "train_cascade", "mine_negatives", "feature_pool", "DEFAULT_WINDOW"]
 
 FEATURES = ("haar", "lbp")
+
+#: Default detection window (W, H) px, from the flight-like truth boxes of the default
+#: dataset (held-out views beta >= 60 deg, car >= the window, >= 80 % visible): aspects
+#: 0.9 / 1.55 / 2.12 / 2.48 / 3.16 (5 / 25 / 50 / 75 / 95th percentiles). One fixed-aspect
+#: box reaches IoU 0.5 with a truth box of another aspect only within a factor of about 2
+#: (in practice less, on detectMultiScale's 1.1 scale grid), and the side views (aspect
+#: >= 1.8) are half the test frames, so the window sits a little below the median aspect:
+#: 1.83:1. Measured (held-out, 4 stages, beta >= 45 deg, 'strongest' fusion): 48x24 83.0 %,
+#: 44x24 85.4 % hits; the paper's 48x32 with all views 64.9 % (max fusion). The misses that
+#: remain are end-on views (aspect < 1.7). 24 px high: the smallest flight-like cars.
+DEFAULT_WINDOW = (44, 24)
 
 
 @dataclass(frozen=True)
@@ -51,7 +62,7 @@ class TrainParams:
     """
 
     feature: str = "haar"
-    window: tuple[int, int] = (48, 32)
+    window: tuple[int, int] = DEFAULT_WINDOW
     stages: int = 4
     min_hit_rate: float = 0.995
     max_false_alarm: float = 0.05

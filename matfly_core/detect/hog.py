@@ -19,7 +19,7 @@ import numpy as np
 from ..io import atomic_write_with
 from .detector import Box, clip_boxes, to_gray
 
-__all__ = ["HogParams", "hog_descriptor", "train_hog", "HogDetector", "save_hog", "load_hog"]
+__all__ = ["HogParams", "hog_window", "hog_descriptor", "train_hog", "HogDetector", "save_hog", "load_hog"]
 
 
 @dataclass(frozen=True)
@@ -40,6 +40,12 @@ class HogParams:
             raise ValueError(f"HOG window {W}x{H}: width and height must be 16 + a multiple of 8")
         if not self.C > 0:
             raise ValueError(f"C must be > 0, got {self.C}")
+
+
+def hog_window(window: tuple[int, int]) -> tuple[int, int]:
+    """The smallest HOG window (W, H) px (16 + a multiple of 8 each way) holding ``window``:
+    (44, 24) -> (48, 24), so HOG runs beside a cascade of any window size."""
+    return tuple(16 + 8 * max(0, -(-(int(v) - 16) // 8)) for v in window)
 
 
 def hog_descriptor(window: tuple[int, int]):
