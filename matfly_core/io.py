@@ -70,3 +70,21 @@ def replace_dir(tmp: str | Path, out: str | Path) -> None:
     os.replace(tmp, out)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+def read_image(path: str | Path, mode: str = "rgb"):
+    """An image file as a numpy array: ``mode`` "rgb" (H, W, 3) or "gray" (H, W), uint8.
+
+    A missing or unreadable file raises ValueError naming it (never a silent ``None``).
+    """
+    import cv2
+
+    if mode not in ("rgb", "gray"):
+        raise ValueError(f"image mode must be 'rgb' or 'gray', got {mode!r}")
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"image {str(path)!r} is missing")
+    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE if mode == "gray" else cv2.IMREAD_COLOR)
+    if img is None:
+        raise ValueError(f"image {str(path)!r} cannot be read as an image (corrupt or not a PNG/JPEG)")
+    return img if mode == "gray" else cv2.cvtColor(img, cv2.COLOR_BGR2RGB)

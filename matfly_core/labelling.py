@@ -37,7 +37,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
-from .io import atomic_write_text
+from .io import atomic_write_text, read_image
 
 __all__ = [
     "METHODS", "LabelParams", "LabelResult", "to_gray", "gray_histogram",
@@ -652,13 +652,6 @@ def _positive_paths(root: Path) -> list[str]:
     return [f"positives/{p.name}" for p in sorted(pos.glob("*.png"))]
 
 
-def _read_rgb(path: Path) -> np.ndarray:
-    if not path.is_file():
-        raise ValueError(f"image {str(path)!r} is missing")
-    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if bgr is None:
-        raise ValueError(f"image {str(path)!r} cannot be read as an image (corrupt or not a PNG/JPEG)")
-    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
 
 
 _JOB: dict = {}   # the labelling job, set before the pool forks
@@ -701,7 +694,7 @@ def _label_chunk(span: tuple[int, int]) -> list[tuple]:
     root, paths, params = _JOB["root"], _JOB["paths"], _JOB["params"]
     out = []
     for p in paths[span[0]:span[1]]:
-        res = label_image(_read_rgb(root / p), params)
+        res = label_image(read_image(root / p, "rgb"), params)
         out.append((res.box, res.centroid))
     return out
 

@@ -20,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..io import read_image
+
 __all__ = ["PositiveSet", "load_positives", "crop_to_window", "NegativeImages", "read_labels",
            "box_statistics", "FITS", "LABELS"]
 
@@ -81,14 +83,6 @@ def crop_to_window(gray: np.ndarray, box, window: tuple[int, int], fit: str = "p
     return cv2.resize(patch, (W, H), interpolation=interp)
 
 
-def _read_gray(path: Path) -> np.ndarray:
-    import cv2
-    if not path.is_file():
-        raise ValueError(f"image {path} is missing")
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if img is None:
-        raise ValueError(f"image {path} cannot be read (corrupt or not an image)")
-    return img
 
 
 @dataclass
@@ -128,7 +122,7 @@ def load_positives(root: str | Path, labels: str = "truth", window: tuple[int, i
         if min_beta_deg is not None and r["beta"] is not None and np.degrees(r["beta"]) < min_beta_deg:
             skipped["near_top"] += 1
             continue
-        gray = _read_gray(root / r["path"])
+        gray = read_image(root / r["path"], "gray")
         x, y, w, h = r["box"]
         if x < 0 or y < 0 or x + w > gray.shape[1] or y + h > gray.shape[0]:
             raise ValueError(f"{r['path']}: box {r['box']} lies outside the {gray.shape[1]}x{gray.shape[0]} image")
@@ -167,7 +161,7 @@ class NegativeImages:
     def __getitem__(self, i: int) -> np.ndarray:
         img = self._cache.get(i)
         if img is None:
-            img = _read_gray(self.root / self.paths[i])
+            img = read_image(self.root / self.paths[i], "gray")
             if self._bytes + img.nbytes <= self._limit:
                 self._cache[i] = img
                 self._bytes += img.nbytes
