@@ -21,7 +21,7 @@ import numpy as np
 
 from .detector import fuse_boxes
 
-__all__ = ["iou", "FrameResult", "evaluate", "average_precision"]
+__all__ = ["iou", "FrameResult", "Detections", "run_detector", "evaluate", "average_precision"]
 
 
 def iou(a, b) -> float:
@@ -72,18 +72,39 @@ class Evaluation:
     metrics: dict = field(default_factory=dict)
 
 
-def evaluate(detector, frames, fusion: str = "max", iou_threshold: float = 0.5, name: str | None = None) -> Evaluation:
-    """Score ``detector`` on ``frames``: an iterable of (path, gray image, truth box or None)."""
-    ev = Evaluation(name or getattr(detector, "name", type(detector).__name__))
-    scores, tps, n_truth = [], [], 0
-    for path, img, truth in frames:
+@dataclass
+class Detections:
+    """One detector's raw output on a list of frames: per frame (boxes, scores, seconds)."""
+
+    name: str
+    per_frame: list[tuple[list, list, float]]
+
+
+def run_detector(detector, frames) -> Detections:
+    """Run ``detector`` once on ``frames`` (an iterable of (path, gray image, truth or
+    None)); :func:`evaluate` then scores the same output with any fusion."""
+    out = []
+    for _, img, _ in frames:
         t0 = time.perf_counter()
         if hasattr(detector, "detect_scored"):
             boxes, sc = detector.detect_scored(img)
         else:
             boxes = detector.detect(img)
             sc = [1.0] * len(boxes)
-        dt = time.perf_counter() - t0
+        out.append((list(boxes), list(sc), time.perf_counter() - t0))
+    return Detections(getattr(detector, "name", type(detector).__name__), out)
+
+
+def evaluate(detector, frames, fusion: str = "max", iou_threshold: float = 0.5, name: str | None = None) -> Evaluation:
+    """Score ``detector`` on ``frames``: an iterable of (path, gray image, truth box or None).
+    ``detector`` may be a :class:`Detections` of these frames (no detection is run again)."""
+    frames = list(frames)
+    dets = detector if isinstance(detector, Detections) else run_detector(detector, frames)
+    if len(dets.per_frame) != len(frames):
+        raise ValueError(f"detections for {len(dets.per_frame)} frames, {len(frames)} frames given")
+    ev = Evaluation(name or dets.name)
+    scores, tps, n_truth = [], [], 0
+    for (path, img, truth), (boxes, sc, dt) in zip(frames, dets.per_frame):
         if truth is not None:
             n_truth += 1
         matched = False
