@@ -25,13 +25,20 @@ __all__ = ["HogParams", "hog_window", "hog_descriptor", "train_hog", "HogDetecto
 @dataclass(frozen=True)
 class HogParams:
     """window (W, H) px (``(W - 16) % 8 == 0`` and ``(H - 16) % 8 == 0``); C: SVM soft margin;
-    max_neg: random negative windows; hard_rounds: hard-negative rounds; seed."""
+    max_neg: random negative windows; hard_rounds: hard-negative rounds; hard_images:
+    negative images scanned per round; seed.
+
+    Defaults measured on the default dataset (window 48x24, held-out flight-like frames,
+    400 negative frames, 'strongest' fusion, :class:`HogDetector` defaults): C = 0.1 and one
+    hard round: 83.6 % hits but a false box in 19 % of negative frames; C = 1 and three
+    rounds over 600 images: 82.5 % and 4.5 % (C = 10: 73.7 %, 3.5 %).
+    """
 
     window: tuple[int, int] = (48, 32)
-    C: float = 0.1
+    C: float = 1.0
     max_neg: int = 4000
-    hard_rounds: int = 1
-    hard_images: int = 300
+    hard_rounds: int = 3
+    hard_images: int = 600
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -156,9 +163,15 @@ def load_hog(path: str | Path):
 
 
 class HogDetector:
-    """HOG + linear SVM through the common ``detect(image)`` interface."""
+    """HOG + linear SVM through the common ``detect(image)`` interface.
 
-    def __init__(self, hog, scale_factor: float = 1.05, hit_threshold: float = 0.0, win_stride=(4, 4),
+    Defaults: pyramid step 1.05, window stride 8 px (one cell, as in training's hard-negative
+    scan). A 4 px stride finds about as many cars (83.6 vs 82.5 %) at three times the cost
+    (64 vs 23 ms per 400x300 frame) and with far more false boxes (16 vs 4.5 % of negative
+    frames).
+    """
+
+    def __init__(self, hog, scale_factor: float = 1.05, hit_threshold: float = 0.0, win_stride=(8, 8),
                  group_threshold: int = 2, name: str = "hog-svm") -> None:
         if isinstance(hog, (str, Path)):
             hog = load_hog(hog)
