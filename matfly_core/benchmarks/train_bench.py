@@ -42,9 +42,25 @@ def _train_child(data: Path, out: Path, extra: list[str]) -> tuple[float, float,
 
 
 def _frames(data: Path, n: int) -> list[np.ndarray]:
+    """n grey frames: half positives, half negatives, spread over the dataset."""
     import cv2
-    paths = sorted((data / "positives").glob("*.png"))[::max(1, len(list((data / "positives").glob("*.png"))) // n)][:n]
-    return [cv2.imread(str(p), cv2.IMREAD_GRAYSCALE) for p in paths]
+    out = []
+    for sub, k in (("positives", n - n // 2), ("negatives", n // 2)):
+        paths = sorted((data / sub).glob("*.png"))
+        out += [cv2.imread(str(p), cv2.IMREAD_GRAYSCALE) for p in paths[::max(1, len(paths) // max(k, 1))][:k]]
+    return out
+
+
+def _ms_per_frame(detect, frames: list[np.ndarray], repeats: int) -> float:
+    """Best over ``repeats`` passes of the mean wall time per frame, ms (the least disturbed pass)."""
+    detect(frames[0])
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for f in frames:
+            detect(f)
+        best = min(best, (time.perf_counter() - t0) / len(frames))
+    return 1000 * best
 
 
 def run(quick: bool = False) -> list[Row]:
@@ -80,15 +96,21 @@ def run(quick: bool = False) -> list[Row]:
             rows.append(Row("train", case, f"stage {s['stage']} boosting", s["t_boost"] + s["t_features"], "s",
                             extra={"n_weak": s["n_weak"], "hit_rate": s["hit_rate"], "false_alarm": s["false_alarm"],
                                    "t_features": s["t_features"]}))
-        frames = _frames(data, 10 if quick else 40)
-        cv_det = Cv2CascadeDetector(out)
-        np_det = CascadeDetector(load_cascade(out))
-        for det, name, target in ((cv_det, "cv2 detectMultiScale", "< 10 ms"), (np_det, "numpy detector", None)):
-            det.detect(frames[0])
-            t0 = time.perf_counter()
-            for f in frames[: (len(frames) if name.startswith("cv2") else 5)]:
-                det.detect(f)
-            ms = 1000 * (time.perf_counter() - t0) / (len(frames) if name.startswith("cv2") else min(5, len(frames)))
-            rows.append(Row("train", f"{frames[0].shape[1]}x{frames[0].shape[0]} frame", f"detection, {name}", ms, "ms",
-                            target=target, ok=(ms < 10) if target and full else None))
+        frames = _frames(data, 10 if quick else 80)
+        size = f"{frames[0].shape[1]}x{frames[0].shape[0]} frame"
+        import cv2
+        face = Cv2CascadeDetector(Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml")
+        face_ms = _ms_per_frame(face.detect, frames, 2 if quick else 5)
+        ms = _ms_per_frame(Cv2CascadeDetector(out).detect, frames, 2 if quick else 5)
+        rows.append(Row("train", size, "detection, cv2 detectMultiScale (defaults)", ms, "ms",
+                        peer="OpenCV's haarcascade_frontalface_default.xml, same frames", peer_value=face_ms,
+                        ratio=face_ms / ms, target="< 10 ms", ok=(ms < 10) if full else None,
+                        extra={"frames": len(frames), "threads": cv2.getNumThreads()}))
+        np_ms = _ms_per_frame(CascadeDetector(load_cascade(out)).detect, frames[:4], 1)
+        rows.append(Row("train", size, "detection, numpy detector (readable)", np_ms, "ms",
+                        peer="cv2 detectMultiScale", peer_value=ms, ratio=ms / np_ms))
+        from ..detect.refine import RefinedDetector
+        ref_ms = _ms_per_frame(RefinedDetector(Cv2CascadeDetector(out)).detect, frames, 2 if quick else 5)
+        rows.append(Row("train", size, "detection + box refinement (detect.refine)", ref_ms, "ms",
+                        peer="cv2 detectMultiScale", peer_value=ms, ratio=ms / ref_ms))
     return rows

@@ -8,7 +8,9 @@ OpenCV's HOG file; a ``.report.json`` beside it says what each stage did.
 (``--holdout``), trains Haar, LBP and HOG (truth labels) and Haar on the automatic labels
 on the rest, and scores them on the held-out frames seen from flight-like poses (``beta >=
 --min-beta-eval`` degrees from the top, car at least the window size and at least 80 %
-visible): a table on screen and ``compare.json``.
+visible): a table on screen and ``compare.json``. Each detector runs once per frame; every
+fusion, and the fused box made tight by :mod:`.refine` ("hit_rate_refined"), scores the
+same boxes.
 
 Defaults (why: :data:`DEFAULT_WINDOW`, :data:`DEFAULT_MIN_BETA`, :data:`DEFAULT_FUSION`):
 window 44 x 24 (HOG grows it to 48 x 24, its 8-px grid), training views beta >= 45 deg,
@@ -81,7 +83,8 @@ def _neg_paths(root: Path) -> list[str]:
 
 def train_detector(root: Path, feature: str, stages: int, labels: str, window, min_hit_rate: float,
                    max_false_alarm: float, seed: int, pool: int, max_pos: int, max_neg: int, fit: str,
-                   min_beta: float | None, pos_paths=None, neg_paths=None, boost: str = "GAB", log=print):
+                   min_beta: float | None, pos_paths=None, neg_paths=None, boost: str = "GAB", log=print,
+                   first_stage_false_alarm: float | None = None):
     """Train one detector; returns (object, report dict). Cascades: a Cascade; HOG: cv2.HOGDescriptor."""
     from .data import NegativeImages, load_positives
     pos = load_positives(root, labels, window, fit, min_beta, pos_paths)
@@ -98,7 +101,8 @@ def train_detector(root: Path, feature: str, stages: int, labels: str, window, m
         return hog, rep
     from .cascade import TrainParams, train_cascade
     p = TrainParams(feature=feature, window=window, stages=stages, min_hit_rate=min_hit_rate,
-                    max_false_alarm=max_false_alarm, boost_type=boost, pool_size=pool, max_pos=max_pos,
+                    max_false_alarm=max_false_alarm, first_stage_false_alarm=first_stage_false_alarm,
+                    boost_type=boost, pool_size=pool, max_pos=max_pos,
                     max_neg=max_neg, seed=seed)
     c, rep = train_cascade(pos.samples, negs, p, log=log)
     return c, {"summary": rep.summary(), "stop_reason": rep.stop_reason, "pool_size": rep.pool_size,
@@ -123,7 +127,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
                               args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
-                              args.fit, args.min_beta, boost=args.boost)
+                              args.fit, args.min_beta, boost=args.boost,
+                              first_stage_false_alarm=args.first_stage_false_alarm)
     out = Path(args.out)
     _save(obj, args.feature, out)
     rep["seconds"] = time.perf_counter() - t0
@@ -156,7 +161,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from ..io import atomic_write_text
     from .data import read_labels
     from .detector import Cv2CascadeDetector
-    from .evaluate import evaluate
+    from .evaluate import evaluate, run_detector
+    from .refine import refine_detections
     from .hog import HogDetector
     root = _dataset(args.dir)
     window = parse_window(args.window)
@@ -186,22 +192,26 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         t0 = time.perf_counter()
         obj, rep = train_detector(root, feature, args.stages, labels, window, args.min_hit_rate, args.max_false_alarm,
                                   args.seed, args.pool, args.max_pos, args.max_neg, "pad", args.min_beta,
-                                  pos_train, neg_train)
+                                  pos_train, neg_train, first_stage_false_alarm=args.first_stage_false_alarm)
         t_train = time.perf_counter() - t0
         path = out / f"{feature}_{labels}.xml"
         _save(obj, feature, path)
+        atomic_write_text(path.with_suffix(".report.json"), json.dumps(rep | {"seconds": t_train}, indent=1, default=str))
         det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
-        ev = evaluate(det, frames, args.fusion, name=f"{feature}/{labels}")
-        other = {f: evaluate(det, frames, f).metrics["hit_rate"]
+        dets = run_detector(det, frames)   # once; every fusion scores the same boxes
+        ev = evaluate(dets, frames, args.fusion, name=f"{feature}/{labels}")
+        other = {f: evaluate(dets, frames, f).metrics["hit_rate"]
                  for f in ("max", "average", "matfly", "strongest") if f != args.fusion}
+        ref = evaluate(refine_detections(dets, frames, args.fusion), frames, args.fusion).metrics
         m = dict(ev.metrics, detector=feature, labels=labels, train_seconds=t_train,
-                 hit_rate_other_fusions=other,
+                 hit_rate_other_fusions=other, hit_rate_refined=ref["hit_rate"],
+                 false_box_rate_neg_refined=ref["false_box_rate_neg"], ms_per_frame_refined=ref["ms_per_frame"],
                  n_weak=(obj.n_weak if feature != "hog" else None))
         results.append(m)
-        print(f"[compare] {feature}/{labels}: hit {m['hit_rate']:.3f}, false box (neg) {m['false_box_rate_neg']:.3f}, "
-              f"AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
-    head = ["detector", "labels", "hit_rate", "miss_rate", "false_box_rate_pos", "false_box_rate_neg",
-            "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
+        print(f"[compare] {feature}/{labels}: hit {m['hit_rate']:.3f} ({m['hit_rate_refined']:.3f} refined), "
+              f"false box (neg) {m['false_box_rate_neg']:.3f}, AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
+    head = ["detector", "labels", "hit_rate", "hit_rate_refined", "miss_rate", "false_box_rate_pos",
+            "false_box_rate_neg", "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
     print("  ".join(h.ljust(10) for h in head))
     for m in results:
         print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(10) for h in head))
@@ -217,7 +227,11 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--window", default=DEFAULT_WINDOW_TEXT,
                    help=f"detection window WxH in pixels (default {DEFAULT_WINDOW_TEXT}: see DEFAULT_WINDOW)")
     p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
-    p.add_argument("--max-false-alarm", type=float, default=0.05, help="per stage (default 0.05)")
+    p.add_argument("--max-false-alarm", type=float, default=0.05,
+                   help="per stage; the cascade's budget is this ** stages (default 0.05)")
+    p.add_argument("--first-stage-false-alarm", type=float, default=None,
+                   help="let stage 0 pass this share (e.g. 0.25: a short stage 0, faster detection) and the "
+                        "later stages share the rest of the budget (default: the even schedule)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--pool", type=int, default=20000, help="Haar/LBP features drawn for training (default 20000)")
     p.add_argument("--max-pos", type=int, default=2000, help="positives per stage (default 2000)")
