@@ -64,3 +64,27 @@ def test_hog_beside_the_default_cascade_window(toy, tmp_path):
     assert main(["train", str(toy), "--feature", "hog", "--max-neg", "150", "--out", str(out)]) == 0
     h = cv2.HOGDescriptor()
     assert h.load(str(out)) and tuple(h.winSize) == (48, 24)
+
+
+def test_compare_detectors_table_with_stage_counts_and_refined_hits(toy, tmp_path, capsys):
+    # toy frames from every view (--min-beta-eval 0); the table's rows must be the runs asked
+    out = tmp_path / "cmp"
+    rc = main(["compare-detectors", str(toy), "--runs", "haar:truth,haar:truth:1,hog:truth", "--stages", "2",
+               "--window", "24x16", "--pool", "800", "--max-neg", "150", "--holdout", "0.3",
+               "--min-beta-eval", "0", "--min-beta", "0", "--out", str(out)])
+    assert rc == 0
+    res = json.loads((out / "compare.json").read_text())["results"]
+    assert [(r["detector"], r["stages"]) for r in res][1:] == [("haar", 1), ("hog", None)]
+    assert 1 <= res[0]["stages"] <= 2
+    for r in res:
+        assert 0 <= r["hit_rate"] <= 1 and 0 <= r["hit_rate_refined"] <= 1
+        assert r["false_box_rate_neg_refined"] == r["false_box_rate_neg"]   # refinement never adds a box
+    assert (out / "haar_truth.xml").is_file() and (out / "haar_truth_1st.xml").is_file()
+    assert json.loads((out / "haar_truth.report.json").read_text())["stages"]
+    assert main(["compare-detectors", str(toy), "--runs", "hog:truth", "--window", "24x16", "--max-neg", "150",
+                 "--holdout", "0.3", "--min-beta-eval", "0", "--min-beta", "0", "--out", str(out)]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["compare.json", "hog_truth.report.json", "hog_truth.xml"]
+    for bad in ("haar:truth:0", "haar:truth:x", "sift:truth", "haar:auto:2:3"):
+        assert main(["compare-detectors", str(toy), "--runs", bad, "--out", str(tmp_path / "bad")]) == 2
+    assert capsys.readouterr().err.count("FEATURE:LABELS[:STAGES]") == 4
+    assert not (tmp_path / "bad").exists()

@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import shutil
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -158,7 +159,7 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text
+    from ..io import atomic_write_text, fresh_tmp_dir, replace_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
@@ -167,6 +168,15 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     root = _dataset(args.dir)
     window = parse_window(args.window)
     eval_size = parse_window(args.eval_min_size) if args.eval_min_size else window
+    runs = []
+    for item in args.runs.split(","):
+        feature, labels, *more = item.strip().split(":")
+        stages = more[0] if more else str(args.stages)
+        if feature not in ("haar", "lbp", "hog") or labels not in ("truth", "auto") or len(more) > 1 \
+                or not stages.isdigit() or int(stages) < 1:
+            raise ValueError(f"--runs item {item!r} must be FEATURE:LABELS[:STAGES] with haar|lbp|hog, "
+                             "truth|auto and a whole number of stages >= 1")
+        runs.append((feature, labels, int(stages)))
     pos_all = [r["path"] for r in read_labels(root, "truth")]
     neg_all = _neg_paths(root)
     if args.test:
@@ -180,44 +190,46 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         frames = _eval_frames(root, pos_test, neg_test, eval_size, args.min_beta_eval)
     if not frames:
         raise ValueError("no held-out frames to evaluate on")
-    runs = []
-    for item in args.runs.split(","):
-        feature, _, labels = item.strip().partition(":")
-        if feature not in ("haar", "lbp", "hog") or labels not in ("truth", "auto"):
-            raise ValueError(f"--runs item {item!r} must be FEATURE:LABELS with haar|lbp|hog and truth|auto")
-        runs.append((feature, labels))
     out = Path(args.out)
-    results = []
-    for feature, labels in runs:
-        t0 = time.perf_counter()
-        obj, rep = train_detector(root, feature, args.stages, labels, window, args.min_hit_rate, args.max_false_alarm,
-                                  args.seed, args.pool, args.max_pos, args.max_neg, "pad", args.min_beta,
-                                  pos_train, neg_train, first_stage_false_alarm=args.first_stage_false_alarm)
-        t_train = time.perf_counter() - t0
-        path = out / f"{feature}_{labels}.xml"
-        _save(obj, feature, path)
-        atomic_write_text(path.with_suffix(".report.json"), json.dumps(rep | {"seconds": t_train}, indent=1, default=str))
-        det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
-        dets = run_detector(det, frames)   # once; every fusion scores the same boxes
-        ev = evaluate(dets, frames, args.fusion, name=f"{feature}/{labels}")
-        other = {f: evaluate(dets, frames, f).metrics["hit_rate"]
-                 for f in ("max", "average", "matfly", "strongest") if f != args.fusion}
-        ref = evaluate(refine_detections(dets, frames, args.fusion), frames, args.fusion).metrics
-        m = dict(ev.metrics, detector=feature, labels=labels, train_seconds=t_train,
-                 hit_rate_other_fusions=other, hit_rate_refined=ref["hit_rate"],
-                 false_box_rate_neg_refined=ref["false_box_rate_neg"], ms_per_frame_refined=ref["ms_per_frame"],
-                 n_weak=(obj.n_weak if feature != "hog" else None))
-        results.append(m)
-        print(f"[compare] {feature}/{labels}: hit {m['hit_rate']:.3f} ({m['hit_rate_refined']:.3f} refined), "
-              f"false box (neg) {m['false_box_rate_neg']:.3f}, AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
-    head = ["detector", "labels", "hit_rate", "hit_rate_refined", "miss_rate", "false_box_rate_pos",
-            "false_box_rate_neg", "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
-    print("  ".join(h.ljust(10) for h in head))
-    for m in results:
-        print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(10) for h in head))
-    atomic_write_text(out / "compare.json", json.dumps({"args": vars(args) | {"func": None},
-                                                         "n_frames": len(frames), "results": results},
-                                                        indent=1, default=str))
+    work = fresh_tmp_dir(out)   # filled, then put in place of out whole: a rerun never mixes runs
+    try:
+        results = []
+        for feature, labels, stages in runs:
+            t0 = time.perf_counter()
+            obj, rep = train_detector(root, feature, stages, labels, window, args.min_hit_rate, args.max_false_alarm,
+                                      args.seed, args.pool, args.max_pos, args.max_neg, "pad", args.min_beta,
+                                      pos_train, neg_train, first_stage_false_alarm=args.first_stage_false_alarm)
+            t_train = time.perf_counter() - t0
+            path = work / (f"{feature}_{labels}.xml" if stages == args.stages or feature == "hog"
+                          else f"{feature}_{labels}_{stages}st.xml")
+            _save(obj, feature, path)
+            atomic_write_text(path.with_suffix(".report.json"), json.dumps(rep | {"seconds": t_train}, indent=1, default=str))
+            det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
+            dets = run_detector(det, frames)   # once; every fusion scores the same boxes
+            ev = evaluate(dets, frames, args.fusion, name=f"{feature}/{labels}")
+            other = {f: evaluate(dets, frames, f).metrics["hit_rate"]
+                     for f in ("max", "average", "matfly", "strongest") if f != args.fusion}
+            ref = evaluate(refine_detections(dets, frames, args.fusion), frames, args.fusion).metrics
+            m = dict(ev.metrics, detector=feature, labels=labels, stages=(len(obj.stages) if feature != "hog" else None),
+                     train_seconds=t_train,
+                     hit_rate_other_fusions=other, hit_rate_refined=ref["hit_rate"],
+                     false_box_rate_neg_refined=ref["false_box_rate_neg"], ms_per_frame_refined=ref["ms_per_frame"],
+                     n_weak=(obj.n_weak if feature != "hog" else None))
+            results.append(m)
+            print(f"[compare] {feature}/{labels}/{stages}: hit {m['hit_rate']:.3f} ({m['hit_rate_refined']:.3f} refined), "
+                  f"false box (neg) {m['false_box_rate_neg']:.3f}, AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
+        head = ["detector", "labels", "stages", "hit_rate", "hit_rate_refined", "miss_rate", "false_box_rate_pos",
+                "false_box_rate_neg", "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
+        print("  ".join(h.ljust(10) for h in head))
+        for m in results:
+            print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(10) for h in head))
+        atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
+                                                             "n_frames": len(frames), "results": results},
+                                                            indent=1, default=str))
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    replace_dir(work, out)
     print(f"[compare] written {out / 'compare.json'}")
     return 0
 
@@ -259,7 +271,8 @@ def register_cli(sub) -> None:
     q.add_argument("--fusion", default=DEFAULT_FUSION, choices=["max", "average", "matfly", "strongest"],
                    help=f"one box per frame (default {DEFAULT_FUSION}: see DEFAULT_FUSION)")
     q.add_argument("--runs", default="haar:truth,lbp:truth,hog:truth,haar:auto",
-                   help="detectors to train and score, FEATURE:LABELS comma-separated")
+                   help="detectors to train and score, FEATURE:LABELS[:STAGES] comma-separated "
+                        "(e.g. haar:truth:10 for a 10-stage cascade beside the --stages one)")
     q.add_argument("--eval-min-size", default=None,
                    help="test positives: car at least this WxH (default: the window)")
     q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
