@@ -22,9 +22,10 @@ and Jones' cheap first stage. Stage 0 runs on every window of the frame, the lat
 only on what it let through, so a short stage 0 makes detection faster. Measured on the
 default dataset (44x24, 4 stages, held-out frames, ``compare-detectors --runs haar:truth``):
 stage 0 has 4 features instead of 10 and ``detectMultiScale`` takes 8.7 instead of 9.3 ms
-per 400x300 frame, but the hit rate falls from 85.4 to 83.6 % and false boxes rise from 3.8
-to 5.1 %: cv2's fixed cost per frame (pyramid, integral images, window variance) is about
-5.8 ms of the 9.3. The even schedule stays the default.
+per 400x300 frame (best of 7 passes over 80 frames), but the hit rate falls from 85.4 to
+83.6 % and false boxes rise from 3.8 to 5.1 %: cv2's fixed cost per frame (pyramid, integral
+images, window variance; a one-feature cascade that rejects every window) is about 5.8 ms of
+the 9.3. The even schedule stays the default.
 
 Haar windows whose grey-level spread is 10 or less are left out (cv2 rejects them before
 any stage: :mod:`.integral`). The result is a :class:`~.model.Cascade` that only lists the

@@ -220,9 +220,11 @@ def _cmd_compare(args: argparse.Namespace) -> int:
                   f"false box (neg) {m['false_box_rate_neg']:.3f}, AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
         head = ["detector", "labels", "stages", "hit_rate", "hit_rate_refined", "miss_rate", "false_box_rate_pos",
                 "false_box_rate_neg", "precision", "recall", "ap", "ms_per_frame", "train_seconds"]
-        print("  ".join(h.ljust(10) for h in head))
+        width = [max(len(h), 8) for h in head]
+        print("  ".join(h.ljust(w) for h, w in zip(head, width)))
         for m in results:
-            print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(10) for h in head))
+            print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(w)
+                            for h, w in zip(head, width)))
         atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
                                                              "n_frames": len(frames), "results": results},
                                                             indent=1, default=str))
