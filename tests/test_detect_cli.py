@@ -54,14 +54,16 @@ def test_helpers():
 
 
 def test_hog_beside_the_default_cascade_window(toy, tmp_path):
-    # the default cascade window (44x24) is off HOG's 8-px grid: train grows it to the
-    # smallest valid one, which cv2.HOGDescriptor (the reference) then reports
-    assert hog_window(DEFAULT_WINDOW) == (48, 24)
+    # a cascade window off HOG's 8-px grid (44x24) is grown to the smallest valid one,
+    # which cv2.HOGDescriptor (the reference) then reports; the default (40x24) is on it
+    assert hog_window(DEFAULT_WINDOW) == DEFAULT_WINDOW == (40, 24)
+    assert hog_window((44, 24)) == (48, 24)
     assert hog_window((48, 32)) == (48, 32) and hog_window((17, 25)) == (24, 32)
     with pytest.raises(ValueError):
-        HogParams(window=DEFAULT_WINDOW)
+        HogParams(window=(44, 24))
     out = tmp_path / "hog.xml"
-    assert main(["train", str(toy), "--feature", "hog", "--max-neg", "150", "--out", str(out)]) == 0
+    assert main(["train", str(toy), "--feature", "hog", "--window", "44x24", "--max-neg", "150",
+                 "--out", str(out)]) == 0
     h = cv2.HOGDescriptor()
     assert h.load(str(out)) and tuple(h.winSize) == (48, 24)
 

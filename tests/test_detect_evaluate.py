@@ -98,6 +98,6 @@ def test_stage_false_alarm_schedule():
     fa = stage_false_alarms(cheap)
     assert fa[0] == 0.25 and fa[1] == fa[2] == fa[3] == pytest.approx(0.0292, abs=1e-4)
     assert np.prod(fa) == pytest.approx(0.05 ** 4)                # the cascade's budget is kept
-    assert stage_false_alarms(TrainParams(stages=1, first_stage_false_alarm=0.25)) == [0.05]
+    assert stage_false_alarms(TrainParams(stages=1, max_false_alarm=0.05, first_stage_false_alarm=0.25)) == [0.05]
     with pytest.raises(ValueError, match="first_stage_false_alarm"):
         TrainParams(first_stage_false_alarm=1.5)

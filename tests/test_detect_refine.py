@@ -8,7 +8,7 @@ from matfly_core.detect.evaluate import Detections, evaluate, iou
 from matfly_core.detect.refine import RefinedDetector, RefineParams, refine_box, refine_detections
 
 CAR = (180, 120, 30, 28)             # x, y, w, h of the drawn "car seen end-on"
-WIDE = (165, 118, 60, 32)            # what a 44x24-shaped window finds around it
+WIDE = (165, 118, 60, 32)            # what a window of about 1.8:1 finds around it
 
 
 def _frame(seed=0):

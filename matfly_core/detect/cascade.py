@@ -46,7 +46,7 @@ from .lbp import subset_to_words
 from .windows import ImageWindows, SampleWindows
 
 __all__ = ["TrainParams", "TrainReport", "train_cascade", "mine_negatives", "feature_pool", "stage_false_alarms",
-           "DEFAULT_WINDOW"]
+           "DEFAULT_WINDOW", "DEFAULT_MAX_FALSE_ALARM"]
 
 FEATURES = ("haar", "lbp")
 
@@ -54,12 +54,20 @@ FEATURES = ("haar", "lbp")
 #: dataset (held-out views beta >= 60 deg, car >= the window, >= 80 % visible): aspects
 #: 0.9 / 1.55 / 2.12 / 2.48 / 3.16 (5 / 25 / 50 / 75 / 95th percentiles). One fixed-aspect
 #: box reaches IoU 0.5 with a truth box of another aspect only within a factor of about 2
-#: (in practice less, on detectMultiScale's 1.1 scale grid), and the side views (aspect
-#: >= 1.8) are half the test frames, so the window sits a little below the median aspect:
-#: 1.83:1. Measured (held-out, 4 stages, beta >= 45 deg, 'strongest' fusion): 48x24 83.0 %,
-#: 44x24 85.4 % hits; the paper's 48x32 with all views 64.9 % (max fusion). The misses that
-#: remain are end-on views (aspect < 1.7). 24 px high: the smallest flight-like cars.
-DEFAULT_WINDOW = (44, 24)
+#: (in practice less, on detectMultiScale's 1.1 scale grid), so the window's aspect sits
+#: near the geometric mean of the 5th and 95th percentiles (1.69): 40 x 24, 1.67:1.
+#: Measured (4 stages, beta >= 45 deg, 'strongest' fusion; held-out frames with the car
+#: >= 44 x 24, split and training seeds 0 / 1 / 2; hits, false boxes on negative frames):
+#: 44x24 at 0.05 per stage 85.4/3.8, 83.0/3.0, 85.5/4.2 %; 42x24 87.7/4.6, 81.9/6.1 %;
+#: 40x24 87.7/7.0, 87.2/5.8, 89.9/6.4 %; 40x24 at 0.04 per stage (the default,
+#: :data:`DEFAULT_MAX_FALSE_ALARM`) 89.5/2.0, 85.1/4.1, 86.6/3.3 %; 48x24 83.0 % (seed 0)
+#: and the paper's 48x32 with all views 64.9 % (max fusion). The misses that remain are
+#: end-on views (aspect < 1.7): :mod:`.refine`. 24 px high: the smallest flight-like cars.
+DEFAULT_WINDOW = (40, 24)
+#: Default false-alarm target per stage: 0.04 (4 stages: 2.6e-6 per window, about 0.4 false
+#: windows per 400 x 300 frame before grouping). The smaller 40 x 24 window scans more
+#: windows than 44 x 24 and at 0.05 put a false box in 5.8-7.0 % of negative frames.
+DEFAULT_MAX_FALSE_ALARM = 0.04
 
 
 @dataclass(frozen=True)
@@ -82,7 +90,7 @@ class TrainParams:
     window: tuple[int, int] = DEFAULT_WINDOW
     stages: int = 4
     min_hit_rate: float = 0.995
-    max_false_alarm: float = 0.05
+    max_false_alarm: float = DEFAULT_MAX_FALSE_ALARM
     first_stage_false_alarm: float | None = None
     boost_type: str = "GAB"
     weight_trim_rate: float = 0.95

@@ -12,9 +12,10 @@ visible): a table on screen and ``compare.json``. Each detector runs once per fr
 fusion, and the fused box made tight by :mod:`.refine` ("hit_rate_refined"), scores the
 same boxes.
 
-Defaults (why: :data:`DEFAULT_WINDOW`, :data:`DEFAULT_MIN_BETA`, :data:`DEFAULT_FUSION`):
-window 44 x 24 (HOG grows it to 48 x 24, its 8-px grid), training views beta >= 45 deg,
-one box per frame = the most-supported box ("strongest").
+Defaults (why: :data:`DEFAULT_WINDOW`, :data:`.cascade.DEFAULT_MAX_FALSE_ALARM`, :data:`DEFAULT_MIN_BETA`,
+:data:`DEFAULT_FUSION`):
+window 40 x 24, false-alarm target 0.04 per stage, training views beta >= 45 deg, one box
+per frame = the most-supported box ("strongest").
 """
 from __future__ import annotations
 
@@ -28,15 +29,15 @@ from pathlib import Path
 
 import numpy as np
 
-def _cascade_default_window() -> tuple[int, int]:
-    from .cascade import DEFAULT_WINDOW as w
-    return w
+def _cascade_defaults() -> tuple[tuple[int, int], float]:
+    from .cascade import DEFAULT_MAX_FALSE_ALARM, DEFAULT_WINDOW
+    return DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM
 
 
 __all__ = ["register_cli", "parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
 
 #: Default detection window (W, H) px: :data:`.cascade.DEFAULT_WINDOW` (why: see there).
-DEFAULT_WINDOW = _cascade_default_window()
+DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM = _cascade_defaults()
 DEFAULT_WINDOW_TEXT = f"{DEFAULT_WINDOW[0]}x{DEFAULT_WINDOW[1]}"
 #: Default training subset of the hemisphere: views at least 45 deg from the top (1313 of
 #: the 2626 default positives). The test views are beta >= 60 deg; near-top views look
@@ -241,8 +242,8 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--window", default=DEFAULT_WINDOW_TEXT,
                    help=f"detection window WxH in pixels (default {DEFAULT_WINDOW_TEXT}: see DEFAULT_WINDOW)")
     p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
-    p.add_argument("--max-false-alarm", type=float, default=0.05,
-                   help="per stage; the cascade's budget is this ** stages (default 0.05)")
+    p.add_argument("--max-false-alarm", type=float, default=DEFAULT_MAX_FALSE_ALARM,
+                   help=f"per stage; the cascade's budget is this ** stages (default {DEFAULT_MAX_FALSE_ALARM:g})")
     p.add_argument("--first-stage-false-alarm", type=float, default=None,
                    help="let stage 0 pass this share (e.g. 0.25: a short stage 0, faster detection) and the "
                         "later stages share the rest of the budget (default: the even schedule)")

@@ -29,6 +29,7 @@ class HogParams:
     negative images scanned per round; seed.
 
     Defaults measured on the default dataset (window 48x24, held-out flight-like frames,
+    seed 0,
     400 negative frames, 'strongest' fusion, :class:`HogDetector` defaults): C = 0.1 and one
     hard round: 83.6 % hits but a false box in 19 % of negative frames; C = 1 and three
     rounds over 600 images: 82.5 % and 4.5 % (C = 10: 73.7 %, 3.5 %).

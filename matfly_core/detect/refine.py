@@ -1,9 +1,9 @@
 """A tight box for the detector's box: the auto-labeller's segmentation run on a crop.
 
-A cascade scans one window shape (44 x 24 by default, 1.83:1). A car seen end-on is
+A cascade scans one window shape (40 x 24 by default, 1.67:1). A car seen end-on is
 about 1:1, so the window that finds it is too wide and its IoU with the truth stays
-under 0.5: every miss of the default Haar cascade on the held-out flight-like frames is
-such a view (IoU 0.36-0.49). The auto-labeller (:mod:`matfly_core.labelling`) finds the
+under 0.5: the misses of the Haar cascades on the held-out flight-like frames are such
+views (44 x 24 window: all 25 misses, IoU 0.36-0.49). The auto-labeller (:mod:`matfly_core.labelling`) finds the
 car's own pixels in a frame without knowing where it is; given a crop around the fused
 box it has far less to confuse it, and the box of the blob it picks is the car's own box.
 
@@ -13,7 +13,7 @@ interest; the blob may fill most of it and sit off-centre) and keeps the blob's 
 it overlaps the detector's box (IoU >= ``min_iou``); otherwise the detector's box stays.
 A box is only ever replaced, never added, so false boxes on negative frames are the
 detector's own. The settings were chosen on the training frames, not the held-out ones
-(flight-like training positives of the default dataset, default Haar cascade, 'strongest'
+(flight-like training positives of the default dataset, a 44 x 24 Haar cascade, 'strongest'
 fusion: 89.0 % of boxes at IoU >= 0.5 before, 98.8 % after; crop margin 0.15-0.5 and close
 0-0.15 tried).
 """
