@@ -52,7 +52,8 @@ def _frames(data: Path, n: int) -> list[np.ndarray]:
 
 
 def _ms_per_frame(detect, frames: list[np.ndarray], repeats: int) -> float:
-    """Best over ``repeats`` passes of the mean wall time per frame, ms (the least disturbed pass)."""
+    """Best over ``repeats`` passes of the mean wall time per frame, ms (the least disturbed
+    pass: on a shared 2-core machine single passes vary by +-10 %)."""
     detect(frames[0])
     best = float("inf")
     for _ in range(repeats):
@@ -100,8 +101,8 @@ def run(quick: bool = False) -> list[Row]:
         size = f"{frames[0].shape[1]}x{frames[0].shape[0]} frame"
         import cv2
         face = Cv2CascadeDetector(Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml")
-        face_ms = _ms_per_frame(face.detect, frames, 2 if quick else 5)
-        ms = _ms_per_frame(Cv2CascadeDetector(out).detect, frames, 2 if quick else 5)
+        face_ms = _ms_per_frame(face.detect, frames, 2 if quick else 9)
+        ms = _ms_per_frame(Cv2CascadeDetector(out).detect, frames, 2 if quick else 9)
         rows.append(Row("train", size, "detection, cv2 detectMultiScale (defaults)", ms, "ms",
                         peer="OpenCV's haarcascade_frontalface_default.xml, same frames", peer_value=face_ms,
                         ratio=face_ms / ms, target="< 10 ms", ok=(ms < 10) if full else None,
