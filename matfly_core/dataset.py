@@ -60,6 +60,7 @@ import numpy as np
 
 from .camera import Camera
 from .io import atomic_write_bytes, atomic_write_text
+from .workers import worker_pool
 
 __all__ = [
     "AcquireParams", "hemisphere_grid", "hemisphere_eyes", "car_sphere", "positive_camera",
@@ -359,25 +360,9 @@ _STATE: dict = {}   # set in the parent before the pool forks; read by the worke
 
 
 def _init_worker(state: dict) -> None:
-    """Pool initializer for spawned workers: receive the parent's state by pickle."""
+    """Pool initializer for spawned workers (:func:`.workers.worker_pool`): the parent's state."""
     _STATE.clear()
     _STATE.update(state)
-
-
-def _worker_pool(n_workers: int):
-    """A process pool whose workers see ``_STATE``.
-
-    Forking is cheap (the workers inherit ``_STATE``), but forking a process that runs other
-    threads - a Jupyter kernel does (its I/O and heartbeat threads) - can deadlock the child
-    on a lock held at the moment of the fork. So fork only a single-threaded process;
-    otherwise spawn fresh interpreters and hand them the state by pickle. Both give the same
-    bytes: every frame depends only on its index and the seed.
-    """
-    import multiprocessing as mp
-    import threading
-    if threading.active_count() == 1 and "fork" in mp.get_all_start_methods():
-        return mp.get_context("fork").Pool(n_workers)
-    return mp.get_context("spawn").Pool(n_workers, initializer=_init_worker, initargs=(dict(_STATE),))
 
 
 def _png_bytes(rgb: np.ndarray) -> bytes:
@@ -629,8 +614,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
                 records[(t[0], t[1])] = rec
                 bar.update(t[2] - t[1])
         else:
-            from .labelling import cv2_single_threaded
-            with cv2_single_threaded(), _worker_pool(n_workers) as pool:
+            with worker_pool(n_workers, _init_worker, _STATE) as pool:
                 for rec in pool.imap_unordered(_render_chunk, todo, chunksize=1):
                     records[(rec["kind"], rec["start"])] = rec
                     bar.update(rec["stop"] - rec["start"])

@@ -24,7 +24,6 @@ class ``gray <= t`` and the bright class ``gray > t`` (the convention of
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import io
 import json
@@ -38,6 +37,7 @@ import numpy as np
 from scipy import ndimage
 
 from .io import atomic_write_text, read_image
+from .workers import worker_pool
 
 __all__ = [
     "METHODS", "LabelParams", "LabelResult", "to_gray", "gray_histogram",
@@ -652,42 +652,13 @@ def _positive_paths(root: Path) -> list[str]:
     return [f"positives/{p.name}" for p in sorted(pos.glob("*.png"))]
 
 
-
-
-_JOB: dict = {}   # the labelling job, set before the pool forks
-
-
-@contextlib.contextmanager
-def cv2_single_threaded():
-    """OpenCV's own thread pool off while forked workers run, restored afterwards.
-
-    A child forked while OpenCV's worker threads exist inherits a pool whose threads are
-    gone: its first parallel OpenCV call (or ``cv2.setNumThreads``) then waits for them
-    forever. Shrinking the pool to one thread in the parent *before* forking avoids that
-    (and the workers are the parallelism anyway).
-    """
-    prev = cv2.getNumThreads()
-    cv2.setNumThreads(1)
-    try:
-        yield
-    finally:
-        cv2.setNumThreads(prev)
+_JOB: dict = {}   # the labelling job, set before the pool starts
 
 
 def _init_job(job: dict) -> None:
+    """Pool initializer for spawned workers (:func:`.workers.worker_pool`): the job."""
     _JOB.clear()
     _JOB.update(job)
-
-
-def _job_pool(n_workers: int):
-    """Fork when this process runs no other thread (cheap, the workers inherit ``_JOB``);
-    otherwise (a Jupyter kernel runs I/O threads, and forking a threaded process can leave
-    a lock held forever in the child) spawn fresh workers and send them the job."""
-    import multiprocessing as mp
-    import threading
-    if threading.active_count() == 1 and "fork" in mp.get_all_start_methods():
-        return mp.get_context("fork").Pool(n_workers)
-    return mp.get_context("spawn").Pool(n_workers, initializer=_init_job, initargs=(dict(_JOB),))
 
 
 def _label_chunk(span: tuple[int, int]) -> list[tuple]:
@@ -726,7 +697,7 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
                 results.extend(_label_chunk(sp))
                 bar.update(sp[1] - sp[0])
         else:
-            with cv2_single_threaded(), _job_pool(min(n_workers, len(spans))) as pool:
+            with worker_pool(min(n_workers, len(spans)), _init_job, _JOB) as pool:
                 for sp, part in zip(spans, pool.imap(_label_chunk, spans)):
                     results.extend(part)
                     bar.update(sp[1] - sp[0])
