@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -31,7 +30,7 @@ import numpy as np
 
 from .camera import Camera, CameraMount
 from .frames import pose_from_xyz_euler
-from .io import fresh_tmp_dir, replace_dir
+from .io import staged_dir
 
 __all__ = ["DemoParams", "run_demo", "run_main_job", "register_cli", "colorize_depth", "colorize_ids",
            "flyaround_poses", "START_POSE"]
@@ -145,10 +144,6 @@ def _write_video(path_mp4: Path, frames: list[np.ndarray], fps: float) -> Path:
         return gif
 
 
-
-
-
-
 def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
              verbose: bool = False) -> dict:
     """Render the start view and the fly-around, write the folder ``out``; returns the
@@ -163,8 +158,7 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
     if out.exists() and not out.is_dir():
         raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
     say = print if verbose else (lambda *a, **k: None)
-    tmp = fresh_tmp_dir(out)
-    try:
+    with staged_dir(out) as tmp:
         world = default_world(seed=params.seed)
         car_id = world.object_ids["car"]
         mount = CameraMount()
@@ -225,10 +219,6 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
         }
         summary["files"] = sorted(set(summary["files"]) | {"summary.json"})
         (tmp / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
-        replace_dir(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     say(f"wrote {out}/")
     return summary
 
@@ -247,14 +237,9 @@ def run_main_job(out: str | os.PathLike = "runs/demo", params: DemoParams = Demo
     config = FlightConfig(scenario="object_tracking", vision=vision, width=params.width,
                           height=params.height, seed=params.seed, **kw)
     default_blocks(config)                       # validate the whole loop before writing
-    tmp = fresh_tmp_dir(out)
-    try:
+    with staged_dir(out) as tmp:
         result = write_flight(config, tmp, progress=verbose)
         run_demo(tmp / "world", params, verbose=verbose)
-        replace_dir(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return result.summary
 
 

@@ -1,11 +1,12 @@
 """Atomic writes: a temporary name in the same folder, then a rename (files and whole folders)."""
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 
 def _umask() -> int:
@@ -70,6 +71,20 @@ def replace_dir(tmp: str | Path, out: str | Path) -> None:
     os.replace(tmp, out)
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def staged_dir(out: str | Path) -> Iterator[Path]:
+    """A fresh temporary folder beside ``out`` to write into (:func:`fresh_tmp_dir`); when
+    the block ends normally it replaces ``out`` whole (:func:`replace_dir`), when it raises
+    it is removed and ``out`` is left as it was."""
+    tmp = fresh_tmp_dir(out)
+    try:
+        yield tmp
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    replace_dir(tmp, out)
 
 
 def read_image(path: str | Path, mode: str = "rgb"):

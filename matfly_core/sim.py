@@ -33,7 +33,6 @@ import argparse
 import json
 import math
 import os
-import shutil
 import time
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
@@ -46,7 +45,7 @@ from .control import FlightController, FlightGains, Reference
 from .drone import Quadrotor
 from .frames import euler_zyx_to_matrix
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
-from .io import fresh_tmp_dir, replace_dir
+from .io import staged_dir
 from .track import iou as box_iou
 
 __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "SelectorVision",
@@ -812,8 +811,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     if out.exists() and not out.is_dir():
         raise ValueError(f"flight output {str(out)!r} exists and is not a folder")
     b = default_blocks(config, blocks)              # all bad input fails here
-    tmp = fresh_tmp_dir(out)
-    try:
+    with staged_dir(out) as tmp:
         sink = _VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
         try:
             res = fly(config, b, on_frame=sink, progress=progress)
@@ -831,10 +829,6 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
         res.summary["files"] = sorted(p.name for p in tmp.iterdir()) + ["summary.json"]
         (tmp / "summary.json").write_text(json.dumps(res.summary, indent=2, default=_json_default) + "\n",
                                           encoding="utf-8")
-        replace_dir(tmp, out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
     return res
 
 

@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import shutil
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -160,7 +159,7 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, fresh_tmp_dir, replace_dir
+    from ..io import atomic_write_text, staged_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
@@ -192,8 +191,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     if not frames:
         raise ValueError("no held-out frames to evaluate on")
     out = Path(args.out)
-    work = fresh_tmp_dir(out)   # filled, then put in place of out whole: a rerun never mixes runs
-    try:
+    with staged_dir(out) as work:   # put in place of out whole at the end: a rerun never mixes runs
         results = []
         for feature, labels, stages in runs:
             t0 = time.perf_counter()
@@ -229,10 +227,6 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
                                                              "n_frames": len(frames), "results": results},
                                                             indent=1, default=str))
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
-    replace_dir(work, out)
     print(f"[compare] written {out / 'compare.json'}")
     return 0
 

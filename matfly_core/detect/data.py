@@ -83,8 +83,6 @@ def crop_to_window(gray: np.ndarray, box, window: tuple[int, int], fit: str = "p
     return cv2.resize(patch, (W, H), interpolation=interp)
 
 
-
-
 @dataclass
 class PositiveSet:
     """Window-sized positive samples (n, H, W) uint8, with where they came from."""
