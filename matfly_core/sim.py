@@ -712,14 +712,14 @@ class _VideoSink:
 
     def __init__(self, path: Path, fps: float) -> None:
         import imageio.v2 as imageio
-        self.path = path
+        self.path, self.dt = path, 1.0 / fps
         self.writer = imageio.get_writer(path, fps=fps, codec="libx264", pixelformat="yuv420p",
                                          macro_block_size=2, quality=7, ffmpeg_log_level="error")
         self.elapsed = 0.0
 
     def __call__(self, k, frame, obs, truth, rout) -> None:
         t0 = time.perf_counter()
-        self.writer.append_data(draw_overlay(frame.rgb, obs, truth, k * 0.05))
+        self.writer.append_data(draw_overlay(frame.rgb, obs, truth, k * self.dt))
         self.elapsed += time.perf_counter() - t0
 
     def close(self) -> None:
