@@ -80,20 +80,27 @@ def refine_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams(
     return b, True
 
 
+def _fuse_and_refine(image: np.ndarray, boxes: list, scores: list, fusion: str,
+                     params: RefineParams) -> tuple[list[Box], list[float]]:
+    """A frame's boxes fused into one and refined: ([box], [its score]) or ([], [])."""
+    fused = fuse_boxes(boxes, fusion, scores)
+    if fused is None:
+        return [], []
+    b, _ = refine_box(image, fused, params)
+    boxes = [tuple(int(v) for v in x) for x in boxes]
+    score = scores[boxes.index(fused)] if fused in boxes else max(scores)   # "average": a new box
+    return [b], [score]
+
+
 def refine_detections(dets, frames, fusion: str, params: RefineParams = RefineParams()):
     """A :class:`.evaluate.Detections` of one box per frame: each frame's boxes fused with
     ``fusion`` and refined (its score kept; the refinement's time added to the frame's)."""
     from .evaluate import Detections
     out = []
     for (_, img, _), (boxes, scores, dt) in zip(frames, dets.per_frame):
-        fused = fuse_boxes(boxes, fusion, scores)
-        if fused is None:
-            out.append(([], [], dt))
-            continue
         t0 = time.perf_counter()
-        b, _ = refine_box(img, fused, params)
-        score = scores[boxes.index(fused)] if fused in boxes else (max(scores) if scores else 1.0)
-        out.append(([b], [score], dt + time.perf_counter() - t0))
+        b, sc = _fuse_and_refine(img, boxes, scores, fusion, params)
+        out.append((b, sc, dt + time.perf_counter() - t0))
     return Detections(dets.name + "+refine", out)
 
 
@@ -110,11 +117,7 @@ class RefinedDetector:
         else:
             boxes = self.detector.detect(image)
             scores = [1.0] * len(boxes)
-        fused = fuse_boxes(boxes, self.fusion, scores)
-        if fused is None:
-            return [], []
-        b, _ = refine_box(image, fused, self.params)
-        return [b], [max(scores)]
+        return _fuse_and_refine(image, boxes, scores, self.fusion, self.params)
 
     def detect(self, image: np.ndarray) -> list[Box]:
         return self.detect_scored(image)[0]
