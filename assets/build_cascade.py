@@ -22,7 +22,6 @@ rate suffice; a false box there is caught by the selector's checks on the next f
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -42,9 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--workers", type=int, default=None, help="acquisition processes")
     args = ap.parse_args(argv)
     from matfly_core.dataset import AcquireParams, acquire, load_meta
-    from matfly_core.detect.cli import train_detector
-    from matfly_core.detect.opencv_xml import save_cascade
-    from matfly_core.io import atomic_write_text
+    from matfly_core.detect.cli import save_detector, train_detector
 
     data = Path(args.data)
     if not (data / "meta.json").is_file():
@@ -58,11 +55,10 @@ def main(argv: list[str] | None = None) -> int:
                                   SETTINGS["fit"], SETTINGS["min_beta"])
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    save_cascade(cascade, out)
     rep["seconds"] = time.perf_counter() - t0
     rep["settings"] = SETTINGS
     rep["dataset"] = {"folder": str(data), "fingerprint": meta.get("fingerprint"), "params": meta.get("params")}
-    atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
+    save_detector(cascade, "haar", out, rep)
     print(rep.get("summary", ""))
     print(f"[build_cascade] written {out} ({rep['seconds']:.0f} s)")
     return 0

@@ -33,7 +33,7 @@ def _cascade_defaults() -> tuple[tuple[int, int], float]:
     return DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM
 
 
-__all__ = ["register_cli", "parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
+__all__ = ["register_cli", "parse_window", "split_frames", "train_detector", "save_detector", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
 
 #: Default detection window (W, H) px: :data:`.cascade.DEFAULT_WINDOW` (why: see there).
 DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM = _cascade_defaults()
@@ -110,17 +110,19 @@ def train_detector(root: Path, feature: str, stages: int, labels: str, window, m
                "n_features_total": rep.n_features_total, "stages": rep.stages, "params": rep.params}
 
 
-def _save(obj, feature: str, out: Path) -> None:
+def save_detector(obj, feature: str, out: Path, report: dict) -> None:
+    """A trained detector (cascade XML or OpenCV HOG file) and its ``.report.json`` beside it."""
+    from ..io import atomic_write_text
     if feature == "hog":
         from .hog import save_hog
         save_hog(obj, out)
     else:
         from .opencv_xml import save_cascade
         save_cascade(obj, out)
+    atomic_write_text(Path(out).with_suffix(".report.json"), json.dumps(report, indent=1, default=str))
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text
     root = _dataset(args.dir)
     window = parse_window(args.window)
     if args.feature not in ("haar", "lbp", "hog"):
@@ -131,9 +133,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
                               args.fit, args.min_beta, boost=args.boost,
                               first_stage_false_alarm=args.first_stage_false_alarm)
     out = Path(args.out)
-    _save(obj, args.feature, out)
     rep["seconds"] = time.perf_counter() - t0
-    atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
+    save_detector(obj, args.feature, out, rep)
     print(f"[train] written {out} ({rep['seconds']:.1f} s)")
     return 0
 
@@ -201,8 +202,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
             t_train = time.perf_counter() - t0
             path = work / (f"{feature}_{labels}.xml" if stages == args.stages or feature == "hog"
                           else f"{feature}_{labels}_{stages}st.xml")
-            _save(obj, feature, path)
-            atomic_write_text(path.with_suffix(".report.json"), json.dumps(rep | {"seconds": t_train}, indent=1, default=str))
+            save_detector(obj, feature, path, rep | {"seconds": t_train})
             det = HogDetector(obj) if feature == "hog" else Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3)
             dets = run_detector(det, frames)   # once; every fusion scores the same boxes
             ev = evaluate(dets, frames, args.fusion, name=f"{feature}/{labels}")
