@@ -1,8 +1,9 @@
-"""Export the procedural meshes and the scene figures under assets/.
+"""Export the procedural meshes and the scene figures into the package's data folder.
 
-    .venv/bin/python assets/build_assets.py [--out assets]
+    .venv/bin/python assets/build_assets.py [--out matfly_core/data]
 
-Writes (atomically, byte-for-byte reproducible):
+Writes (atomically, byte-for-byte reproducible) into ``matfly_core/data/``, which ships with
+the library (read through :func:`matfly_core.resources.data_file`):
 - ``models/sedan.glb``      the followed car (default colour), glTF axes (+Y up, +Z forward)
 - ``models/quadrotor.glb`` the plus-configuration drone (rotor 1, red, at the front)
 - ``models/cone.glb``      one traffic cone
@@ -21,10 +22,11 @@ from pathlib import Path
 from matfly_core.io import atomic_write_bytes, atomic_write_text
 from matfly_core.scene import export_model, make_cone, make_quadrotor, make_sedan, scene_params
 
-HERE = Path(__file__).resolve().parent
+#: the package's data folder in this checkout (the scripts write the sources, not an installed copy)
+DATA = Path(__file__).resolve().parent.parent / "matfly_core" / "data"
 
 
-def build(out: Path = HERE) -> list[Path]:
+def build(out: Path = DATA) -> list[Path]:
     """Write the assets under ``out``; returns the paths written."""
     written = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -43,7 +45,7 @@ def build(out: Path = HERE) -> list[Path]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=HERE, help="folder to write into (default: assets/)")
+    parser.add_argument("--out", type=Path, default=DATA, help="folder to write into (default: matfly_core/data/)")
     args = parser.parse_args()
     for p in build(args.out):
         print(f"{p}  {p.stat().st_size} bytes")

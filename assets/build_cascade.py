@@ -1,7 +1,8 @@
-"""Build the small car cascade shipped in ``assets/cascades/`` (used by ``--vision cascade``
-and ``make demo`` on a fresh clone, so no training happens on first use).
+"""Build the small car cascade shipped in ``matfly_core/data/cascades/`` (used by ``--vision
+cascade`` and ``make demo`` on a fresh clone, so no training happens on first use; it ships
+with the library and is found through :func:`matfly_core.resources.data_file`).
 
-    .venv/bin/python assets/build_cascade.py [--data runs/data/default] [--out assets/cascades/car_400x300.xml]
+    .venv/bin/python assets/build_cascade.py [--data runs/data/default] [--out matfly_core/data/cascades/car_400x300.xml]
 
 1. Training data: the dataset folder ``--data`` if it is complete (``meta.json``), else it
    is acquired there with the default acquisition (``python -m matfly_core acquire``:
@@ -37,7 +38,7 @@ SETTINGS = dict(feature="haar", stages=5, labels="truth", window=(48, 32), min_h
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT / "runs" / "data" / "default"), help="dataset folder")
-    ap.add_argument("--out", default=str(ROOT / "assets" / "cascades" / "car_400x300.xml"))
+    ap.add_argument("--out", default=str(ROOT / "matfly_core" / "data" / "cascades" / "car_400x300.xml"))
     ap.add_argument("--workers", type=int, default=None, help="acquisition processes")
     args = ap.parse_args(argv)
     from matfly_core.dataset import AcquireParams, acquire, load_meta

@@ -46,6 +46,7 @@ from .drone import Quadrotor
 from .frames import euler_zyx_to_matrix
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
 from .io import staged_dir
+from .resources import data_file
 from .track import iou as box_iou
 
 __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "SelectorVision",
@@ -53,9 +54,8 @@ __all__ = ["FlightConfig", "Blocks", "Observation", "GroundTruthVision", "Select
            "DEFAULT_CASCADE", "VISION_MODES", "BLOCK_NAMES", "load_cascade_detector",
            "default_reference_gains", "loop_flight_gains", "DragQuadrotor", "SPEED_CHANGE_CDA"]
 
-REPO = Path(__file__).resolve().parent.parent
-#: the small cascade shipped with the repository (built by ``assets/build_cascade.py``)
-DEFAULT_CASCADE = REPO / "assets" / "cascades" / "car_400x300.xml"
+#: the small cascade shipped with the library (built by ``assets/build_cascade.py``)
+DEFAULT_CASCADE = data_file("cascades/car_400x300.xml")
 VISION_MODES = ("ground_truth", "cascade")
 #: per-frame timing columns of the log, seconds ("truth": the ground-truth bookkeeping of the
 #: log - every car's true box and the followed car's visible share - not part of the loop)
@@ -838,7 +838,7 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(scenario_names())}")
     p.add_argument("--vision", default="ground_truth", help="cascade | ground_truth (default)")
     p.add_argument("--detector", default=None,
-                   help=f"cascade XML for --vision cascade (default {DEFAULT_CASCADE.relative_to(REPO)})")
+                   help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE.name})")
     p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
     p.add_argument("--seed", type=int, default=0, help="world clutter seed (0)")
     p.add_argument("--width", type=int, default=400, help="onboard image width, px (400)")

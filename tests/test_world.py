@@ -422,7 +422,9 @@ def test_load_model_bad_files(tmp_path):
 
 
 def test_committed_assets_match_the_code():
-    params = json.loads((ROOT / "assets" / "params" / "scene.json").read_text())
+    from matfly_core.resources import data_file
+    assert data_file("params/scene.json") == ROOT / "matfly_core" / "data" / "params" / "scene.json"
+    params = json.loads(data_file("params/scene.json").read_text())
     assert params == json.loads(json.dumps(scene.scene_params()))  # rebuilt after every change
     for g, row in zip(scene.GATES, params["gates"]):
         assert (row["x_from"], row["x_to"], row["y_centre"], row["width"]) == (g.x_from, g.x_to, g.y_centre, g.width)
@@ -430,7 +432,7 @@ def test_committed_assets_match_the_code():
     assert params["lane_centres"] == list(scene.ROAD.lane_centres)
     w = World()
     for name, size in (("sedan", scene.SEDAN_SIZE), ("cone", None), ("quadrotor", None)):
-        path = ROOT / "assets" / "models" / f"{name}.glb"
+        path = data_file(f"models/{name}.glb")
         assert path.is_file() and path.stat().st_size < 100_000
         w.load_model(name, path)
         if size:

@@ -1,0 +1,45 @@
+"""The files shipped inside the package, found with :mod:`importlib.resources`.
+
+``matfly_core/data/`` travels with the library (an editable install, ``pip install .`` and a
+wheel alike), so nothing depends on the folder a program runs from::
+
+    cascades/car_400x300.xml          the small Haar car cascade the flights use by default
+    cascades/car_400x300.report.json  how it was trained (per-stage figures, settings)
+    models/sedan.glb, quadrotor.glb, cone.glb   the procedural meshes as glTF
+    params/scene.json                 the gate table, road figures, lane centres, car size
+
+The scripts in the project's ``assets/`` folder rebuild them (``build_cascade.py``,
+``build_assets.py``).
+"""
+from __future__ import annotations
+
+import atexit
+import contextlib
+from importlib import resources
+from pathlib import Path, PurePosixPath
+
+__all__ = ["data_file", "DATA_PACKAGE"]
+
+#: the package whose ``data/`` folder holds the shipped files
+DATA_PACKAGE = "matfly_core"
+
+_extracted = contextlib.ExitStack()        # zipped installs: files copied out once per process
+atexit.register(_extracted.close)
+
+
+def data_file(relative: str) -> Path:
+    """The shipped file ``data/<relative>`` (a ``/``-separated path such as
+    ``"cascades/car_400x300.xml"``) as a path on disk.
+
+    The path is returned whether or not the file exists (a cascade not built yet is
+    reported by its user); ``relative`` must stay inside ``data/`` (ValueError otherwise).
+    """
+    parts = PurePosixPath(relative).parts
+    if not parts or PurePosixPath(relative).is_absolute() or ".." in parts:
+        raise ValueError(f"shipped data file must be a relative path inside data/, got {relative!r}")
+    res = resources.files(DATA_PACKAGE).joinpath("data", *parts)
+    if isinstance(res, Path):
+        return res
+    if not res.is_file():                  # inside a zip: nothing to extract
+        return Path(str(res))
+    return _extracted.enter_context(resources.as_file(res))
