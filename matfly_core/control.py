@@ -15,8 +15,9 @@ c1..c4 are in 1/s, lambda in 1/s^2. The paper's printed set (:meth:`FlightGains.
 is kept as documented; :meth:`FlightGains.default` is the set retuned for this model
 (chapter 07 and the field docs say why).
 
-A later part of this module (the image-based reference generator of issue 7) produces
-the :class:`Reference` this controller consumes; it lives below the flight controller.
+The :class:`Reference` this controller consumes comes from the image-based reference
+generator in the loop (:mod:`matfly_core.reference`, the outer loop built on this module) or
+from :class:`StandoffReference` (ground-truth following).
 :func:`simulate` is the small multi-rate loop (dynamics at 1 kHz, control at 200 Hz by
 default) used by the chapters and the tests; the full vision loop lives in ``sim``.
 """
@@ -642,17 +643,3 @@ class StandoffReference:
         s[0:3] = self.ref_xyz[0]
         s[8] = self.yaw_ref
         return s
-
-
-# The image-based reference generator of the paper (e_u, e_v and the box area -> x_r, y_r,
-# z_r, yaw_r) is the outer loop of this controller; it lives in matfly_core.reference (which
-# builds on Reference above) and is reachable from here, where the design places it.
-_FROM_REFERENCE = ("ReferenceGains", "ReferenceGenerator", "ReferenceOutput")
-__all__ += list(_FROM_REFERENCE)
-
-
-def __getattr__(name: str):
-    if name in _FROM_REFERENCE:
-        from . import reference
-        return getattr(reference, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

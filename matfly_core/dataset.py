@@ -543,7 +543,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     workers: processes (default: every core); 1 renders in this process.
     force: replace a different dataset already in ``out`` (it stays intact until the new one
         is complete).
-    world_factory(seed) -> World (default :func:`matfly_core.world.default_world`) and
+    world_factory(seed) -> World (default :func:`matfly_core.scene.default_world`) and
     renderer(world, camera) -> Frame (default :func:`matfly_core.render.render`) can be
     swapped (tests, other scenes). Returns the meta dict (also in ``out/meta.json``).
     """
@@ -551,7 +551,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     if out.exists() and not out.is_dir():
         raise ValueError(f"output {str(out)!r} exists and is not a folder")
     if world_factory is None:
-        from .world import default_world as world_factory
+        from .scene import default_world as world_factory
     if renderer is None:
         from .render import render as renderer
     renderer_name = f"{getattr(renderer, '__module__', '?')}.{getattr(renderer, '__qualname__', '?')}"

@@ -152,7 +152,7 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
 
     from .render import render
     from .viewer import Viewer
-    from .world import default_world
+    from .scene import default_world
 
     out = Path(out)
     if out.exists() and not out.is_dir():

@@ -227,7 +227,7 @@ class Scenario:
 # ----------------------------------------------------------------------------- builders
 @lru_cache(maxsize=4)
 def _default_world(seed: int, color: tuple[int, int, int]) -> World:
-    from .world import default_world
+    from .scene import default_world
     return default_world(seed=seed, car_color=color)
 
 

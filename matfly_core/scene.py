@@ -10,8 +10,9 @@ Y to the left, Z up, metres.
 - :func:`make_sedan`, :func:`make_cone`, :func:`make_quadrotor`, :func:`make_tree`,
   :func:`make_building`: mesh builders (local frames documented on each).
 - :func:`add_car`: put a sedan into a world.
-- :func:`build_default_world`: ground, road, lane markings, cones, seeded roadside clutter
-  (trees, buildings, guard rails, parked trailer/container/van), sky and sun, and the car.
+- :func:`build_default_world` (also :func:`default_world`): ground, road, lane markings, cones,
+  seeded roadside clutter (trees, buildings, guard rails, parked trailer/container/van), sky
+  and sun, and the car.
 - :func:`export_model`: write a mesh as glTF/GLB (+Y up, as glTF wants) or OBJ (+Z up).
 """
 from __future__ import annotations
@@ -29,7 +30,7 @@ from .world import Sky, World
 __all__ = [
     "Gate", "GATES", "RoadSpec", "ROAD", "SEDAN_SIZE", "CONE_HEIGHT", "CONE_SPACING",
     "make_sedan", "make_cone", "make_quadrotor", "make_tree", "make_building",
-    "add_car", "cone_positions", "build_default_world", "export_model", "scene_params",
+    "add_car", "cone_positions", "build_default_world", "default_world", "export_model", "scene_params",
 ]
 
 
@@ -661,6 +662,13 @@ def build_default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> 
     world.meta["car_color"] = [int(v) for v in np.round(car_rgb)]
     world.meta["cone_positions"] = cone_positions().tolist()
     return world
+
+
+def default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> World:
+    """The object-tracking world: ground, road with lane markings, ISO double-lane-change
+    cone gates, seeded roadside clutter, sky and sun, and one car named ``"car"`` parked at
+    the origin facing +X (:func:`build_default_world`)."""
+    return build_default_world(seed=seed, car_color=car_color)
 
 
 def scene_params() -> dict:

@@ -5,8 +5,8 @@ integer id (its value in the renderer's id image), a mesh in its *local* frame w
 one RGB colour per face, and a 4x4 world-from-object pose (metres). Moving an object
 is ``world.set_pose(name, T)``; its mesh in world coordinates is ``world.mesh(name)``.
 
-``default_world(seed)`` builds the object-tracking world of MAT-Fly (road, cone gates,
-clutter, one car); see :mod:`matfly_core.scene` for the builders.
+The object-tracking world of MAT-Fly (road, cone gates, clutter, one car) is built on it by
+:func:`matfly_core.scene.default_world`.
 """
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from .frames import check_transform
 
-__all__ = ["World", "SceneObject", "Sky", "paint", "face_colors", "default_world"]
+__all__ = ["World", "SceneObject", "Sky", "paint", "face_colors"]
 
 
 def paint(mesh: trimesh.Trimesh, rgb: ArrayLike) -> trimesh.Trimesh:
@@ -274,11 +274,3 @@ class World:
 
     def __repr__(self) -> str:
         return f"World({len(self)} objects, {self.triangle_count} triangles)"
-
-
-def default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> World:
-    """The object-tracking world: ground, road with lane markings, ISO double-lane-change
-    cone gates, seeded roadside clutter, sky and sun, and one car named ``"car"`` parked at
-    the origin facing +X. See :func:`matfly_core.scene.build_default_world`."""
-    from .scene import build_default_world
-    return build_default_world(seed=seed, car_color=car_color)

@@ -45,7 +45,7 @@ def require_chromium() -> str:
 
 def build_world():
     try:
-        from matfly_core.world import default_world
+        from matfly_core.scene import default_world
         return default_world(seed=0, car_color=CAR_RGB)
     except ImportError:  # scene builders not there: a small world with a blue car-like box
         import trimesh

@@ -93,7 +93,7 @@ def test_drone_start_view_box_and_mount():
 def test_default_world_car_box():
     """Same check on the book's default world (skipped while matfly_core.scene is missing)."""
     pytest.importorskip("matfly_core.scene")
-    from matfly_core.world import default_world
+    from matfly_core.scene import default_world
     w = default_world(0)
     oid = w.object_ids["car"]
     for pose in (pose_from_xyz_euler(-15, 0, 4), pose_from_xyz_euler(-10, 5, 3, yaw=-0.4)):
@@ -117,7 +117,7 @@ def test_ground_pixels_back_project_to_z0():
 
 def test_default_world_ground_back_projects():
     pytest.importorskip("matfly_core.scene")
-    from matfly_core.world import default_world
+    from matfly_core.scene import default_world
     w = default_world(0)
     cam = CameraMount().place(Camera(320, 240), pose_from_xyz_euler(-15, 0, 4))
     frame = render(w, cam)

@@ -603,7 +603,7 @@ def _render_world():
     scene = pytest.importorskip("matfly_core.scene")
     from matfly_core.camera import Camera
     from matfly_core.frames import pose_from_xyz_euler
-    from matfly_core.world import default_world
+    from matfly_core.scene import default_world
     return render_mod.render, scene, Camera(400, 300), pose_from_xyz_euler, default_world
 
 

@@ -108,7 +108,7 @@ def crossing_sequence():
     """The followed blue car on a straight road and a red car crossing in front of it,
     rendered at 320 x 240."""
     pytest.importorskip("matfly_core.render")
-    from matfly_core.world import default_world
+    from matfly_core.scene import default_world
     traj = straight_then_step(lateral=0.0, duration=8.0)
     world = default_world(seed=0)
     times = np.arange(1.0, 3.0, 0.05)

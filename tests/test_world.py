@@ -16,7 +16,8 @@ import trimesh
 
 from matfly_core import scene
 from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.world import Sky, World, default_world, face_colors, paint
+from matfly_core.scene import default_world
+from matfly_core.world import Sky, World, face_colors, paint
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -198,7 +199,7 @@ def test_default_world_has_the_named_objects(world):
         assert world.object(name).kind == kind, name
     assert world.ids_of_kind("car") == [world.object_ids["car"]]
     assert np.array_equal(world.pose("car"), np.eye(4))
-    assert default_world(seed=0).names == world.names  # world.default_world delegates here
+    assert default_world(seed=0).names == world.names  # scene.default_world delegates here
 
 
 def test_closed_objects_are_watertight_and_wound_outwards(world):

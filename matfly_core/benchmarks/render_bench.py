@@ -73,7 +73,7 @@ def standin_world() -> World:
 
 def bench_world() -> tuple[World, str]:
     try:
-        from ..world import default_world
+        from ..scene import default_world
         return default_world(0), "default_world(0)"
     except ModuleNotFoundError as exc:
         if exc.name != "matfly_core.scene":
