@@ -15,7 +15,7 @@ COMMAND_MODULES = [
     "matfly_core.dataset",
     "matfly_core.labelling",
     "matfly_core.detect.cli",
-    "matfly_core.sim",
+    "matfly_core.flight_cli",
     "matfly_core.benchmarks",
 ]
 

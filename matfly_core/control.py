@@ -284,11 +284,13 @@ class ControlOutput:
 
 
 class FlightController:
-    """Position + attitude controller: ``update(state, reference, dt) -> rotor speeds``.
+    """Position + attitude controller: ``update(state, reference, dt) -> rotor speeds``
+    (the loop's controller block, :class:`matfly_core.blocks.ControllerBlock`).
 
     params: the drone the controller believes in (mass, inertia, mixer);
     gains: :class:`FlightGains` (default: :meth:`FlightGains.default`).
-    The integrators live in the object; ``reset()`` clears them.
+    The integrators live in the object; ``reset()`` clears them. ``last`` is the
+    :class:`ControlOutput` of the latest update.
     """
 
     def __init__(self, params: QuadParams | None = None, gains: FlightGains | None = None) -> None:
@@ -318,14 +320,20 @@ class FlightController:
         self.law_y.reset()
         self.last = None
 
-    def update(self, state: ArrayLike, reference: Reference, dt: float) -> np.ndarray:
-        """Rotor speeds (4,) [rad/s] for the 12-state ``state`` and ``reference``;
-        ``dt`` [s] is the time since the last update (for the integrators)."""
-        s = check_state(state).tolist()
-        h = check_dt(dt)
+    def update(self, state: ArrayLike, reference: Reference, dt: float) -> np.ndarray | list[float]:
+        """Rotor speeds (4) [rad/s] for the 12-state ``state`` and ``reference``;
+        ``dt`` [s] is the time since the last update (for the integrators).
+
+        ``state`` as a ``list`` of 12 floats is the loop's plain-float path: a list of 4
+        floats comes back and the state's values are not checked. Any other ``state`` (an
+        array, a tuple) is checked (:func:`~matfly_core.drone.check_state`) and a (4,) array
+        comes back."""
         if not isinstance(reference, Reference):
             raise ValueError(f"reference must be a Reference, got {type(reference).__name__}")
-        return np.array(self._update(s, reference, h))
+        h = dt if type(dt) is float and 0.0 < dt < math.inf else check_dt(dt)
+        if type(state) is list and len(state) == 12:
+            return self._update(state, reference, h)
+        return np.array(self._update(check_state(state).tolist(), reference, h))
 
     def _update(self, s: Sequence[float], ref: Reference, dt: float) -> list[float]:
         """Plain-float update (no checks): returns the 4 rotor speeds; sets ``last``."""

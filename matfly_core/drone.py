@@ -33,6 +33,10 @@ Two implementations of the same model live here: plain-float functions using the
 ``math`` module (the hot loop: for a 12-element state numpy's per-call overhead costs
 more than the arithmetic) and a readable numpy/rotation-matrix reference
 (:meth:`Quadrotor.derivative_numpy`); the tests check they agree.
+
+Both vehicles here are vehicle blocks of the loop (:class:`matfly_core.blocks.VehicleBlock`,
+``step(state, rotor_speeds, dt) -> state``): :class:`Quadrotor` and :class:`DragQuadrotor`
+(the same with quadratic air drag on the airframe).
 """
 from __future__ import annotations
 
@@ -45,7 +49,8 @@ from numpy.typing import ArrayLike
 
 from .frames import euler_zyx_to_matrix
 
-__all__ = ["QuadParams", "Quadrotor", "MixerOutput", "STATE_NAMES", "hover_state"]
+__all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAMES", "hover_state",
+           "body_pose"]
 
 #: names of the 12 state entries, in order
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "phi", "theta", "psi", "p", "q", "r")
@@ -152,6 +157,15 @@ def hover_state(x: float = 0.0, y: float = 0.0, z: float = 4.0, yaw: float = 0.0
     return s
 
 
+def body_pose(state: Sequence[float]) -> np.ndarray:
+    """World-from-body pose (4, 4) of a 12-state: rotation Rz(psi) Ry(theta) Rx(phi), the
+    position (x, y, z) [m]."""
+    T = np.eye(4)
+    T[:3, :3] = euler_zyx_to_matrix(state[6], state[7], state[8])
+    T[:3, 3] = state[0:3]
+    return T
+
+
 def check_state(state: ArrayLike) -> np.ndarray:
     """``state`` as a float (12,) array, or ValueError naming what is wrong."""
     s = np.asarray(state, dtype=float)
@@ -204,6 +218,9 @@ class Quadrotor:
         self.params = p
         # constants of the plain-float hot loop
         self._c = (p.m, p.g, p.Ixx, p.Iyy, p.Izz, p.Jr)
+        # the last rotor speeds given to step() and their inputs: the loop holds a command
+        # for 5 dynamics steps
+        self._held: tuple[list, tuple] = ([], ())
 
     # ------------------------------------------------------------------ mixer
     def mix(self, rotor_speeds: ArrayLike) -> tuple[float, float, float, float]:
@@ -396,11 +413,27 @@ class Quadrotor:
         return np.concatenate([s[3:6], acc, W @ omega, omega_dot])
 
     def step(self, state: ArrayLike, rotor_speeds: ArrayLike, dt: float,
-             model: str = "full") -> np.ndarray:
-        """State after one fixed RK4 step of ``dt`` [s] with the rotor speeds held.
+             model: str = "full") -> np.ndarray | list[float]:
+        """State after one fixed RK4 step of ``dt`` [s] with the rotor speeds [rad/s] held
+        (the vehicle block's ``step``).
 
         model: "full" (default) or "small_angle" (paper eq. 5).
+        ``state`` as a ``list`` of 12 floats is the loop's plain-float path: a list comes back,
+        and the values are not checked (the loop checks the state after every step). Any
+        other ``state`` (an array, a tuple) is checked (:func:`check_state`,
+        :func:`check_rotor_speeds`) and a (12,) array comes back.
         """
+        if type(state) is list and len(state) == 12:
+            h = dt if type(dt) is float and 0.0 < dt < math.inf else check_dt(dt)
+            held = self._held
+            if type(rotor_speeds) is not list or rotor_speeds != held[0]:
+                w = [float(v) for v in rotor_speeds]
+                if len(w) != 4:
+                    check_rotor_speeds(w)                  # raises, naming the rotors
+                held = self._held = (w, self._inputs(*w))
+            if model == "full":
+                return self._rk4_full(state, held[1], h)
+            return self._rk4(state, held[1], h, self._model_fn(model))
         h = check_dt(dt)
         s = check_state(state).tolist()
         w = check_rotor_speeds(rotor_speeds).tolist()
@@ -452,3 +485,27 @@ class Quadrotor:
             ts.append((i + 1) * h)
             out.append(s)
         return np.array(ts), np.array(out)
+
+
+class DragQuadrotor:
+    """A vehicle block: the quad-rotor with quadratic air drag ``F = -1/2 rho C_d A |v| v``.
+
+    The drag is applied after each RK4 step of the wrapped model as an implicit (always
+    stable) velocity update ``v <- v / (1 + k |v| h)``, k = rho C_d A / (2 m): first-order
+    operator splitting, exact enough at the 1 kHz step. quad: the :class:`Quadrotor`;
+    cda: drag area C_d A [m^2]; rho: air density [kg/m^3]."""
+
+    def __init__(self, quad: Quadrotor, cda: float, rho: float = 1.2) -> None:
+        if not (math.isfinite(cda) and cda >= 0 and math.isfinite(rho) and rho > 0):
+            raise ValueError(f"cda must be >= 0 m^2 and rho > 0 kg/m^3, got {cda!r}, {rho!r}")
+        self.quad, self.params = quad, quad.params
+        self.k = 0.5 * rho * cda / quad.params.m
+
+    def step(self, state: ArrayLike, rotor_speeds: ArrayLike, dt: float) -> np.ndarray | list[float]:
+        """State after ``dt`` [s]: one :meth:`Quadrotor.step`, then the drag on the velocity
+        (a list for a list, an array otherwise, as :meth:`Quadrotor.step`)."""
+        n = self.quad.step(state, rotor_speeds, dt)
+        vx, vy, vz = n[3], n[4], n[5]
+        f = 1.0 / (1.0 + self.k * math.sqrt(vx * vx + vy * vy + vz * vz) * dt)
+        n[3], n[4], n[5] = vx * f, vy * f, vz * f
+        return n

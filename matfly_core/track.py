@@ -41,7 +41,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Optional, Protocol, Sequence
+from typing import Callable, Optional, Sequence
 
 import cv2
 import numpy as np
@@ -56,7 +56,7 @@ __all__ = [
     "back_projection", "back_projection_numpy",
     "window_moments", "mean_shift", "camshift", "camshift_cv2", "bradski_window_side",
     "TrackResult", "CamShiftTracker",
-    "Detector", "largest_box", "Selection", "TargetSelector",
+    "largest_box", "Selection", "TargetSelector",
 ]
 
 Box = tuple[int, int, int, int]
@@ -653,13 +653,6 @@ class CamShiftTracker:
 # ----------------------------------------------------------------------------------------
 # The vision target selector
 # ----------------------------------------------------------------------------------------
-class Detector(Protocol):
-    """Anything with ``detect(image) -> list of (x, y, w, h)`` (e.g. a cascade detector)."""
-
-    def detect(self, image: np.ndarray) -> list:
-        ...
-
-
 def _round_box(box: ArrayLike) -> Box:
     """A float box (e.g. an averaged detection) to whole pixels: its edges rounded."""
     v = np.asarray(box, dtype=float).reshape(-1)
@@ -803,9 +796,11 @@ class TargetSelector:
     the tracker's result fails a :class:`SelectorCriteria` check (lost, or the target
     partly hidden); CAMShift otherwise.
 
-    detector: object with ``detect(image) -> list[(x, y, w, h)]`` (or a plain callable).
-    tracker: object with ``init(image, box) -> TrackResult`` and ``update(image) ->
-        TrackResult`` (default: a :class:`CamShiftTracker` with the cv2 back-end).
+    detector: a detector block, ``detect(image) -> list[(x, y, w, h)]`` (or a plain callable;
+        :class:`matfly_core.blocks.DetectorBlock`).
+    tracker: a tracker block, ``init(image, box) -> TrackResult`` and ``update(image) ->
+        TrackResult`` (:class:`matfly_core.blocks.TrackerBlock`; default: a
+        :class:`CamShiftTracker` with the cv2 back-end).
     criteria: :class:`SelectorCriteria`.
     fuse: ``fuse(boxes) -> box | None``, the many-detections-to-one rule (default
         :func:`largest_box`; the paper's max/average fusions are

@@ -1,4 +1,4 @@
-"""Tests for the closed loop (matfly_core.sim): short, low-resolution flights.
+"""Tests for the closed loop (matfly_core.sim) and its blocks: short, low-resolution flights.
 
 Independent references: the renderer's id image (the ground-truth box the vision and the
 IoU are measured against), the scenario's car trajectory (the stand-off is measured
@@ -15,9 +15,10 @@ import os
 import numpy as np
 import pytest
 
+from matfly_core.blocks import Observation
 from matfly_core.reference import ReferenceGains
-from matfly_core.sim import (Blocks, FlightConfig, GroundTruthVision, Observation, fly,
-                             load_cascade_detector, write_flight, DEFAULT_CASCADE)
+from matfly_core.sim import Blocks, FlightConfig, fly, write_flight
+from matfly_core.vision import DEFAULT_CASCADE, GroundTruthVision, load_cascade_detector
 
 SMALL = dict(width=160, height=120)
 
@@ -69,7 +70,7 @@ def test_ground_truth_flight_keeps_the_car_centred_at_the_standoff(short_flight)
     assert np.mean(np.abs(v - 60)) < 20
     S, car = log["drone_state"], log["car_position"]
     dist = np.hypot(car[:, 0] - S[:, 0], car[:, 1] - S[:, 1])
-    assert np.all(np.abs(dist - 15.0) < 3.0)      # the issue's band (the drone trails ~2 m while the car accelerates)
+    assert np.all(np.abs(dist - 15.0) < 3.0)      # 15 +- 3 m, the paper's Fig. 12 band (the drone trails ~2 m while the car accelerates)
     assert res.summary["max_tilt_deg"] < 15.5
 
 
@@ -103,8 +104,8 @@ class _Broken:
         self.inner.reset()
         self.t = 0.0
 
-    def _update(self, s, ref, dt):
-        w = self.inner._update(s, ref, dt)
+    def update(self, s, ref, dt):
+        w = self.inner.update(s, ref, dt)
         self.last = self.inner.last
         self.t += dt
         if self.t > self.after:
@@ -205,15 +206,14 @@ def test_replay_html_opens_in_headless_chromium(short_flight, tmp_path):
 def test_drag_vehicle_matches_the_analytic_quadratic_drag_decay():
     """Hovering rotors, horizontal speed v0: with quadratic drag only, dv/dt = -k v^2 gives
     v(t) = v0 / (1 + k v0 t) (analytic), k = rho C_d A / (2 m)."""
-    from matfly_core.drone import Quadrotor
-    from matfly_core.sim import DragQuadrotor
+    from matfly_core.drone import DragQuadrotor, Quadrotor
     q = Quadrotor()
     veh = DragQuadrotor(q, cda=0.01)
     s = [0.0, 0.0, 10.0, 20.0, 0.0, 0.0] + [0.0] * 6
-    inputs = veh._inputs(*q.hover_rotor_speeds())
+    w = q.hover_rotor_speeds().tolist()
     h, n = 1e-3, 2000
     for _ in range(n):
-        s = veh._rk4_full(s, inputs, h)
+        s = veh.step(s, w, h)
     k = 0.5 * 1.2 * 0.01 / q.params.m
     assert s[3] == pytest.approx(20.0 / (1 + k * 20.0 * n * h), rel=2e-3)
     with pytest.raises(ValueError):

@@ -20,7 +20,9 @@ from __future__ import annotations
 import time
 
 from . import Row
-from ..sim import BLOCK_NAMES, DEFAULT_CASCADE, FlightConfig, default_blocks, fly
+from ..flight_outputs import BLOCK_NAMES
+from ..sim import FlightConfig, default_blocks, fly
+from ..vision import DEFAULT_CASCADE
 
 
 def _flight(vision: str, duration: float) -> tuple[dict, float, float, float]:
