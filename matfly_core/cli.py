@@ -46,4 +46,7 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as exc:  # bad input: one clear line, exit code 2
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:     # the machine said no mid-run (disk full, ...): one line too
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
     return int(result or 0)

@@ -59,7 +59,7 @@ import cv2
 import numpy as np
 
 from .camera import Camera
-from .io import atomic_write_bytes, atomic_write_text
+from .io import atomic_write_bytes, atomic_write_text, check_writable
 from .workers import worker_pool
 
 __all__ = [
@@ -637,6 +637,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
 
 # ============================================================================ CLI
 def _cmd_acquire(args: argparse.Namespace) -> int:
+    check_writable(args.out, "dataset folder")
     params = AcquireParams(radius=args.radius, alpha_steps=args.alpha_steps, beta_steps=args.beta_steps,
                            negatives_ratio=args.negatives_ratio, width=args.width, height=args.height,
                            fov_deg=args.fov, seed=args.seed)

@@ -30,7 +30,7 @@ import numpy as np
 
 from .camera import Camera, CameraMount
 from .frames import pose_from_xyz_euler
-from .io import staged_dir
+from .io import check_writable, staged_dir
 
 __all__ = ["DemoParams", "run_demo", "run_main_job", "register_cli", "colorize_depth", "colorize_ids",
            "flyaround_poses", "START_POSE"]
@@ -245,6 +245,7 @@ def run_main_job(out: str | os.PathLike = "runs/demo", params: DemoParams = Demo
 
 # --------------------------------------------------------------------- command line
 def _cmd(args: argparse.Namespace) -> int:
+    check_writable(args.out, "demo folder", replace=True)
     params = DemoParams(width=args.width, height=args.height, frames=args.frames, fps=args.fps,
                         seed=args.seed)
     if args.preview_only:

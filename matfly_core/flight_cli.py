@@ -1,6 +1,7 @@
 """``python -m matfly_core fly``: fly a scenario with the closed loop and write the flight's folder.
 
-    python -m matfly_core fly --scenario two_cars --vision cascade --out runs/two_cars
+    python -m matfly_core fly --scenario two_cars --out runs/two_cars      # cascade + CAMShift (default)
+    python -m matfly_core fly --vision ground_truth --out runs/gt         # the renderer's true boxes
 
 The flight is :func:`matfly_core.sim.write_flight` of the scenario's configuration
 (:meth:`matfly_core.sim.FlightConfig.for_scenario`); the folder's files are described in
@@ -12,9 +13,10 @@ import argparse
 import json
 
 from .flight_outputs import json_default
+from .io import check_writable
 from .reference import ReferenceGains
 from .sim import FlightConfig, write_flight
-from .vision import DEFAULT_CASCADE
+from .vision import DEFAULT_CASCADE, VISION_MODES
 
 __all__ = ["register_cli", "config_from_args"]
 
@@ -22,7 +24,9 @@ __all__ = ["register_cli", "config_from_args"]
 def _add_args(p: argparse.ArgumentParser) -> None:
     from .scenarios import scenario_names
     p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(scenario_names())}")
-    p.add_argument("--vision", default="ground_truth", help="cascade | ground_truth (default)")
+    p.add_argument("--vision", default="cascade",
+                   help=f"{' | '.join(VISION_MODES)} (default cascade: the shipped cascade + CAMShift, "
+                        "the paper's system; ground_truth: the renderer's true boxes)")
     p.add_argument("--detector", default=None,
                    help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE.name})")
     p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
@@ -57,7 +61,7 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
 
 def _cmd(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
-    out = args.out or f"runs/fly/{cfg.scenario}"
+    out = check_writable(args.out or f"runs/fly/{cfg.scenario}", "flight folder", replace=True)
     res = write_flight(cfg, out, video=not args.no_video, replay=not args.no_replay,
                        progress=not args.quiet)
     s = res.summary

@@ -1,4 +1,9 @@
-"""Atomic writes: a temporary name in the same folder, then a rename (files and whole folders)."""
+"""Atomic writes: a temporary name in the same folder, then a rename (files and whole folders).
+
+Every writer first makes sure it can write (:func:`check_writable`): an output folder that
+cannot be written is bad input (ValueError, one line: the CLI prints it and exits 2) found
+before any work, and nothing is left on disk.
+"""
 from __future__ import annotations
 
 import contextlib
@@ -13,6 +18,30 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def check_writable(out: str | Path, what: str = "output folder", replace: bool = False) -> Path:
+    """``out`` as a Path if this process can write there, else ValueError naming ``out``
+    (``what`` it is) and why.
+
+    The nearest existing folder on the way to ``out`` (``out`` itself when it is a folder;
+    its parent's when ``replace``: the folder is then replaced whole, which needs its
+    parent) must accept a new entry: a probe folder is made there and removed at once, so
+    the check leaves nothing behind (permissions alone do not tell: root may write almost
+    anywhere, yet not into ``/proc`` or a read-only mount)."""
+    out = Path(out)
+    where = out.parent if replace else out
+    while not where.exists() and where.parent != where:
+        where = where.parent
+    if not where.is_dir():
+        raise ValueError(f"cannot write the {what} {str(out)!r}: {str(where)!r} is not a folder")
+    try:
+        probe = tempfile.mkdtemp(prefix=".write-probe-", dir=where)
+    except OSError as exc:
+        raise ValueError(f"cannot write the {what} {str(out)!r}: no new entry can be made in "
+                         f"{str(where)!r} ({exc.strerror or exc})") from None
+    os.rmdir(probe)
+    return out
 
 
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
@@ -32,9 +61,13 @@ def atomic_write_with(path: str | Path, writer: Callable[[str], object], suffix:
     defaults to ``path``'s own.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix if suffix is not None else path.suffix,
-                               dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix if suffix is not None else path.suffix,
+                                   dir=path.parent)
+    except OSError:
+        check_writable(path, "file", replace=True)     # the one-line reason, as ValueError
+        raise
     os.close(fd)
     try:
         writer(tmp)
@@ -49,7 +82,7 @@ def atomic_write_with(path: str | Path, writer: Callable[[str], object], suffix:
 def fresh_tmp_dir(out: str | Path) -> Path:
     """An empty temporary folder beside ``out`` (``.NAME.tmp-PID``), to fill and then
     :func:`replace_dir` into place."""
-    out = Path(out)
+    out = check_writable(out, replace=True)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
     if tmp.exists():

@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
-from .io import atomic_write_text, read_image
+from .io import atomic_write_text, check_writable, read_image
 from .workers import worker_pool
 
 __all__ = [
@@ -828,6 +828,7 @@ def format_scores(scores: dict) -> str:
 
 # ============================================================================ CLI
 def _cmd_label(args: argparse.Namespace) -> int:
+    check_writable(args.dir, "dataset folder")
     params = LabelParams(method=args.method, reuse_previous=args.reuse_previous)
     t0 = time.perf_counter()
     rows = label_dataset(args.dir, params, progress=not args.quiet)
@@ -839,6 +840,7 @@ def _cmd_label(args: argparse.Namespace) -> int:
 
 
 def _cmd_score(args: argparse.Namespace) -> int:
+    check_writable(args.dir, "dataset folder")
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
     for m in methods:
         if m not in METHODS:

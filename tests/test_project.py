@@ -36,3 +36,43 @@ def test_cli_bad_input_is_one_clear_line():
     assert r.returncode == 2
     assert "unknown bench suite 'no-such-suite'" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+# every command that writes, with an output place that cannot be written: one line, exit 2,
+# before any work (the dataset folder of train/compare need not even exist for this check)
+WRITERS = [
+    ["demo", "--out", "{bad}"],
+    ["fly", "--duration", "1", "--out", "{bad}"],
+    ["acquire", "--out", "{bad}"],
+    ["label", "{bad}"],
+    ["score-labels", "{bad}"],
+    ["train", "{tmp}", "--out", "{bad}/haar.xml"],
+    ["compare-detectors", "{tmp}", "--out", "{bad}"],
+    ["bench", "fly", "--out", "{bad}"],
+]
+
+
+@pytest.mark.parametrize("argv", WRITERS, ids=lambda a: a[0])
+@pytest.mark.parametrize("where", ["proc", "file"])
+def test_an_unwritable_output_is_one_line_and_exit_2(argv, where, tmp_path, capsys):
+    from matfly_core.cli import main
+    if where == "proc":
+        if not Path("/proc").is_dir():
+            pytest.skip("no /proc on this system")
+        bad = "/proc/matfly-out"                 # /proc takes no new entries, even from root
+    else:
+        (tmp_path / "a_file").write_text("x")
+        bad = str(tmp_path / "a_file" / "out")    # under a file: no folder can be made
+    before = sorted(p.name for p in tmp_path.iterdir())
+    assert main([a.format(bad=bad, tmp=tmp_path) for a in argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: cannot write the ") and bad in err[0], err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before           # nothing written
+    assert not Path(bad).exists()
+
+
+def test_check_writable_leaves_nothing_behind(tmp_path):
+    from matfly_core.io import check_writable
+    out = tmp_path / "new" / "deeper"
+    assert check_writable(out) == out and check_writable(out, replace=True) == out
+    assert list(tmp_path.iterdir()) == []            # the probe folder is gone, nothing made

@@ -225,3 +225,11 @@ def test_speed_change_configuration():
     assert cfg.flight_gains.max_tilt_deg == 85.0 and cfg.unstable_tilt_deg == 25.0
     assert cfg.air_drag_cda > 0
     assert FlightConfig.for_scenario("object_tracking") == FlightConfig()
+
+
+def test_fly_command_flies_the_papers_vision_by_default():
+    from matfly_core.cli import build_parser
+    from matfly_core.flight_cli import config_from_args
+    parser = build_parser()
+    assert config_from_args(parser.parse_args(["fly"])).vision == "cascade"
+    assert config_from_args(parser.parse_args(["fly", "--vision", "ground_truth"])).vision == "ground_truth"

@@ -15,7 +15,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from ..io import atomic_write_text
+from ..io import atomic_write_text, check_writable
 
 #: suite name -> module, in run order
 SUITES = {
@@ -71,9 +71,10 @@ def format_table(rows: list[Row]) -> str:
 
 def run_suites(names: list[str], quick: bool = False) -> list[Row]:
     rows: list[Row] = []
-    for name in names:
+    for name in names:                     # every name checked before any suite runs
         if name not in SUITES:
             raise ValueError(f"unknown bench suite {name!r}; allowed: {', '.join(SUITES)}")
+    for name in names:
         try:
             module = importlib.import_module(SUITES[name])
         except ModuleNotFoundError as exc:
@@ -89,6 +90,7 @@ def run_suites(names: list[str], quick: bool = False) -> list[Row]:
 
 def _cmd(args: argparse.Namespace) -> int:
     names = args.suites or list(SUITES)
+    check_writable(args.out, "bench folder")
     rows = run_suites(names, quick=args.quick)
     print(format_table(rows))
     out = Path(args.out)

@@ -123,6 +123,8 @@ def save_detector(obj, feature: str, out: Path, report: dict) -> None:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
+    from ..io import check_writable
+    check_writable(args.out, "detector file", replace=True)
     root = _dataset(args.dir)
     window = parse_window(args.window)
     if args.feature not in ("haar", "lbp", "hog"):
@@ -160,12 +162,13 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, staged_dir
+    from ..io import atomic_write_text, check_writable, staged_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
     from .refine import refine_detections
     from .hog import HogDetector
+    check_writable(args.out, "comparison folder", replace=True)
     root = _dataset(args.dir)
     window = parse_window(args.window)
     eval_size = parse_window(args.eval_min_size) if args.eval_min_size else window
