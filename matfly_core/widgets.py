@@ -1,11 +1,14 @@
-"""ipywidgets helpers for the chapters' sliders, and the notebooks' test-mode switch.
+"""The chapters' sliders (ipywidgets) and the notebooks' test-mode switch.
 
 Under test (``MATFLY_TEST_MODE=1``, set by ``make test``) long cells shorten themselves
-with :func:`test_mode` / :func:`pick`, and :func:`interact` degrades to one plain call
-of the function with the sliders' default values, so nbval never blocks on a widget.
+with :func:`test_mode` / :func:`pick`. :func:`interact` is the same in both modes: it
+builds the ipywidgets ``interactive`` widget, which calls the function once with the
+sliders' defaults, and returns it (``.result`` holds the last call's value), so nbval runs
+the very code a student runs and never waits for a front end.
 """
 from __future__ import annotations
 
+import functools
 import os
 from typing import Any, Callable
 
@@ -73,17 +76,29 @@ def dropdown(default: Any, options: list, description: str = "") -> _Control:
 
 
 def interact(func: Callable[..., Any], **controls: _Control) -> Any:
-    """Call ``func`` with sliders for its keyword arguments.
+    """Sliders for ``func``'s keyword arguments: the ipywidgets ``interactive`` widget,
+    displayed, in Jupyter and under test alike.
 
-    In Jupyter (not test mode): ipywidgets ``interactive`` with the given controls,
-    displayed. In test mode: ``func(**defaults)`` once, and its result returned, so the
-    cell still runs and can be checked.
+    Building it calls ``func`` once with the controls' defaults; each move of a slider calls
+    it again. ``.result`` holds the last call's value (``interact(f, a=slider(...)).result
+    == f(a=default)``). If that first call raises, so does ``interact`` (ipywidgets would
+    only print the traceback into the widget), so a failing cell fails under test too.
     """
-    defaults = {k: c.default for k, c in controls.items()}
-    if test_mode():
-        return func(**defaults)
     import ipywidgets as w
     from IPython.display import display
-    ui = w.interactive(func, **{k: c.widget() for k, c in controls.items()})
+    first: dict = {}
+
+    @functools.wraps(func)
+    def call(**kwargs: Any) -> Any:
+        try:
+            return func(**kwargs)
+        except Exception as exc:
+            first.setdefault("error", exc)
+            raise
+
+    ui = w.interactive(call, **{k: c.widget() for k, c in controls.items()})
+    if "error" in first:
+        raise first["error"]
+    first["error"] = None                  # later calls belong to the widget
     display(ui)
     return ui
