@@ -196,9 +196,8 @@ class VideoSink:
 # ----------------------------------------------------------------------------- plot, replay
 def plot_trajectory(result: FlightResult, path: Path) -> Path:
     """The paper's Fig. 12: car and drone paths seen from above, plus the stand-off
-    distance and the altitude over time (matplotlib, Agg)."""
-    import matplotlib
-    matplotlib.use("Agg", force=False)
+    distance and the altitude over time. A bare matplotlib Figure (no pyplot): it needs no
+    display, and leaves the notebook's backend (inline plots) as it was."""
     from matplotlib.figure import Figure
     log, cfg = result.log, result.config
     t, S, car = log["t"], log["drone_state"], log["car_position"]

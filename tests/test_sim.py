@@ -70,7 +70,9 @@ def test_ground_truth_flight_keeps_the_car_centred_at_the_standoff(short_flight)
     assert np.mean(np.abs(v - 60)) < 20
     S, car = log["drone_state"], log["car_position"]
     dist = np.hypot(car[:, 0] - S[:, 0], car[:, 1] - S[:, 1])
-    assert np.all(np.abs(dist - 15.0) < 3.0)      # 15 +- 3 m, the paper's Fig. 12 band (the drone trails ~2 m while the car accelerates)
+    # 15 +- 3 m: within it the car's image area stays inside the selector's mass limits
+    # (chapter 09); the drone trails ~2 m while the car accelerates
+    assert np.all(np.abs(dist - 15.0) < 3.0)
     assert res.summary["max_tilt_deg"] < 15.5
 
 
@@ -233,3 +235,16 @@ def test_fly_command_flies_the_papers_vision_by_default():
     parser = build_parser()
     assert config_from_args(parser.parse_args(["fly"])).vision == "cascade"
     assert config_from_args(parser.parse_args(["fly", "--vision", "ground_truth"])).vision == "ground_truth"
+
+
+def test_writing_a_flight_leaves_the_plotting_backend_alone(tmp_path):
+    """A notebook's inline plots must keep working after write_flight (it plots without pyplot)."""
+    import matplotlib
+    before = matplotlib.get_backend()
+    matplotlib.use("svg")                     # stands in for the notebook's inline backend
+    try:
+        write_flight(FlightConfig(duration=0.5, **SMALL), tmp_path / "f", video=False, replay=False)
+        assert matplotlib.get_backend() == "svg"
+        assert (tmp_path / "f" / "trajectory.png").read_bytes()[:4] == b"\x89PNG"
+    finally:
+        matplotlib.use(before)
