@@ -69,7 +69,7 @@ __all__ = [
 ]
 
 DATASET_FORMAT = "matfly-dataset/1"
-CHUNK = 32                     # frames per task (and per resume record)
+CHUNK = 32                     # frames per chunk of work (and per resume record)
 PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 3, cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_NONE]
 _DATASET_ITEMS = ("positives", "negatives", "labels_truth.csv", "positives.info", "negatives.txt",
                   "meta.json")
@@ -377,10 +377,10 @@ def _write_png(path: Path, data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def _render_chunk(task: tuple[str, int, int]) -> dict:
+def _render_chunk(chunk: tuple[str, int, int]) -> dict:
     """Render frames [start, stop) of kind "pos" or "neg" into the partial folder and write
     the chunk's record (atomically, after its PNGs); returns the record."""
-    kind, start, stop = task
+    kind, start, stop = chunk
     st = _STATE
     world, render, part = st["world"], st["render"], st["partial"]
     frames = []
@@ -412,9 +412,9 @@ def _render_chunk(task: tuple[str, int, int]) -> dict:
     return record
 
 
-def _verified(part: Path, task: tuple[str, int, int]) -> dict | None:
+def _verified(part: Path, chunk: tuple[str, int, int]) -> dict | None:
     """The chunk's record when it and all its PNGs are present and intact, else None."""
-    kind, start, stop = task
+    kind, start, stop = chunk
     f = part / "chunks" / f"{kind}-{start:06d}.json"
     if not f.is_file():
         return None

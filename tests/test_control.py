@@ -2,8 +2,9 @@
 
 Independent references used: the analytic hover speed; the algebraic identity between
 integral backstepping and a PID (checked numerically on random error sequences and on
-the closed-loop poles of a double integrator vs numpy.roots); the issue's step-response
-targets (2 % settling < 5 s, tilt < 30 deg); for tracking, the car path's ground truth.
+the closed-loop poles of a double integrator vs numpy.roots); chapter 07's step-response
+targets (2 % settling < 5 s, tilt < 30 deg, with their reasons there); for tracking, the car
+path's ground truth.
 """
 from __future__ import annotations
 

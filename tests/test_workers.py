@@ -1,7 +1,7 @@
 """Worker processes end with their parent (matfly_core.workers.worker_pool).
 
 Independent reference: the kernel's process table (/proc). A parent process starts a pool
-whose workers sit in long tasks, then is killed with SIGKILL (no clean-up runs); its
+whose workers sit in long jobs, then is killed with SIGKILL (no clean-up runs); its
 workers must be gone within a few seconds instead of running on, orphaned.
 """
 from __future__ import annotations
@@ -27,7 +27,7 @@ PARENT = textwrap.dedent("""
     def init(state):
         STATE.update(state)
 
-    def long_task(i):
+    def long_job(i):
         time.sleep(60)                 # far longer than the test waits
         return i
 
@@ -35,7 +35,7 @@ PARENT = textwrap.dedent("""
         if sys.argv[1] == "spawn":     # another thread running: worker_pool spawns
             threading.Thread(target=time.sleep, args=(120,), daemon=True).start()
         with worker_pool(2, init, {"x": 1}) as pool:
-            res = pool.map_async(long_task, range(2), chunksize=1)
+            res = pool.map_async(long_job, range(2), chunksize=1)
             time.sleep(1.0 if sys.argv[1] == "fork" else 4.0)    # the workers are up and busy
             print("ready", flush=True)
             res.get()

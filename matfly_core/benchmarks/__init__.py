@@ -34,7 +34,9 @@ class Row:
 
     value: our measurement; peer/peer_value: the named peer measured in the same run;
     ratio: how many times better we are than the peer (>1 = better);
-    target: the issue's target as text; ok: whether it is met (None when no target).
+    target: the figure to meet, as text (each suite's doc gives its reason: a peer's figure,
+    the flight's real-time budget, the paper's number); ok: whether it is met (None when no
+    target).
     """
 
     suite: str

@@ -1,6 +1,8 @@
 """Car speed: how long a 33 s double-lane-change run takes against real time.
 
-Target (issue 3): a 33 s car run in under 1 % of real time (< 0.33 s). Each run is a
+Target: a 33 s car run in under 1 % of real time (< 0.33 s): a flight simulates its
+scenario's cars before it flies, and 0.33 s is 3 % of the flight's budget (bench fly: a 33 s
+flight in 11 s, 3x faster than real time). Each run is a
 fresh :func:`matfly_core.car.simulate` (no cache): 3300 steps of 10 ms, the driver and
 ESP every step, RK4 over the step. The best of ``repeats`` runs counts (the machine is
 shared; the best run is the least disturbed); wall time is the row's value, the CPU

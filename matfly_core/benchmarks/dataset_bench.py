@@ -4,7 +4,11 @@ paper-size run) and auto-labelling (time, miss rate and IoU against the truth).
 ``python -m matfly_core bench dataset`` renders the paper-size dataset once (2626 + 10504
 frames at 400 x 300, target < 3 min on 2 cores) and labels its 2626 positives (target
 < 30 s; BTH miss rate < 3 %, median IoU > 0.8). ``--quick`` does the same on a small
-dataset (10 x 5 poses). Wall time depends on what else runs on the machine, so each
+dataset (10 x 5 poses). Why these targets: the dataset is made again whenever the world
+changes (its fingerprint changes), so acquiring and labelling it must take minutes, not an
+afternoon; the paper's auto-labelling missed 8.18 % of the frames (215 of 2626), the book's
+aims at under a third of that; a median IoU of 0.8 is a box off by about a ninth of its
+width, tight enough to train the cascade on. Wall time depends on what else runs on the machine, so each
 acquisition row also gives the CPU time per frame (parent and workers).
 """
 from __future__ import annotations

@@ -6,7 +6,9 @@
 - rk4_step: one RK4 step, the unrolled plain-float step used by ``simulate`` vs an RK4
   built on the numpy derivative (peer);
 - flight_33s (control 200 Hz / 1 kHz): dynamics at 1 kHz + flight controller tracking the
-  stand-off reference of a car path, 33 s of flight; target < 3.3 s wall (10x real time).
+  stand-off reference of a car path, 33 s of flight; target < 3.3 s wall (10x real time):
+  the drone and its controller may take at most 30 % of the whole flight's 11 s budget
+  (bench fly), the rest is the camera's and the vision's.
 Each figure is the best of a few repetitions (one in quick mode).
 """
 from __future__ import annotations

@@ -8,7 +8,8 @@ files (video, replay and plot are written after the flight and timed apart by
 - flight_33s wall: seconds of wall clock for the whole flight (from the first frame to
   the last, log and summary included; the scenario and blocks are built before and timed
   apart as ``setup_s``); peer: real time (33 s); target < 11 s (3x faster than real
-  time). Also the process CPU time (``extra``), which is what one core spends whatever
+  time: chapter 09's flights take seconds each, and a study of 100 flights about 9 minutes
+  on this 2-core machine). Also the process CPU time (``extra``), which is what one core spends whatever
   else runs on the machine.
 - one row per block (scene update, render, detect, track, reference, control, dynamics):
   milliseconds per 20 Hz frame (the 200 Hz control and 1 kHz dynamics summed per frame).

@@ -39,7 +39,10 @@ from ..render import Renderer, tune_malloc  # noqa: E402
 from ..world import World  # noqa: E402
 
 SIZES = [(320, 240), (400, 300), (640, 480), (800, 600)]
-#: the issue's targets: ours / TinyRenderer frame rate at these sizes
+#: ours / TinyRenderer frame rate to reach (TinyRenderer draws about 21 fps at 320 x 240 and
+#: 5.4 fps at 640 x 480 here): 6x is about 130 fps, 7.8 ms a frame, under half of the 16.7 ms a
+#: frame may take in a flight 3x faster than real time; 8x at 640 x 480 is about 43 fps, the
+#: paper-size dataset (13,130 frames) in about 5 minutes of one core at that size
 TARGETS = {(320, 240): 6.0, (640, 480): 8.0}
 START_POSE = pose_from_xyz_euler(-15.0, 0.0, 4.0)
 

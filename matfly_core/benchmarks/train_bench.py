@@ -1,13 +1,17 @@
-"""Training and detection speed of the cascade trainer (issue 6).
+"""Training and detection speed of the cascade trainer.
 
 Full run: a 4-stage Haar cascade with the trainer's defaults on the default dataset
 (``runs/data/default``, the paper's size: 2626 positives, 10504 negative images), in a
 child process so its peak memory is its own; then detection time per 400 x 300 frame with
 ``cv2.CascadeClassifier`` on the XML and with our numpy detector. Quick run: a toy dataset
 (``matfly_core.detect.synthetic``) and a 2-stage cascade, a smoke test of the same path.
-Targets (issue 6): training < 10 min and < 8 GB on this 2-core machine; cv2 detection
-< 10 ms per frame. OpenCV's own ``opencv_traincascade`` (not in the pip wheels) is the peer
-quoted in the issue: 3 stages on 700 positives / 1400 negatives took 15.7 min and 19 GB.
+The peer is OpenCV's own ``opencv_traincascade`` 3.4; it is not in the pip wheels, so its
+figure is quoted, not measured here: 3 stages on 700 positives / 1400 negatives took 15.7 min
+and 19 GB. Targets: training < 10 min and < 8 GB on this 2-core machine, i.e. one stage more
+on the paper-size dataset in two thirds of the peer's time and under half its memory; cv2
+detection < 10 ms per 400 x 300 frame, so that a detector frame, with its render (about 3 ms)
+and CAMShift, stays inside the 16.7 ms a frame may take in a flight 3x faster than real time
+(bench fly).
 """
 from __future__ import annotations
 
@@ -79,7 +83,7 @@ def run(quick: bool = False) -> list[Row]:
         out = tmp / "haar.xml"
         dt, peak_gb, rep = _train_child(data, out, extra)
         full = case.startswith("default")
-        peer = "opencv_traincascade 3.4 (quoted in issue 6: 3 stages, 700+1400 samples)" if full else None
+        peer = "opencv_traincascade 3.4 (quoted: 3 stages, 700+1400 samples)" if full else None
         rows.append(Row("train", case, "training time", dt / 60, "min", peer=peer,
                         peer_value=15.7 if full else None, ratio=15.7 / (dt / 60) if full else None,
                         target="< 10 min" if full else None, ok=(dt < 600) if full else None,
