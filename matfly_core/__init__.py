@@ -1,6 +1,8 @@
 """matfly_core: the library behind the matfly course-book (a Python MAT-Fly).
 
 Modules, one idea each: frames, camera, world, scene, render, viewer, car, scenarios,
-dataset, labelling, detect, track, drone, control, sim, widgets, cli.
+dataset, labelling, detect, track; the closed loop's blocks (blocks: the interfaces; vision,
+reference, control, drone), the loop (sim) and what a flight writes (flight_outputs);
+resources (the shipped data), io, workers, widgets, cli (flight_cli: the fly command).
 """
 __version__ = "0.1.0"

@@ -56,6 +56,7 @@ __all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAM
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "phi", "theta", "psi", "p", "q", "r")
 
 _FINITE_POSITIVE = ("m", "l", "b", "d", "Ixx", "Iyy", "Izz")
+_INF = math.inf
 
 
 @dataclass(frozen=True)
@@ -424,16 +425,14 @@ class Quadrotor:
         :func:`check_rotor_speeds`) and a (12,) array comes back.
         """
         if type(state) is list and len(state) == 12:
-            h = dt if type(dt) is float and 0.0 < dt < math.inf else check_dt(dt)
+            if not (type(dt) is float and 0.0 < dt < _INF):
+                dt = check_dt(dt)
             held = self._held
             if type(rotor_speeds) is not list or rotor_speeds != held[0]:
-                w = [float(v) for v in rotor_speeds]
-                if len(w) != 4:
-                    check_rotor_speeds(w)                  # raises, naming the rotors
-                held = self._held = (w, self._inputs(*w))
+                held = self._hold(rotor_speeds)
             if model == "full":
-                return self._rk4_full(state, held[1], h)
-            return self._rk4(state, held[1], h, self._model_fn(model))
+                return self._rk4_full(state, held[1], dt)
+            return self._rk4(state, held[1], dt, self._model_fn(model))
         h = check_dt(dt)
         s = check_state(state).tolist()
         w = check_rotor_speeds(rotor_speeds).tolist()
@@ -441,6 +440,14 @@ class Quadrotor:
         if model == "full":
             return np.array(self._rk4_full(s, inputs, h))
         return np.array(self._rk4(s, inputs, h, self._model_fn(model)))
+
+    def _hold(self, rotor_speeds: Sequence[float]) -> tuple[list, tuple]:
+        """Keep ``rotor_speeds`` (4 floats) and their mixer inputs for the next steps."""
+        w = [float(v) for v in rotor_speeds]
+        if len(w) != 4:
+            check_rotor_speeds(w)                          # raises, naming the rotors
+        self._held = (w, self._inputs(*w))
+        return self._held
 
     def _model_fn(self, model: str):
         if model == "full":
