@@ -42,8 +42,9 @@ from .flight_outputs import BLOCK_NAMES, FlightResult, VideoSink, log_arrays, su
 from .io import staged_dir
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
 from .track import iou as box_iou
-from .vision import (DEFAULT_CASCADE, VISION_MODES, GroundTruthVision, SelectorVision,
-                     load_cascade_detector)
+from .vision import VISION_MODES, GroundTruthVision, SelectorVision, load_cascade_detector
+# names that lived here before the blocks had their own modules stay importable from sim
+from .vision import DEFAULT_CASCADE, Observation  # noqa: F401
 
 __all__ = ["FlightConfig", "Blocks", "default_blocks", "fly", "write_flight", "FlightResult",
            "default_reference_gains", "loop_flight_gains", "SPEED_CHANGE_CDA"]
@@ -204,9 +205,8 @@ class FlightConfig:
 
 
 # ----------------------------------------------------------------------------- blocks
-#: the block slots of :class:`Blocks` and the interface each one takes
-_SLOTS = (("scenario", "scenario"), ("renderer", "renderer"), ("vision", "vision"),
-          ("reference", "reference"), ("controller", "controller"), ("vehicle", "vehicle"))
+#: the block slots of :class:`Blocks`, each named after its interface's kind in matfly_core.blocks
+_SLOTS = ("scenario", "renderer", "vision", "reference", "controller", "vehicle")
 
 
 @dataclass
@@ -236,9 +236,9 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
     from .render import Renderer
     from .scenarios import get_scenario
     b = replace(blocks) if blocks is not None else Blocks()
-    for slot, kind in _SLOTS:
+    for slot in _SLOTS:
         if getattr(b, slot) is not None:
-            check_block(getattr(b, slot), kind)
+            check_block(getattr(b, slot), slot)
     if b.scenario is None:
         params = dict(config.scenario_params)
         params.setdefault("seed", config.seed)
