@@ -129,6 +129,10 @@ _CLEAR_OF_ROAD = 6.5
 _CLEAR_RADIUS_AT_ORIGIN = 24.0
 _ESP_OFF_ZONE = (255.0, 340.0, 14.0)  # x_from, x_to, half-width about the road centre
 
+#: Direction towards the sun in the default world (normalised by Sky): behind-left of the
+#: drone's start view, so the followed car's rear is lit.
+DEFAULT_SUN = (-0.40, 0.35, 0.85)
+
 # Colours (RGB)
 _ASPHALT = np.array([62, 62, 66])
 _PAINT = (235, 235, 228)
@@ -642,7 +646,7 @@ def build_default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> 
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     car_rgb = _check_rgb(car_color, "car_color")
     rng = np.random.default_rng(int(seed))
-    world = World(Sky(sun_direction=(-0.40, 0.35, 0.85)))  # sun behind-left of the start view
+    world = World(Sky(sun_direction=DEFAULT_SUN))
     world.add("ground", _ground(np.random.default_rng([int(seed), 1])), kind="ground", closed=False)
     world.add("road", _road(np.random.default_rng([int(seed), 2])), kind="road", closed=False)
     world.add("lane_markings", _lane_markings(), kind="marking", closed=False)

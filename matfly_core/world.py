@@ -142,6 +142,22 @@ class World:
         self.revision += 1
         return obj.id
 
+    def replace(self, name: str, mesh: trimesh.Trimesh, *, closed: bool | None = None) -> None:
+        """Give object ``name`` a new mesh (local frame, with its own face colours), keeping
+        its id, pose, kind and visibility: a new body or paint for the same car, so that
+        the renderer's id image still names it by the same id."""
+        old = self._get(name)
+        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+            raise ValueError(f"object {name!r} needs a trimesh.Trimesh with at least one face")
+        if not np.all(np.isfinite(mesh.vertices)):
+            raise ValueError(f"object {name!r} has non-finite vertices")
+        if closed is None:
+            closed = bool(mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0)
+        self._objects[name] = SceneObject(name=name, id=old.id, mesh=mesh, colors=face_colors(mesh),
+                                          pose=old.pose, closed=bool(closed), kind=old.kind,
+                                          visible=old.visible)
+        self.revision += 1
+
     def remove(self, name: str) -> None:
         """Take object ``name`` out of the world (ids of the others stay)."""
         self._get(name)
