@@ -26,12 +26,29 @@ cones, clutter or sky), with no car pixel: a pose whose view cone may hold the c
 bounding sphere is redrawn before rendering, and a rendered frame whose id image holds a
 car id is redrawn too.
 
+Two variations (``AcquireParams.variation``):
+
+- ``"randomized"`` (the default): every frame, positive or negative, is rendered in its
+  own seeded draw of :mod:`matfly_core.randomize`: the car's paint (at the market shares
+  of new cars) and body (sedan, hatchback, estate, SUV, pick-up), the sun and the ambient
+  light, the clutter layout, and the camera's effects (noise, blur, vignetting, exposure,
+  gamma, JPEG). The hemisphere is centred on each frame's car; negatives hide the car (so
+  they may look at the empty road where the car parks). Labels stay exact (the
+  renderer's ids, taken before the effects), and each frame's draw is written beside it
+  (the condition columns of ``labels_truth.csv`` and ``negatives.csv``).
+- ``"paper"``: the paper's set, one blue sedan in the default world of ``seed``, clean
+  frames (the same bytes as before the randomised set existed).
+
 On disk (:func:`acquire`), a folder a person can browse::
 
     positives/000000.png ...   negatives/000000.png ...
-    labels_truth.csv           path, index, alpha, beta, x, y, w, h, cx, cy, visible_fraction, pixels
+    labels_truth.csv           path, index, alpha, beta, x, y, w, h, cx, cy, visible_fraction, pixels,
+                               and the frame's conditions (body, paint, color_r/g/b, sun, ambient,
+                               clutter_seed, noise_sigma, blur_sigma, vignetting, exposure, gamma,
+                               jpeg_quality)
     positives.info             OpenCV style: "positives/000000.png 1 x y w h"
     negatives.txt              one negative path a line
+    negatives.csv              path, index, group and the frame's conditions
     meta.json                  parameters, camera, car, poses, seed, versions, fingerprint
 
 It is written into ``DIR/.partial-<hash>/`` and moved into place at the end;
@@ -60,19 +77,23 @@ import numpy as np
 
 from .camera import Camera
 from .io import atomic_write_bytes, atomic_write_text, check_writable
+from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, ConditionedWorlds, RandomizeParams, draw_conditions, \
+    paper_conditions
 from .workers import worker_pool
 
 __all__ = [
     "AcquireParams", "hemisphere_grid", "hemisphere_eyes", "car_sphere", "positive_camera",
     "positive_cameras", "negative_camera", "frustum_may_contain_sphere", "acquire",
-    "load_meta", "read_truth", "register_cli", "DATASET_FORMAT",
+    "load_meta", "read_truth", "register_cli", "DATASET_FORMAT", "VARIATIONS", "frame_conditions",
 ]
 
-DATASET_FORMAT = "matfly-dataset/1"
+DATASET_FORMAT = "matfly-dataset/2"
+#: the training sets :func:`acquire` can render (see the module docstring)
+VARIATIONS = ("randomized", "paper")
 CHUNK = 32                     # frames per chunk of work (and per resume record)
 PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 3, cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_NONE]
 _DATASET_ITEMS = ("positives", "negatives", "labels_truth.csv", "positives.info", "negatives.txt",
-                  "meta.json")
+                  "negatives.csv", "meta.json")
 _LABEL_ITEMS = ("labels_auto.csv", "labels_auto_bth.csv", "labels_auto_otsu.csv",
                 "labels_auto_fixed.csv", "scores.json")
 
@@ -94,6 +115,9 @@ class AcquireParams:
     neg_height: range of negative camera heights above the ground, metres.
     neg_distance: range of horizontal distances from a negative camera to what it looks at, m.
     car_name: name of the car object in the world.
+    variation: "randomized" (each frame its own draw of paint, body, light, clutter and
+        camera effects: :attr:`randomize`) or "paper" (one blue sedan, clean frames).
+    randomize: the ranges of the randomised draws (:class:`matfly_core.randomize.RandomizeParams`).
     """
 
     radius: float = 15.0
@@ -108,8 +132,14 @@ class AcquireParams:
     neg_height: tuple[float, float] = (2.0, 30.0)
     neg_distance: tuple[float, float] = (5.0, 40.0)
     car_name: str = "car"
+    variation: str = "randomized"
+    randomize: RandomizeParams = RandomizeParams()
 
     def __post_init__(self) -> None:
+        if self.variation not in VARIATIONS:
+            raise ValueError(f"variation must be one of {', '.join(VARIATIONS)}, got {self.variation!r}")
+        if not isinstance(self.randomize, RandomizeParams):
+            raise ValueError(f"randomize must be a RandomizeParams, got {type(self.randomize).__name__}")
         if not (isinstance(self.radius, (int, float)) and np.isfinite(self.radius) and self.radius > 0):
             raise ValueError(f"radius must be a positive distance in metres, got {self.radius!r}")
         for name in ("alpha_steps", "beta_steps"):
@@ -193,6 +223,18 @@ def positive_camera(camera: Camera, alpha: float, beta: float, radius: float, ce
     eye = hemisphere_eyes(alpha, beta, radius, centre)
     eye[2] = max(eye[2], min_height)
     return camera.look_at(eye, centre, up=_image_up(alpha, beta))
+
+
+def _check_radius(params: AcquireParams, worlds: "ConditionedWorlds") -> None:
+    """ValueError when the hemisphere's radius puts the camera inside one of the bodies drawn."""
+    near = params.camera().near
+    for body in params.randomize.bodies:
+        v = np.asarray(worlds.car_mesh(body, (128, 128, 128)).vertices)
+        c = 0.5 * (v.min(axis=0) + v.max(axis=0))
+        rad = float(np.linalg.norm(v - c, axis=1).max())
+        if params.radius <= rad + near:
+            raise ValueError(f"radius {params.radius!r} m puts the camera inside the {body} (its bounding radius "
+                             f"is {rad:.2f} m); use a radius above {rad + near:.2f} m")
 
 
 def positive_cameras(world, params: AcquireParams = AcquireParams()) -> list[Camera]:
@@ -305,14 +347,17 @@ class _NegativeSampler:
         return self.camera.look_at(eye, target), group
 
 
-def negative_camera(sampler: _NegativeSampler, seed: int, k: int, attempt: int = 0) -> tuple[Camera, str, int]:
+def negative_camera(sampler: _NegativeSampler, seed: int, k: int, attempt: int = 0,
+                    avoid_car: bool = True) -> tuple[Camera, str, int]:
     """The k-th negative's first candidate, from draw ``attempt`` on, whose view cone cannot
-    hold the car: ``(camera, group, attempt)``."""
+    hold the car (any candidate when ``avoid_car`` is False: the car is hidden):
+    ``(camera, group, attempt)``."""
     rng = np.random.default_rng([int(seed), 7919, int(k)])
     n = 0
     while True:
         cam, group = sampler.draw(rng)
-        if n >= attempt and not frustum_may_contain_sphere(cam, sampler.car_centre, sampler.car_radius):
+        if n >= attempt and (not avoid_car or
+                             not frustum_may_contain_sphere(cam, sampler.car_centre, sampler.car_radius)):
             return cam, group, n
         n += 1
         if n > attempt + 10000:
@@ -340,9 +385,12 @@ def _versions() -> dict:
 
 
 def _code_sha(renderer) -> str:
-    """sha256 of this module's source and of the renderer's module source."""
+    """sha256 of the sources that make a frame: this module, the randomised draws, the car
+    bodies, the camera effects, and the renderer's module."""
     import sys
     h = hashlib.sha256(Path(__file__).read_bytes())
+    for name in ("randomize.py", "car_bodies.py", "render_effects.py"):
+        h.update((Path(__file__).parent / name).read_bytes())
     mod = sys.modules.get(getattr(renderer, "__module__", ""), None)
     f = getattr(mod, "__file__", None)
     if f and Path(f).is_file():
@@ -377,33 +425,69 @@ def _write_png(path: Path, data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
+def frame_conditions(params: AcquireParams, kind: str, k: int):
+    """The :class:`~matfly_core.randomize.Conditions` of frame ``k`` of kind "pos" or "neg":
+    a seeded draw for the randomised set (a function of (seed, kind, k) only), the paper's
+    fixed conditions otherwise."""
+    if params.variation == "paper":
+        return paper_conditions(params.seed)
+    rng = np.random.default_rng([int(params.seed), 104729, 0 if kind == "pos" else 1, int(k)])
+    return draw_conditions(rng, params.randomize, params.seed)
+
+
+def _sampler(layout: int) -> "_NegativeSampler":
+    """The negative sampler of a clutter layout (built on first use, per process)."""
+    st = _STATE
+    s = st["samplers"].get(layout)
+    if s is None:
+        s = st["samplers"][layout] = _NegativeSampler(st["worlds"].layout(layout), st["params"])
+    return s
+
+
 def _render_chunk(chunk: tuple[str, int, int]) -> dict:
     """Render frames [start, stop) of kind "pos" or "neg" into the partial folder and write
     the chunk's record (atomically, after its PNGs); returns the record."""
     kind, start, stop = chunk
     st = _STATE
-    world, render, part = st["world"], st["render"], st["partial"]
+    params: AcquireParams = st["params"]
+    render, part, car = st["render"], st["partial"], params.car_name
+    paper = params.variation == "paper"
     frames = []
     for k in range(start, stop):
+        cond = frame_conditions(params, kind, k)
+        if paper:
+            world = st["world"]
+        else:
+            world = st["worlds"].world(cond)
+            world.set_visible(car, kind == "pos")
         if kind == "pos":
-            cam = st["pos_cameras"][k]
+            if paper:
+                cam = st["pos_cameras"][k]
+            else:
+                centre, _ = car_sphere(world, car)
+                cam = positive_camera(st["camera"], st["alphas"][k], st["betas"][k], params.radius, centre,
+                                      params.min_camera_height)
             fr = render(world, cam)
-            box = fr.bbox(st["car_id"])
+            car_id = int(world.object_ids[car])
+            box = fr.bbox(car_id)
             rec = dict(index=k, path=f"positives/{k:06d}.png",
                        box=None if box is None else [int(v) for v in box],
-                       visible_fraction=float(fr.visible_fraction(st["car_id"])),
-                       pixels=int(np.count_nonzero(fr.ids == st["car_id"])))
+                       visible_fraction=float(fr.visible_fraction(car_id)),
+                       pixels=int(np.count_nonzero(fr.ids == car_id)))
         else:
+            sampler = st["sampler"] if paper else _sampler(cond.clutter_seed)
             attempt = 0
             while True:
-                cam, group, attempt = negative_camera(st["sampler"], st["seed"], k, attempt)
+                cam, group, attempt = negative_camera(sampler, params.seed, k, attempt, avoid_car=paper)
                 fr = render(world, cam)
-                if not np.isin(fr.ids, list(st["sampler"].car_ids)).any():
+                if not np.isin(fr.ids, list(sampler.car_ids)).any():
                     break
                 attempt += 1   # a car pixel after all: redraw
-            rec = dict(index=k, path=f"negatives/{k:06d}.png", group=group, attempt=int(attempt),
-                       pose=[float(v) for v in cam.pose.ravel()])
-        data = _png_bytes(fr.rgb)
+            rec = dict(index=k, path=f"negatives/{k:06d}.png", group=group, attempt=int(attempt))
+        rec["pose"] = [float(v) for v in cam.pose.ravel()]
+        rec["conditions"] = cond.row()
+        rgb = cond.effects.apply(fr.rgb) if cond.effects.active else fr.rgb
+        data = _png_bytes(rgb)
         rec["sha256"] = _write_png(part / rec["path"], data)
         rec["bytes"] = len(data)
         frames.append(rec)
@@ -439,7 +523,7 @@ def _truth_csv(params: AcquireParams, recs: list[dict]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["path", "index", "alpha", "beta", "x", "y", "w", "h", "cx", "cy", "visible_fraction",
-                "pixels"])
+                "pixels", *CONDITION_COLUMNS])
     for r in recs:
         k = r["index"]
         if r["box"] is None:
@@ -448,7 +532,18 @@ def _truth_csv(params: AcquireParams, recs: list[dict]) -> str:
             x, y, bw, bh = r["box"]
             box = [x, y, bw, bh, f"{x + bw / 2:.1f}", f"{y + bh / 2:.1f}"]
         w.writerow([r["path"], k, f"{alphas[k]:.6f}", f"{betas[k]:.6f}", *box,
-                    f"{r['visible_fraction']:.4f}", r["pixels"]])
+                    f"{r['visible_fraction']:.4f}", r["pixels"], *(r["conditions"][c] for c in CONDITION_COLUMNS)])
+    return buf.getvalue()
+
+
+def _negatives_csv(recs: list[dict]) -> str:
+    """path, index, group and the frame's conditions (the car is hidden: body and paint
+    name the car that stayed out of view)."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["path", "index", "group", *CONDITION_COLUMNS])
+    for r in recs:
+        w.writerow([r["path"], r["index"], r["group"], *(r["conditions"][c] for c in CONDITION_COLUMNS)])
     return buf.getvalue()
 
 
@@ -457,7 +552,7 @@ def _info_txt(recs: list[dict]) -> str:
                    for r in recs if r["box"] is not None)
 
 
-def _meta(params, fingerprint, whash, renderer_name, world, pos_cams, pos_recs, neg_recs) -> dict:
+def _meta(params, fingerprint, whash, renderer_name, world, pos_recs, neg_recs) -> dict:
     cam = params.camera()
     centre, rad = car_sphere(world, params.car_name)
     alphas, betas = hemisphere_grid(params.alpha_steps, params.beta_steps)
@@ -474,18 +569,26 @@ def _meta(params, fingerprint, whash, renderer_name, world, pos_cams, pos_recs, 
         "camera": {"width": cam.width, "height": cam.height, "fov_deg": cam.fov_deg,
                    "K": cam.K.tolist(), "axes": "OpenCV (x right, y down, z forward)",
                    "pose": "world from camera, 4x4 row-major"},
-        "car": {"name": params.car_name, "id": int(world.object_ids[params.car_name]),
-                "centre": [float(v) for v in centre], "bounding_radius": rad},
+        "car": ({"name": params.car_name, "id": int(world.object_ids[params.car_name]),
+                 "centre": [float(v) for v in centre], "bounding_radius": rad} if params.variation == "paper" else
+                {"name": params.car_name, "id": int(world.object_ids[params.car_name]),
+                 "bodies": list(params.randomize.bodies),
+                 "centre": "each frame's car: the hemisphere is centred on its bounding box"}),
         "hemisphere": "eye = car centre + r (sin b cos a, sin b sin a, cos b), world Z up; "
                       "paper eq. (1) with its (x, y, z) read as our (Y, Z, X)",
+        "variation": params.variation,
+        "conditions": ("paper: the blue sedan in the default world of the seed, clean frames"
+                       if params.variation == "paper" else
+                       "randomized: each frame's draw (matfly_core.randomize) in the condition columns of "
+                       "labels_truth.csv and negatives.csv; paints at the shares of " + PAINT_SOURCE),
         "counts": {"positives": len(pos_recs), "negatives": len(neg_recs),
                    "positives_without_car_pixels": sum(r["box"] is None for r in pos_recs),
                    "negative_groups": groups,
                    "negative_redraws": int(sum(r["attempt"] for r in neg_recs))},
         "poses": {
-            "positives": [{"alpha": float(alphas[k]), "beta": float(betas[k]),
-                           "pose": [round(float(v), 9) for v in c.pose.ravel()]}
-                          for k, c in enumerate(pos_cams)],
+            "positives": [{"alpha": float(alphas[r["index"]]), "beta": float(betas[r["index"]]),
+                           "pose": [round(float(v), 9) for v in r["pose"]]}
+                          for r in pos_recs],
             "negatives": [{"group": r["group"], "pose": [round(v, 9) for v in r["pose"]]}
                           for r in neg_recs],
         },
@@ -555,11 +658,23 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     if renderer is None:
         from .render import render as renderer
     renderer_name = f"{getattr(renderer, '__module__', '?')}.{getattr(renderer, '__qualname__', '?')}"
-    world = world_factory(params.seed)
-    if params.car_name not in world:
-        raise ValueError(f"the world has no object named {params.car_name!r}")
-    pos_cams = positive_cameras(world, params)     # checks the radius
-    whash = world_hash(world)
+    worlds = layouts = None
+    if params.variation == "paper":
+        world = world_factory(params.seed)
+        if params.car_name not in world:
+            raise ValueError(f"the world has no object named {params.car_name!r}")
+        pos_cams = positive_cameras(world, params)     # checks the radius
+        whash = world_hash(world)
+    else:
+        worlds = ConditionedWorlds(world_factory, params.car_name)
+        layouts = [int(params.seed) * 1000 + j for j in range(params.randomize.clutter_layouts)]
+        world = worlds.layout(layouts[0])
+        _check_radius(params, worlds)
+        pos_cams = None
+        h = hashlib.sha256()
+        for seed in layouts:                            # every layout, built once here (forked workers share them)
+            h.update(world_hash(worlds.layout(seed)).encode())
+        whash = h.hexdigest()
     fp = _fingerprint(params, whash, renderer_name)
 
     meta_file = out / "meta.json"
@@ -601,9 +716,14 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     done = sum(t[2] - t[1] for t in tasks if (t[0], t[1]) in records)
 
     _STATE.clear()
-    _STATE.update(world=world, render=renderer, partial=part, pos_cameras=pos_cams,
-                  car_id=int(world.object_ids[params.car_name]),
-                  sampler=_NegativeSampler(world, params), seed=int(params.seed))
+    alphas, betas = hemisphere_grid(params.alpha_steps, params.beta_steps)
+    _STATE.update(params=params, world=world, render=renderer, partial=part, pos_cameras=pos_cams,
+                  worlds=worlds, samplers={}, camera=params.camera(), alphas=alphas, betas=betas)
+    if params.variation == "paper":
+        _STATE["sampler"] = _NegativeSampler(world, params)
+    else:
+        for seed in layouts:
+            _sampler(seed)
     n_workers = max(1, int(workers if workers is not None else (os.cpu_count() or 1)))
     n_workers = min(n_workers, max(1, len(todo)))
     bar = _progress(total, "acquire", progress, initial=done)
@@ -627,7 +747,8 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     atomic_write_text(part / "labels_truth.csv", _truth_csv(params, pos))
     atomic_write_text(part / "positives.info", _info_txt(pos))
     atomic_write_text(part / "negatives.txt", "".join(f"{r['path']}\n" for r in neg))
-    meta = _meta(params, fp, whash, renderer_name, world, pos_cams, pos, neg)
+    atomic_write_text(part / "negatives.csv", _negatives_csv(neg))
+    meta = _meta(params, fp, whash, renderer_name, world, pos, neg)
     atomic_write_text(part / "meta.json", json.dumps(meta, indent=1))
     shutil.rmtree(part / "chunks")
     (part / "PARTIAL").unlink()
@@ -640,7 +761,7 @@ def _cmd_acquire(args: argparse.Namespace) -> int:
     check_writable(args.out, "dataset folder")
     params = AcquireParams(radius=args.radius, alpha_steps=args.alpha_steps, beta_steps=args.beta_steps,
                            negatives_ratio=args.negatives_ratio, width=args.width, height=args.height,
-                           fov_deg=args.fov, seed=args.seed)
+                           fov_deg=args.fov, seed=args.seed, variation=args.variation)
     t0 = time.perf_counter()
     meta = acquire(args.out, params, workers=args.workers, force=args.force, progress=not args.quiet)
     dt = time.perf_counter() - t0
@@ -663,6 +784,9 @@ def register_cli(sub) -> None:
     p.add_argument("--height", type=int, default=d.height, help="image height, px (300)")
     p.add_argument("--fov", type=float, default=d.fov_deg, help="field of view across the short side, deg (45)")
     p.add_argument("--seed", type=int, default=d.seed, help="seed of the world and the negatives (0)")
+    p.add_argument("--variation", default=d.variation, choices=list(VARIATIONS),
+                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects) "
+                        "or paper (one blue sedan, clean frames)")
     p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     p.add_argument("--force", action="store_true", help="replace a different dataset in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

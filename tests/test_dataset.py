@@ -44,7 +44,7 @@ def tiny_world(seed: int = 0) -> World:
     return w
 
 
-SMALL = D.AcquireParams(alpha_steps=6, beta_steps=4, negatives_ratio=2, width=80, height=60)
+SMALL = D.AcquireParams(alpha_steps=6, beta_steps=4, negatives_ratio=2, width=80, height=60, variation="paper")
 
 
 def folder_bytes(root):
@@ -169,7 +169,7 @@ def test_a_different_dataset_is_refused_unless_forced(small_dataset, tmp_path):
     out = tmp_path / "x"
     D.acquire(out, SMALL, workers=1, progress=False, world_factory=tiny_world)
     (out / "labels_auto.csv").write_text("old labels\n")
-    other = D.AcquireParams(alpha_steps=3, beta_steps=2, negatives_ratio=1, width=80, height=60)
+    other = D.AcquireParams(alpha_steps=3, beta_steps=2, negatives_ratio=1, width=80, height=60, variation="paper")
     with pytest.raises(ValueError, match="different dataset"):
         D.acquire(out, other, workers=1, progress=False, world_factory=tiny_world)
     assert folder_bytes(out)["meta.json"] == folder_bytes(small_dataset)["meta.json"]  # untouched
