@@ -556,8 +556,12 @@ def test_bad_input_raises_value_error_naming_it():
         tr.init(img.astype(np.float32), truth)
     with pytest.raises(ValueError, match=r"4 .*numbers"):
         tr.init(img, (1, 2, 3))
-    with pytest.raises(EmptyHistogramError, match="colour mask"):
+    with pytest.raises(EmptyHistogramError, match="stands out"):
         tr.init(img, (0, 0, 30, 30))
+    with pytest.raises(EmptyHistogramError, match="colour mask"):
+        CamShiftTracker(HueHistogramParams(gray_bins=0)).init(img, (0, 0, 30, 30))
+    with pytest.raises(ValueError, match="gray_bins"):
+        HueHistogramParams(gray_bins=-1)
     tr.init(img, truth)
     with pytest.raises(ValueError, match="shape"):
         tr.update(img[:100])
@@ -661,3 +665,49 @@ def test_selector_through_a_rendered_occlusion(other_color, min_iou):
     ious = [iou(s.box, b) for s, b, _ in log]
     assert min(ious) > min_iou, np.round(ious, 2)
     assert min(ious[-4:]) > 0.55                      # back on the followed car at the end
+
+
+# ----------------------------------------------------------------------------------------
+# a target without hue: the brightness-and-hue model
+# ----------------------------------------------------------------------------------------
+def _white_car_image(box=(100, 100, 40, 28)):
+    """A grey road (value 70), a green verge, a white car (value 235, no hue) with dark tyres."""
+    img = np.full((240, 320, 3), 70, np.uint8)
+    img[:, :60] = (40, 140, 40)
+    x, y, w, h = box
+    img[y:y + h, x:x + w] = (235, 235, 232)
+    img[y + h - 5:y + h, x + 3:x + 9] = (20, 20, 22)
+    return img, box
+
+
+def test_a_white_target_gets_brightness_bins_in_both_backends():
+    """Reference: the bins counted by hand (hue bin for saturated pixels, 16 + V * 8 // 256
+    for the others), cv2 and numpy back-ends identical."""
+    img, box = _white_car_image()
+    p = HueHistogramParams()
+    h_cv, h_np = hue_histogram(img, box, p), hue_histogram_numpy(img, box, p)
+    assert len(h_cv) == p.bins + p.gray_bins
+    np.testing.assert_allclose(h_cv, h_np, atol=1e-3)
+    hsv = cv2.cvtColor(img, cv2.COLOR_RGB2HSV)
+    white_bin = 16 + int(hsv[110, 110, 2]) * 8 // 256
+    assert h_cv[white_bin] == pytest.approx(255.0)            # only in the box: ratio 1
+    road_bin = 16 + 70 * 8 // 256
+    assert h_cv[road_bin] < 5                                  # everywhere: ratio ~0
+    bp_cv, bp_np = back_projection(img, h_cv, p), back_projection_numpy(img, h_cv, p)
+    np.testing.assert_array_equal(bp_cv, bp_np)
+    x, y, w, h = box
+    assert bp_cv[y + 2:y + h - 6, x + 2:x + w - 2].min() == 255 and bp_cv[:50, 100:].max() < 5
+    # a saturated target keeps the paper's hue-only model
+    blue, tb = scene_image((100, 100, 40, 28))
+    assert len(hue_histogram(blue, tb, p)) == p.bins
+
+
+def test_camshift_follows_a_white_car_across_the_road():
+    tr = CamShiftTracker()
+    img, box = _white_car_image((100, 100, 40, 28))
+    tr.init(img, box)
+    for k in range(1, 12):
+        moved = (100 + 4 * k, 100 + k, 40, 28)
+        img, _ = _white_car_image(moved)
+        res = tr.update(img)
+        assert iou(res.box, moved) > 0.6, k
