@@ -41,7 +41,7 @@ from .workers import worker_pool
 
 __all__ = [
     "METHODS", "LabelParams", "LabelResult", "to_gray", "gray_histogram",
-    "balanced_histogram_threshold", "otsu_threshold", "fixed_threshold", "threshold_image",
+    "balanced_histogram_threshold", "denoise_gray", "DENOISERS", "channel_image", "CHANNELS", "otsu_threshold", "fixed_threshold", "threshold_image",
     "multilevel_thresholds", "band_image", "clear_border", "fill_holes", "roi_window", "FOREGROUNDS",
     "decide_foreground", "foreground_mask", "connected_components",
     "label_components_two_pass", "blob_table", "select_blob", "label_image",
@@ -57,13 +57,39 @@ FOREGROUNDS = ("border", "centre", "dark", "bright")
 #: MAT-Fly's fixed gray threshold (dark objects: gray < 100)
 MATFLY_FIXED_GRAY = 100
 
+#: the channels the pipeline may threshold (:func:`channel_image`)
+CHANNELS = ("gray", "value")
+
+#: the denoising steps that may run on the gray image before the thresholds
+DENOISERS = ("none", "median", "bilateral", "open_close")
+
 
 # ============================================================================ parameters
 @dataclass(frozen=True)
 class LabelParams:
     """Parameters of the auto-labelling pipeline (defaults justified in the chapter).
 
-    method: "bth", "otsu" or "fixed" (the threshold).
+    method: "bth", "otsu" or "fixed" (the threshold). Default "otsu": on the randomised
+        set (any paint, sun, camera effects) Balanced Histogram Thresholding's fulcrum
+        degenerates when one side of a class's histogram is nearly empty (a few dark
+        tyre pixels far below the asphalt): the class is never split and the car stays in
+        the road's band (measured on every third positive of the seed-0 randomised set,
+        median 3 x 3 denoising, gray then value: BTH 2.6 % missed, Otsu 0.2 %). On the
+        paper's clean set the two are about the same (chapter 03).
+    denoise: the step that smooths sensor noise before the thresholds (:data:`DENOISERS`,
+        :func:`denoise_gray`). Default "median": noise spreads each face's gray level
+        into a wide peak that the thresholds cut through, so the car's band breaks into
+        specks that touch the road's band. Measured on the same frames (Otsu, gray then
+        value; missed / median IoU): none 1.8 % / 0.907 (2.7 % / 0.870 at noise sigma 4-8),
+        median 3 px 0.2 % / 0.942, median 5 px 0.3 % / 0.939, open-close 3 px 0.2 % /
+        0.919, bilateral 5 px (gray only) 12.8 % / 0.937: the median keeps the edges that
+        the box is measured on, the opening rounds the car's corners off.
+    denoise_px: the median's (or opening's, or bilateral filter's) window, odd, pixels (3).
+    channels: the channel images tried in turn until one yields a blob that passes the
+        criteria (:data:`CHANNELS`). Default ("gray", "value"): the paper's gray image
+        first; a red or blue paint of the asphalt's gray (0.299 R + 0.587 G + 0.114 B) is
+        invisible there but bright in the value channel max(R, G, B) (misses on the frames
+        above: red 7.9 -> 0.0 %, blue 6.4 -> 0.0 %, beige 5.6 -> 0.0 %, all 1.6 -> 0.2 %).
     levels: how many times the threshold is applied recursively inside each class
         (1 = the paper's two classes; 3 = up to 8 gray bands). A class is split again only
         when its two halves differ by at least ``min_split`` gray levels. The "fixed" method
@@ -113,7 +139,10 @@ class LabelParams:
         behaviour, off by default: a failure is recorded as a failure).
     """
 
-    method: str = "bth"
+    method: str = "otsu"
+    denoise: str = "median"
+    denoise_px: int = 3
+    channels: tuple[str, ...] = ("gray", "value")
     levels: int = 7
     min_split: float = 12.0
     foreground: str = "border"
@@ -131,6 +160,14 @@ class LabelParams:
     def __post_init__(self) -> None:
         if self.method not in METHODS:
             raise ValueError(f"labelling method must be one of {', '.join(METHODS)}, got {self.method!r}")
+        if self.denoise not in DENOISERS:
+            raise ValueError(f"denoise must be one of {', '.join(DENOISERS)}, got {self.denoise!r}")
+        if isinstance(self.denoise_px, bool) or not isinstance(self.denoise_px, (int, np.integer)) \
+                or not 1 <= self.denoise_px <= 31 or self.denoise_px % 2 == 0:
+            raise ValueError(f"denoise_px must be an odd whole number of pixels in 1..31, got {self.denoise_px!r}")
+        if not self.channels or any(c not in CHANNELS for c in self.channels):
+            raise ValueError(f"channels must name one or more of {', '.join(CHANNELS)}, got {self.channels!r}")
+        object.__setattr__(self, "channels", tuple(self.channels))
         if self.foreground not in FOREGROUNDS:
             raise ValueError(f"foreground must be one of {', '.join(FOREGROUNDS)}, got {self.foreground!r}")
         if isinstance(self.levels, bool) or not isinstance(self.levels, (int, np.integer)) \
@@ -150,7 +187,9 @@ class LabelParams:
 
     @classmethod
     def paper(cls, method: str = "bth", **kw) -> "LabelParams":
-        """The paper's two-class pipeline: one threshold, the side under the image centre."""
+        """The paper's two-class pipeline: one threshold of the gray image, no denoising,
+        the side under the image centre."""
+        kw = {"denoise": "none", "channels": ("gray",), **kw}
         return cls(method=method, levels=1, foreground="centre", **kw)
 
 
@@ -163,6 +202,28 @@ def to_gray(rgb: np.ndarray) -> np.ndarray:
     if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
         raise ValueError(f"to_gray needs an (H, W, 3) uint8 RGB image, got shape {rgb.shape} {rgb.dtype}")
     return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
+
+
+def denoise_gray(gray: np.ndarray, method: str = "median", size: int = 5) -> np.ndarray:
+    """The gray image with sensor noise smoothed before the thresholds.
+
+    "median": the median of each ``size`` x ``size`` window (removes noise and keeps
+    edges); "bilateral": a ``size``-px bilateral filter (weights fall off with distance and
+    with gray difference, sigma 25 levels: smooths flat areas, not edges);
+    "open_close": a gray-level morphological opening then closing with a ``size`` square
+    (removes bright then dark specks smaller than the square); "none": unchanged.
+    """
+    if method not in DENOISERS:
+        raise ValueError(f"denoise method must be one of {', '.join(DENOISERS)}, got {method!r}")
+    g = np.ascontiguousarray(gray, dtype=np.uint8)
+    if method == "none" or size <= 1:
+        return g
+    if method == "median":
+        return cv2.medianBlur(g, int(size))
+    if method == "bilateral":
+        return cv2.bilateralFilter(g, int(size), 25.0, float(size))
+    se = np.ones((int(size), int(size)), np.uint8)
+    return cv2.morphologyEx(cv2.morphologyEx(g, cv2.MORPH_OPEN, se), cv2.MORPH_CLOSE, se)
 
 
 def gray_histogram(gray: np.ndarray) -> np.ndarray:
@@ -538,6 +599,7 @@ class LabelResult:
     blobs: list[dict] = field(default_factory=list)
     chosen: dict | None = None
     roi: tuple[int, int, int, int] = (0, 0, 0, 0)
+    channel: str = "gray"
 
     @property
     def found(self) -> bool:
@@ -571,15 +633,39 @@ def _refined_box(raw: np.ndarray, labels: np.ndarray, chosen: dict, open_px: int
     return xa + int(cols[0]), ya + int(rows[0]), int(cols[-1] - cols[0] + 1), int(rows[-1] - rows[0] + 1)
 
 
+def channel_image(rgb: np.ndarray, channel: str = "gray") -> np.ndarray:
+    """The one-channel image the pipeline thresholds: "gray" (:func:`to_gray`, the paper's)
+    or "value" (HSV value: the largest of R, G, B, where a saturated paint stands out of
+    the grey asphalt it matches in gray). A gray input is its own channel."""
+    if channel not in CHANNELS:
+        raise ValueError(f"channel must be one of {', '.join(CHANNELS)}, got {channel!r}")
+    if np.ndim(rgb) == 2 or channel == "gray":
+        return to_gray(rgb)
+    return np.ascontiguousarray(np.asarray(rgb, dtype=np.uint8).max(axis=2))
+
+
 def label_image(rgb: np.ndarray, params: LabelParams = LabelParams()) -> LabelResult:
-    """Run the whole pipeline on one RGB (or gray) image.
+    """Run the whole pipeline on one RGB (or gray) image, on each of ``params.channels`` in
+    turn until one finds the car (the result of the last one tried otherwise).
 
     The arrays of the result (gray, mask, labels) cover the region of interest
     (``result.roi`` = x0, y0, x1, y1 in the image); boxes are in image pixels.
     """
-    full = to_gray(rgb)
+    res = None
+    for ch in params.channels:
+        res = _label_channel(channel_image(rgb, ch), params)
+        res.channel = ch
+        if res.box is not None or np.ndim(rgb) == 2:
+            break
+    return res
+
+
+def _label_channel(full: np.ndarray, params: LabelParams) -> "LabelResult":
+    """The pipeline on one channel image (H, W) uint8."""
     x0, y0, x1, y1 = roi_window(full.shape, params.roi_frac)
     gray = np.ascontiguousarray(full[y0:y1, x0:x1])
+    if params.denoise != "none":
+        gray = denoise_gray(gray, params.denoise, params.denoise_px)
     H, W = gray.shape
     t0, hist = threshold_image(gray, params.method)
     ts = multilevel_thresholds(gray, params.method, params.levels, params.min_split, hist=hist)
@@ -675,7 +761,8 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
     """Auto-label every positive of the dataset in ``root``.
 
     Writes (atomically, only after every image was read) ``labels_auto_<method>.csv`` and,
-    for the "bth" method (the paper's), also ``labels_auto.csv``; columns
+    for the default method (:class:`LabelParams`), also ``labels_auto.csv`` (the automatic
+    labels the trainer reads); columns
     path, x, y, w, h, cx, cy, found (x..cy empty when not found). Returns the rows (in
     the order of ``labels_truth.csv``). A missing or unreadable image raises ValueError and
     writes nothing. workers: processes (default all cores; 1 = this process).
@@ -715,7 +802,7 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
     if write:
         text = _auto_csv_text(rows)
         atomic_write_text(root / _auto_csv_name(params.method), text)
-        if params.method == "bth":
+        if params.method == LabelParams().method:
             atomic_write_text(root / "labels_auto.csv", text)
     return rows
 
@@ -789,6 +876,33 @@ def score_rows(auto: list[dict], truth: list[dict]) -> dict:
     )
 
 
+#: how :func:`score_by_condition` groups the frames: column -> (group name, test of the value)
+NOISE_LEVELS = (("clean", lambda v: v == 0), ("noise 0-4", lambda v: 0 < v < 4), ("noise 4-8+", lambda v: v >= 4))
+
+
+def score_by_condition(auto: list[dict], truth: list[dict]) -> dict:
+    """Miss rate and median IoU of the auto labels split by the frames' conditions (the
+    condition columns of a randomised dataset's ``labels_truth.csv``): by paint, by body
+    and by noise level. Empty when the truth has no condition columns."""
+    if not truth or "paint" not in truth[0]:
+        return {}
+    groups: dict[str, dict[str, list[int]]] = {"paint": {}, "body": {}, "noise": {}}
+    for k, t in enumerate(truth):
+        groups["paint"].setdefault(t["paint"], []).append(k)
+        groups["body"].setdefault(t["body"], []).append(k)
+        v = float(t.get("noise_sigma") or 0)
+        for name, test in NOISE_LEVELS:
+            if test(v):
+                groups["noise"].setdefault(name, []).append(k)
+    out: dict = {}
+    for key, by in groups.items():
+        out[key] = {}
+        for value, idx in sorted(by.items()):
+            s = score_rows([auto[i] for i in idx], [truth[i] for i in idx])
+            out[key][value] = {k: s[k] for k in ("n", "missed", "miss_rate", "iou_median", "iou_p5", "wrong_rate")}
+    return out
+
+
 def score_labels(root: str | Path, methods=METHODS, params: LabelParams = LabelParams(),
                  progress: bool = True, relabel: bool = False) -> dict:
     """Label (when ``labels_auto_<method>.csv`` is missing, or ``relabel``) and score every
@@ -804,6 +918,7 @@ def score_labels(root: str | Path, methods=METHODS, params: LabelParams = LabelP
             label_dataset(root, p, progress=progress)
         auto = read_boxes_csv(f)
         s = score_rows(auto, truth)
+        s["by_condition"] = score_by_condition(auto, truth)
         s["seconds"] = time.perf_counter() - t0
         out["methods"][m] = s
     atomic_write_text(root / "scores.json", json.dumps(out, indent=1))
@@ -821,9 +936,19 @@ def format_scores(scores: dict) -> str:
                      str(s["wrong"]), f"{s['iou_mean']:.3f}", f"{s['iou_median']:.3f}",
                      f"{s['iou_p5']:.3f}"])
     body.append(["paper", "2626", "215", "8.18 %", "1790", "-", "-", "-", "-"])
+    lines = _table(head, body)
+    for m, s in scores["methods"].items():
+        for key, by in (s.get("by_condition") or {}).items():
+            rows = [[f"{m} {key} {v}", str(c["n"]), str(c["missed"]), f"{100 * c['miss_rate']:.2f} %",
+                     f"{c['iou_median']:.3f}", f"{c['iou_p5']:.3f}"] for v, c in by.items()]
+            lines += [""] + _table(["condition", "frames", "missed", "miss rate", "IoU median", "IoU p5"], rows)
+    return "\n".join(lines)
+
+
+def _table(head: list[str], body: list[list[str]]) -> list[str]:
     widths = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
     fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths))  # noqa: E731
-    return "\n".join([fmt(head), fmt(["-" * w for w in widths])] + [fmt(b) for b in body])
+    return [fmt(head), fmt(["-" * w for w in widths])] + [fmt(b) for b in body]
 
 
 # ============================================================================ CLI
@@ -846,7 +971,7 @@ def _cmd_score(args: argparse.Namespace) -> int:
         if m not in METHODS:
             raise ValueError(f"unknown method {m!r}; allowed: {', '.join(METHODS)}")
     scores = score_labels(args.dir, methods, progress=not args.quiet, relabel=args.relabel)
-    slim = {m: {k: v for k, v in s.items() if k not in ("ious", "failed_indices")}
+    slim = {m: {k: v for k, v in s.items() if k not in ("ious", "failed_indices", "by_condition")}
             for m, s in scores["methods"].items()}
     print(json.dumps(slim, indent=1))
     print(format_scores(scores))
@@ -857,7 +982,8 @@ def _cmd_score(args: argparse.Namespace) -> int:
 def register_cli(sub) -> None:
     p = sub.add_parser("label", help="auto-label the positives of a dataset (labels_auto.csv)")
     p.add_argument("dir", help="dataset folder (made by `acquire`)")
-    p.add_argument("--method", default="bth", choices=METHODS, help="threshold (default bth)")
+    p.add_argument("--method", default=LabelParams().method, choices=METHODS,
+                   help=f"threshold (default {LabelParams().method}; bth is the paper's)")
     p.add_argument("--reuse-previous", action="store_true",
                    help="give a failed frame the previous frame's box (MAT-Fly's behaviour)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

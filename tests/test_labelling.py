@@ -272,11 +272,92 @@ def test_missing_or_corrupt_image_is_a_clear_error_and_writes_nothing(tmp_path):
 
 def test_cli_label_and_score(tmp_path, capsys):
     root = make_dataset(tmp_path / "ds")
-    assert main(["label", str(root), "--method", "otsu", "--quiet"]) == 0
-    assert (root / "labels_auto_otsu.csv").is_file() and not (root / "labels_auto.csv").exists()
+    assert main(["label", str(root), "--method", "bth", "--quiet"]) == 0
+    assert (root / "labels_auto_bth.csv").is_file() and not (root / "labels_auto.csv").exists()
+    assert main(["label", str(root), "--quiet"]) == 0       # the default method writes the trainer's file too
+    assert (root / "labels_auto_otsu.csv").read_bytes() == (root / "labels_auto.csv").read_bytes()
     assert main(["score-labels", str(root), "--methods", "bth,otsu", "--quiet"]) == 0
     out = capsys.readouterr().out
     assert "miss rate" in out and "paper" in out
     scores = json.loads((root / "scores.json").read_text())
     assert set(scores["methods"]) == {"bth", "otsu"}
     assert main(["label", str(tmp_path / "nowhere"), "--quiet"]) == 2
+
+
+# ------------------------------------------------------------ noise and colour
+def test_median_denoise_is_scipys_median_filter():
+    """Independent reference: scipy.ndimage.median_filter (same window, mirrored edges)."""
+    from scipy import ndimage
+    g = np.random.default_rng(3).integers(0, 256, (40, 60)).astype(np.uint8)
+    ours = L.denoise_gray(g, "median", 3)
+    ref = ndimage.median_filter(g, size=3, mode="mirror")
+    assert np.array_equal(ours[1:-1, 1:-1], ref[1:-1, 1:-1])
+    assert np.array_equal(L.denoise_gray(g, "none", 3), g)
+    with pytest.raises(ValueError, match="denoise"):
+        L.LabelParams(denoise="gauss")
+    with pytest.raises(ValueError, match="odd"):
+        L.LabelParams(denoise_px=4)
+
+
+def test_value_channel_is_the_largest_of_rgb():
+    rgb = np.random.default_rng(4).integers(0, 256, (5, 7, 3)).astype(np.uint8)
+    assert np.array_equal(L.channel_image(rgb, "value"), rgb.max(axis=2))
+    assert np.array_equal(L.channel_image(rgb, "gray"), L.to_gray(rgb))
+    with pytest.raises(ValueError, match="channels"):
+        L.LabelParams(channels=("hue",))
+
+
+def test_a_paint_of_the_asphalts_gray_is_found_in_the_value_channel():
+    """Analytic case: a red car (184, 10, 10) whose gray (0.299 R + 0.587 G + 0.114 B = 62)
+    is the asphalt's: the gray image is one flat level (nothing to threshold), the value
+    channel max(R, G, B) shows the car at 184 on 66; the truth is the painted rectangle."""
+    rgb = np.zeros((150, 200, 3), np.uint8)
+    rgb[:] = (62, 62, 66)
+    rgb[55:95, 70:130] = (184, 10, 10)
+    assert len(np.unique(L.to_gray(rgb))) == 1
+    assert L.label_image(rgb, L.LabelParams(channels=("gray",))).box is None
+    res = L.label_image(rgb, L.LabelParams())
+    assert res.channel == "value" and res.box == (70, 55, 60, 40)
+
+
+def test_noise_is_repaired_by_the_median_step():
+    """Sensor noise sigma 6 and blur 1 px on hemisphere views of the blue car (beta 70 deg,
+    16 azimuths): with the median step every box overlaps the renderer's box (IoU > 0.5,
+    median > 0.8); without it half of them do not, and the paper's two-class BTH finds
+    almost none."""
+    from matfly_core.camera import Camera
+    from matfly_core.dataset import car_sphere, positive_camera
+    from matfly_core.render import Effects, render
+    from matfly_core.scene import default_world
+    w = default_world(0)
+    centre, _ = car_sphere(w)
+    frames = []
+    for k in range(16):
+        cam = positive_camera(Camera(400, 300), 2 * np.pi * k / 16, np.radians(70), 15.0, centre)
+        fr = render(w, cam, Effects(noise_sigma=6, blur_sigma=1, seed=k))
+        frames.append((fr.rgb, fr.bbox(w.object_ids["car"])))
+
+    def ious(params):
+        out = []
+        for rgb, truth in frames:
+            box = L.label_image(rgb, params).box
+            out.append(0.0 if box is None else L.iou(box, truth))
+        return np.array(out)
+
+    default, raw = ious(L.LabelParams()), ious(L.LabelParams(denoise="none"))
+    assert np.all(default > 0.5) and np.median(default) > 0.8
+    assert np.sum(raw > 0.5) <= 12 and np.median(raw) < np.median(default) - 0.2
+    assert np.sum(ious(L.LabelParams.paper()) > 0.5) <= 3
+
+
+def test_scores_split_by_condition():
+    truth = [{"path": f"p{i}", "box": (0, 0, 10, 10), "paint": p, "body": b, "noise_sigma": n}
+             for i, (p, b, n) in enumerate([("red", "suv", "0"), ("red", "sedan", "5"), ("white", "suv", "2")])]
+    auto = [{"path": "p0", "box": (0, 0, 10, 10), "found": 1}, {"path": "p1", "box": None, "found": 0},
+            {"path": "p2", "box": (0, 0, 10, 5), "found": 1}]
+    by = L.score_by_condition(auto, truth)
+    assert by["paint"]["red"]["missed"] == 1 and by["paint"]["red"]["n"] == 2
+    assert by["paint"]["white"]["iou_median"] == pytest.approx(0.5)
+    assert by["noise"]["clean"]["n"] == 1 and by["noise"]["noise 4-8+"]["missed"] == 1
+    assert set(by["body"]) == {"suv", "sedan"}
+    assert L.score_by_condition(auto, [{"path": "p", "box": None}]) == {}
