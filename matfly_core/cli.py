@@ -16,6 +16,7 @@ COMMAND_MODULES = [
     "matfly_core.labelling",
     "matfly_core.detect.cli",
     "matfly_core.sim",
+    "matfly_core.sweep.cli",
     "matfly_core.benchmarks",
 ]
 

@@ -25,6 +25,7 @@ SUITES = {
     "dataset": "matfly_core.benchmarks.dataset_bench",
     "train": "matfly_core.benchmarks.train_bench",
     "fly": "matfly_core.benchmarks.fly_bench",
+    "sweep": "matfly_core.benchmarks.sweep_bench",
 }
 
 

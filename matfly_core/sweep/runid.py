@@ -1,0 +1,77 @@
+"""A run's identity: a hash of its full resolved configuration.
+
+The run id is the SHA-256 (first 16 hex digits) of the canonical JSON of
+``FlightConfig.as_dict()`` together with the scenario's parameters as the flight builds them
+(every field of the scenario's params dataclass, defaults included, the seed and duration
+taken from the flight configuration as ``sim.default_blocks`` does). Canonical: keys sorted,
+no spaces, floats in Python's shortest round-trip form, tuples as lists, dataclasses as their
+fields plus their class name. So the same configuration has the same id in every process,
+on every machine and in every later run, and any change of any field - a new default
+included - gives a new id.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+from pathlib import PurePath
+from typing import Any
+
+__all__ = ["run_id", "resolved_scenario_params", "canonical_json"]
+
+
+def resolved_scenario_params(config: Any) -> Any:
+    """The scenario's params dataclass as ``fly`` builds it for ``config`` (its
+    ``scenario_params``, the seed and, when set, the duration of the flight; every other
+    field at its default). ValueError for a parameter the scenario does not have or a bad
+    value."""
+    from dataclasses import fields
+
+    from ..scenarios import SCENARIOS
+    if config.scenario not in SCENARIOS:
+        raise ValueError(f"unknown scenario {config.scenario!r}; allowed: {', '.join(SCENARIOS)}")
+    cls = SCENARIOS[config.scenario][0]
+    params = dict(config.scenario_params)
+    params.setdefault("seed", config.seed)
+    if config.duration is not None:
+        params.setdefault("duration", float(config.duration))
+    allowed = [f.name for f in fields(cls)]
+    bad = [k for k in params if k not in allowed]
+    if bad:
+        raise ValueError(f"unknown parameter(s) {', '.join(map(repr, bad))} for scenario "
+                         f"{config.scenario!r}; allowed: {', '.join(allowed)}")
+    return cls(**params)
+
+
+def _canonical(obj: Any) -> Any:
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        d = {f.name: _canonical(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+        d["__class__"] = type(obj).__name__
+        return d
+    if isinstance(obj, dict):
+        return {str(k): _canonical(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_canonical(v) for v in obj]
+    if isinstance(obj, (frozenset, set)):
+        return sorted((_canonical(v) for v in obj), key=lambda v: json.dumps(v, sort_keys=True))
+    if isinstance(obj, PurePath):
+        return str(obj)
+    if hasattr(obj, "item") and callable(obj.item):          # numpy scalars
+        return _canonical(obj.item())
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return repr(obj)
+    if obj is None or isinstance(obj, (str, int, float, bool)):
+        return obj
+    return f"{type(obj).__module__}.{type(obj).__qualname__}:{obj!r}"
+
+
+def canonical_json(obj: Any) -> str:
+    """``obj`` as canonical JSON text (see the module doc)."""
+    return json.dumps(_canonical(obj), sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+
+
+def run_id(config: Any) -> str:
+    """The run id of a :class:`~matfly_core.sim.FlightConfig`: 16 hex digits."""
+    doc = {"flight": config.as_dict(), "scenario": resolved_scenario_params(config)}
+    return hashlib.sha256(canonical_json(doc).encode("ascii")).hexdigest()[:16]

@@ -1,0 +1,193 @@
+"""One flight as one task: what a sweep's worker runs, and the blocks it keeps between flights.
+
+:func:`run_flight` flies a :class:`FlightTask` and returns its results row (a dict of plain
+values): in memory with ``sim.fly``, or with ``sim.write_flight`` into the task's log folder
+(``log.npz`` and ``summary.json``, no video, replay or plot). A flight that raises is a row
+with status "error" and the exception as its message; the worker goes on.
+
+Each worker process keeps the expensive blocks between flights (:class:`BlockCache`): the
+scenario (world meshes, car runs), the vision block (the cascade detector) and the renderer
+(it caches each world's arrays). A cached block is used again only for a configuration that
+agrees on every field the block is built from; a FlightConfig field this module does not
+know (a field added later) counts as one every block is built from, so a new field can make
+the cache miss, never fly a wrong block. Everything else (reference generator, controller,
+vehicle) is built fresh for every flight by ``sim.default_blocks``, which also builds the
+cached blocks on a miss: a sweep flies exactly what ``fly(config)`` flies.
+"""
+from __future__ import annotations
+
+import os
+import socket
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, fields
+from typing import Any, Optional
+
+from .runid import canonical_json
+
+__all__ = ["FlightTask", "run_flight", "BlockCache", "START_TOPIC", "setup_process", "METRICS"]
+
+#: the Dask event topic a worker logs each flight's start to (the sweep counts attempts with it)
+START_TOPIC = "matfly-flight-start"
+#: the figures of a flight's summary that a results row keeps (units: s, -, -, m, -, deg)
+METRICS = ("ended_at_s", "tracked_fraction", "iou_ok_fraction", "standoff_rms_m",
+           "standoff_within_3m_fraction", "max_tilt_deg")
+#: FlightConfig fields each cached block is built from (read in ``sim.default_blocks``)
+BLOCK_INPUTS = {
+    "scenario": frozenset({"scenario", "scenario_params", "seed", "duration"}),
+    "vision": frozenset({"vision", "detector", "width", "height", "fusion"}),
+    "renderer": frozenset(),
+}
+#: FlightConfig fields known to shape none of the cached blocks (the loop, the reference
+#: generator, the controller and the vehicle read them)
+LOOP_ONLY_FIELDS = frozenset({"dt", "control_dt", "vision_dt", "standoff", "start_height", "area_ref",
+                              "reference_gains", "flight_gains", "unstable_tilt_deg", "lost_timeout_s",
+                              "air_drag_cda"})
+_KNOWN_FIELDS = LOOP_ONLY_FIELDS.union(*BLOCK_INPUTS.values())
+
+
+@dataclass(frozen=True)
+class FlightTask:
+    """One flight of a sweep: ``run_id``, the :class:`~matfly_core.sim.FlightConfig`,
+    ``log_dir`` (the run's folder for ``log.npz`` and ``summary.json``, or None: fly in
+    memory) and ``sweep`` (a token naming the sweep in the workers' start events)."""
+
+    run_id: str
+    config: Any
+    log_dir: Optional[str] = None
+    sweep: str = ""
+
+
+class BlockCache:
+    """The blocks a worker keeps between flights, each in a small LRU (most recent last)."""
+
+    SIZES = {"scenario": 6, "vision": 4, "renderer": 2}
+
+    def __init__(self) -> None:
+        self._store: dict[str, OrderedDict] = {name: OrderedDict() for name in BLOCK_INPUTS}
+        self.hits = {name: 0 for name in BLOCK_INPUTS}
+        self.misses = {name: 0 for name in BLOCK_INPUTS}
+
+    @staticmethod
+    def key(block: str, config: Any) -> str:
+        """The cache key of ``block`` for ``config``: the fields it is built from, and
+        every field this module does not know."""
+        inputs = BLOCK_INPUTS[block]
+        d = config.as_dict()
+        return canonical_json({f.name: d[f.name] for f in fields(config)
+                               if f.name in inputs or f.name not in _KNOWN_FIELDS})
+
+    def blocks_for(self, config: Any) -> Any:
+        """The ``sim.Blocks`` of a flight of ``config``: cached scenario, vision and
+        renderer where they fit, the rest built fresh."""
+        from ..sim import Blocks, default_blocks
+        keys = {name: self.key(name, config) for name in BLOCK_INPUTS}
+        given = {}
+        for name, k in keys.items():
+            store = self._store[name]
+            if k in store:
+                store.move_to_end(k)
+                given[name] = store[k]
+                self.hits[name] += 1
+            else:
+                self.misses[name] += 1
+        blocks = default_blocks(config, Blocks(**given))
+        for name, k in keys.items():
+            store = self._store[name]
+            store[k] = getattr(blocks, name)
+            store.move_to_end(k)
+            while len(store) > self.SIZES[name]:
+                store.popitem(last=False)
+        return blocks
+
+
+_CACHE: BlockCache | None = None
+_SET_UP = False
+
+
+def setup_process() -> None:
+    """Once per process: glibc keeps freed memory (``render.tune_malloc``: the rasteriser's
+    per-frame buffers) and OpenCV runs single-threaded (the workers are the parallelism;
+    one worker per core)."""
+    global _SET_UP
+    if _SET_UP:
+        return
+    import cv2
+
+    from ..render import tune_malloc
+    from .. import sim  # noqa: F401 - the loop's imports, paid here and not in the first flight
+    tune_malloc()
+    cv2.setNumThreads(1)
+    _SET_UP = True
+
+
+def _worker() -> Any:
+    try:
+        from distributed import get_worker
+        return get_worker()
+    except (ImportError, ValueError):
+        return None
+
+
+def worker_name() -> str:
+    """The Dask worker's address, or ``host:pid`` outside a Dask worker."""
+    w = _worker()
+    return str(w.address) if w is not None else f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _one_line(text: str, limit: int = 500) -> str:
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def summary_row(summary: dict) -> dict:
+    """A results row from a flight's ``summary.json`` figures."""
+    row = {"status": summary["status"], "message": _one_line(summary.get("message", ""))}
+    for m in METRICS:
+        v = summary.get(m)
+        row[m] = None if v is None else float(v)
+    row["ended_on_followed_car"] = summary.get("ended_on_car") == summary.get("followed_car")
+    row["flight_wall_s"] = float(summary["wall_s"])
+    return row
+
+
+def error_row(exc: BaseException) -> dict:
+    """The results row of a flight that raised ``exc``."""
+    row = {"status": "error", "message": _one_line(f"{type(exc).__name__}: {exc}")}
+    row.update({m: None for m in METRICS})
+    row["ended_on_followed_car"] = None
+    row["flight_wall_s"] = None
+    return row
+
+
+def cache() -> BlockCache:
+    """This process's block cache."""
+    global _CACHE
+    if _CACHE is None:
+        _CACHE = BlockCache()
+    return _CACHE
+
+
+def run_flight(task: FlightTask) -> dict:
+    """Fly ``task`` and return its results row: status, message, the :data:`METRICS`,
+    ``ended_on_followed_car``, ``flight_wall_s`` (the loop, s), ``wall_s`` (the whole task
+    on the worker: blocks, flight and files; the process's one-off set-up apart, s) and
+    ``worker``."""
+    setup_process()
+    t0 = time.perf_counter()
+    w = _worker()
+    if w is not None:
+        w.log_event(START_TOPIC, {"run_id": task.run_id, "sweep": task.sweep, "worker": str(w.address)})
+    from ..sim import fly, write_flight
+    try:
+        blocks = cache().blocks_for(task.config)
+        if task.log_dir is not None:
+            res = write_flight(task.config, task.log_dir, blocks=blocks, video=False, replay=False, plot=False)
+        else:
+            res = fly(task.config, blocks)
+        row = summary_row(res.summary)
+    except Exception as exc:  # noqa: BLE001 - a flight that raises is a row, the sweep goes on
+        row = error_row(exc)
+    row["wall_s"] = time.perf_counter() - t0
+    row["worker"] = str(w.address) if w is not None else worker_name()
+    return row
