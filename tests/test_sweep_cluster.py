@@ -34,10 +34,12 @@ FIGURES = ("ended_at_s", "tracked_fraction", "iou_ok_fraction", "max_tilt_deg")
 
 
 def _alive_children() -> list:
+    """This process's live descendants, but multiprocessing's resource tracker (one per
+    process that spawned children, it ends with its parent)."""
     out = []
     for p in psutil.Process().children(recursive=True):
         try:
-            if p.status() != psutil.STATUS_ZOMBIE:
+            if p.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(p.cmdline()):
                 out.append(p)
         except psutil.NoSuchProcess:
             pass

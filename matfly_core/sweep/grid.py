@@ -32,7 +32,7 @@ from .runid import run_id
 from .values import (KEY_PARSERS, UNSET, Derived, GridValueError, Label, Parser, Value,
                      parser_for_type, split_items)
 
-__all__ = ["Grid", "Run", "KeySpec", "known_keys", "check_resolvable", "ALIASES"]
+__all__ = ["Grid", "Run", "KeySpec", "known_keys", "check_resolvable", "compress_labels", "ALIASES"]
 
 #: other names of keys
 ALIASES = {"gains": "reference_gains"}
@@ -93,7 +93,7 @@ def _allowed_text(specs: dict[str, KeySpec]) -> str:
     return f"FlightConfig fields {', '.join(cfg)}; scenario parameters {', '.join(sc)}; {alias}"
 
 
-def _compress(labels: list[Label]) -> str:
+def compress_labels(labels: list[Label]) -> str:
     """Labels as text, consecutive integers as a..b."""
     out, i = [], 0
     while i < len(labels):
@@ -244,7 +244,7 @@ class Grid:
 
     def describe(self) -> str:
         """The grid as ``--grid`` text (consecutive integers as a..b)."""
-        return " ".join(f"{k}={_compress([v.label for v in vs])}" for k, vs in self.values.items())
+        return " ".join(f"{k}={compress_labels([v.label for v in vs])}" for k, vs in self.values.items())
 
     def combinations(self) -> int:
         """The number of combinations (runs before merging identical configurations)."""

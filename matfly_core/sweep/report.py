@@ -206,7 +206,7 @@ def plot_configurations(ax: Any, rates_by_criterion: dict[str, list[Rate]]) -> N
     """Each configuration's success rates and intervals, one row per configuration."""
     names = list(rates_by_criterion)
     first = rates_by_criterion[names[0]]
-    ylabels = [" ".join(_label_text(v) for v in r.group.values()) or "all" for r in first]
+    ylabels = [(" ".join(_label_text(v) for v in r.group.values()) or "all") + f" ({r.n})" for r in first]
     for j, c in enumerate(names):
         rates = rates_by_criterion[c]
         y = [i + (j - (len(names) - 1) / 2) * 0.25 for i in range(len(rates))]
@@ -280,12 +280,12 @@ def write_report(folder: str | Path, confidence: float = 0.95, method: str = "wi
 
 def _html(folder: Path, doc: dict, rows: list[dict], config_keys: list[str], by_crit: dict[str, list[Rate]],
           images: list[tuple[str, str, bytes]], confidence: float, method: str) -> str:
-    from .grid import _compress
+    from .grid import compress_labels
     grid = doc["grid"]
     statuses: dict[str, int] = {}
     for r in rows:
         statuses[r["status"]] = statuses.get(r["status"], 0) + 1
-    grid_rows = [[k, _compress(list(v))] for k, v in grid.items()]
+    grid_rows = [[k, compress_labels(list(v))] for k, v in grid.items()]
     head = config_keys + ["flights", "errors"] + [f"{c}: k/n, rate, {confidence:.0%} interval" for c in SUCCESS]
     body = []
     for i, r0 in enumerate(by_crit["completed"]):

@@ -85,8 +85,12 @@ def dask_client(scheduler: str | None = None, n_workers: int | None = None, conn
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise ValueError(f"the number of workers must be an integer >= 1, got {n_workers!r}")
         dash = None if dashboard_port is None else f"127.0.0.1:{int(dashboard_port)}"
-        cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                           dashboard_address=dash, silence_logs=logging.ERROR)
+        import dask
+        # the workers' sampling profiler walks the flight's stack every 10 ms: off (its
+        # dashboard page stays empty; the task stream and the progress remain)
+        with dask.config.set({"distributed.worker.profile.enabled": False}):
+            cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                               dashboard_address=dash, silence_logs=logging.ERROR)
         client = distributed.Client(cluster)
     else:
         if n_workers is not None:
@@ -172,6 +176,8 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
         token = uuid.uuid4().hex[:12]
         runs_dir = Path(out).resolve() / "runs"
         with folder.writing(ids) as writer:
+            todo = [r for r in todo if r.run_id not in writer.ids]      # as read under the folder's lock
+            outcome.skipped = len(runs) - len(todo)
             by_key: dict[str, Any] = {}
             futures = []
             for r in todo:

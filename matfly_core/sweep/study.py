@@ -92,8 +92,8 @@ def _canonical_grid(labels: dict[str, list[Any]]) -> dict[str, list[str]]:
 
 
 def _describe(labels: dict[str, list[Any]]) -> str:
-    from .grid import _compress
-    return " ".join(f"{k}={_compress(list(v))}" for k, v in labels.items())
+    from .grid import compress_labels
+    return " ".join(f"{k}={compress_labels(list(v))}" for k, v in labels.items())
 
 
 def read_study(folder: str | Path) -> dict:

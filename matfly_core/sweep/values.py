@@ -251,7 +251,7 @@ def _dataclass_parser(cls: type, names: dict[str, Any] | None = None) -> Parser:
     for attr in dir(cls):
         if attr.startswith("_") or attr in named:
             continue
-        f = inspect_classmethod(cls, attr)
+        f = _named_constructor(cls, attr)
         if f is not None:
             named[attr] = f
     allowed = ", ".join(sorted(named)) + (", or " if named else "") + "a JSON object of its fields"
@@ -281,7 +281,7 @@ def _dataclass_parser(cls: type, names: dict[str, Any] | None = None) -> Parser:
     return parse
 
 
-def inspect_classmethod(cls: type, name: str) -> Callable[[], Any] | None:
+def _named_constructor(cls: type, name: str) -> Callable[[], Any] | None:
     """``cls.name`` when it is a class method callable without arguments that returns a
     ``cls`` (a named parameter set such as ``ReferenceGains.paper``), else None."""
     import inspect
