@@ -17,8 +17,11 @@ threads, done before any clock starts; a cluster's start is reported apart).
 - **Speed-up**: the 16 flights on a LocalCluster of 1 worker, then of 2, three rounds
   interleaved, the fastest run of each counting (other jobs only ever slow a run down):
   T_1 / T_2, target at least 1.8x on a 2-core machine (the ideal is 2x: flights are
-  independent). The 1-worker run also gives the scheduling gap (its wall time minus its
-  tasks' own, per task).
+  independent); and how busy Dask kept the 2 workers (their tasks' own wall times over twice
+  the run's): on a machine whose other jobs take a core, the speed-up falls while the
+  workers stay busy. The 1-worker run also gives the scheduling gap (its wall time minus its
+  tasks' own, per task), and the paired run the latency per task (submit to result, minus
+  the flight's own time in the worker).
 """
 from __future__ import annotations
 
@@ -110,8 +113,10 @@ def run(quick: bool = False) -> list[Row]:
     same = all(a["max_tilt_deg"] == b["max_tilt_deg"] == c["max_tilt_deg"] == d["max_tilt_deg"]
                for a, b, c, d in zip(loop_rows, dask_rows, rows1, rows2))
     overhead = (dask_s - loop_s) / loop_s
+    in_worker = sum(r["wall_s"] for r in dask_rows)
     gap1 = (t1 - sum(r["wall_s"] for r in rows1)) / n
     speedup = t1 / t2
+    busy2 = sum(r["wall_s"] for r in rows2) / (2 * t2)
     common = {"flights": n, "flight_s": duration, "statuses": statuses, "same_results": same,
               "load_average_1min": [load0, os.getloadavg()[0]]}
     return [
@@ -119,10 +124,15 @@ def run(quick: bool = False) -> list[Row]:
         Row("sweep", case, "1 worker, paired", dask_s, "s", "plain loop", loop_s, loop_s / dask_s,
             extra={"cluster_start_s": start_p}),
         Row("sweep", case, "Dask overhead vs plain loop", 100 * overhead, "%", target="< 5 %", ok=overhead < 0.05,
-            extra={"per_task_ms": 1000 * (dask_s - loop_s) / n}),
+            extra={"per_task_ms": 1000 * (dask_s - loop_s) / n,
+                   "flights_in_worker_s": in_worker,
+                   "latency_ms_per_task": 1000 * (dask_s - in_worker) / n}),
         Row("sweep", case, "1 worker wall", t1, "s",
             extra={"cluster_start_s": start1, "runs_s": [r[0] for r in ones],
                    "scheduling_gap_ms_per_task": 1000 * gap1}),
         Row("sweep", case, "2 workers wall", t2, "s", "1 worker", t1, speedup, ">= 1.8x speed-up (ideal 2x)",
             speedup >= 1.8, extra={"cluster_start_s": start2, "runs_s": [r[0] for r in twos]}),
+        Row("sweep", case, "2 workers busy", 100 * busy2, "%",
+            extra={"note": "the tasks' own wall times over 2 x the run's: how much of the time Dask kept both "
+                           "workers flying (the speed-up is that times 2 only when both cores are free)"}),
     ]
