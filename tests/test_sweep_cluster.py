@@ -146,7 +146,7 @@ def test_cli_cluster_a_killed_worker_reruns_only_its_flight(tmp_path):
 
     def start(name: str, args: list[str]) -> None:
         log = open(tmp_path / f"{name}.log", "w")
-        procs[name] = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+        procs[name] = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, process_group=0,
                                        cwd=tmp_path)
 
     client = None

@@ -51,8 +51,7 @@ def test_a_new_flightconfig_field_is_a_key_without_code_change(monkeypatch):
 
 
 def test_values_ranges_tuples_and_the_runs_they_make():
-    g = Grid.parse("scenario=two_cars seed=0..2 duration=1..2:0.5 offset=side,[0.5,0,-2.5] "
-                   "standoff='15' esp_unused=1".replace(" esp_unused=1", ""))
+    g = Grid.parse("scenario=two_cars seed=0..2 duration=1..2:0.5 offset=side,[0.5,0,-2.5] standoff='15'")
     assert g.labels() == {"scenario": ["two_cars"], "seed": [0, 1, 2], "duration": [1.0, 1.5, 2.0],
                           "offset": ["side", "[0.5, 0.0, -2.5]"], "standoff": [15.0]}
     runs = g.runs()
