@@ -2,7 +2,8 @@
 
 Modules, one idea each: frames, camera, world, scene, render, viewer, car, scenarios,
 dataset, labelling, detect, track; the closed loop's blocks (blocks: the interfaces; vision,
-reference, control, drone), the loop (sim) and what a flight writes (flight_outputs);
+reference, control, drone), the loop (sim), what a flight writes (flight_outputs), studies of
+many flights (sweep);
 resources (the shipped data), io, workers, widgets, cli (flight_cli: the fly command).
 """
 __version__ = "0.1.0"
