@@ -30,10 +30,36 @@ import trimesh
 from numpy.typing import ArrayLike
 
 from .frames import rot_x, rot_z
+from .world import World
 from .scene import (_BLACK, _GLASS, _HEAD, _PLATE, _RIM, _TAIL, _TYRE, _Parts, _box, _check_rgb, _lathe,
                     _pick, _prism, _stack, make_sedan)
 
-__all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "body_size"]
+__all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "body_size", "paint_body", "find_car_model",
+           "load_car_model", "CAR_COLORS", "parse_car_color"]
+
+#: the book's named car colours, RGB 0-255 (the scenarios' blue, red and yellow; a white,
+#: black and silver paint): the test conditions, ``fly --car-color``, sweeps
+CAR_COLORS: dict[str, tuple[int, int, int]] = {
+    "blue": (30, 80, 200), "red": (200, 30, 30), "yellow": (235, 200, 20),
+    "white": (240, 240, 238), "black": (22, 22, 24), "silver": (175, 178, 182),
+}
+
+
+def parse_car_color(text: str) -> tuple[int, int, int]:
+    """A colour name of :data:`CAR_COLORS` or ``"R,G,B"`` (whole numbers 0-255) -> (r, g, b);
+    ValueError naming the text and what is allowed."""
+    t = str(text).strip().lower()
+    if t in CAR_COLORS:
+        return CAR_COLORS[t]
+    parts = t.strip("[]()").replace(" ", "").split(",")
+    try:
+        rgb = tuple(int(v) for v in parts)
+    except ValueError:
+        rgb = ()
+    if len(rgb) != 3 or not all(0 <= v <= 255 for v in rgb):
+        raise ValueError(f"car colour {text!r} must be R,G,B (each a whole number in 0..255) or one of "
+                         f"{', '.join(CAR_COLORS)}")
+    return rgb
 
 
 @dataclass(frozen=True)
@@ -161,3 +187,53 @@ def make_car(body: str = "sedan", color: ArrayLike = (30, 80, 200)) -> trimesh.T
     p.add(*_box((xf - 0.10, -0.26, zb + 0.07), (xf, 0.26, zb + 0.19))[:2], _PLATE)
     p.add(*_box((xr, -0.26, zb + 0.24), (xr + 0.05, 0.26, zb + 0.36))[:2], _PLATE)
     return p.mesh()
+
+
+def paint_body(mesh: trimesh.Trimesh, color: ArrayLike) -> trimesh.Trimesh:
+    """A copy of a car mesh whose body colour (the face colour covering the most surface)
+    is replaced by ``color`` (RGB 0-255); glass, tyres and lights keep theirs."""
+    c = _check_rgb(color, "car colour")
+    m = mesh.copy()
+    fc = np.asarray(m.visual.face_colors).copy()
+    keys = fc[:, :3].astype(np.int64) @ np.array([65536, 256, 1])
+    uniq, inv = np.unique(keys, return_inverse=True)
+    area = np.bincount(inv, weights=m.area_faces, minlength=len(uniq))
+    fc[inv == int(np.argmax(area)), :3] = np.round(c).astype(np.uint8)
+    m.visual = trimesh.visual.ColorVisuals(m, face_colors=fc)
+    return m
+
+
+def find_car_model(path: str):
+    """The model file ``path`` as a Path: as given when it exists, else a bare file name
+    shipped in ``data/models`` (``coupe.glb``, ``microcar.glb``, ``sedan.glb``). ValueError
+    when neither exists."""
+    from pathlib import Path
+    p = Path(path)
+    if p.is_file():
+        return p
+    if not p.is_absolute() and len(p.parts) == 1:
+        from .resources import data_file
+        shipped = data_file(f"models/{p.name}")
+        if shipped.is_file():
+            return shipped
+    raise ValueError(f"car model file {str(path)!r} does not exist")
+
+
+def load_car_model(world: World, name: str, path: str, length_m: float | None = None,
+                   color: ArrayLike | None = None) -> int:
+    """Put a user's car model (glTF/GLB/OBJ/STL/PLY through trimesh) in place of the world's
+    object ``name`` (same pose, kind "car"), scaled so its length is ``length_m`` (m; None:
+    the file's own size) and, when ``color`` is given, its body repainted
+    (:func:`paint_body`). Returns the car's object id. ValueError for a missing or
+    unreadable file."""
+    p = find_car_model(path)
+    pose = world.pose(name) if name in world else None
+    if name in world:
+        world.remove(name)
+    oid = world.load_model(name, p, pose, length_m=length_m, kind="car")
+    if color is not None:
+        obj = world.object(name)
+        m = obj.mesh.copy()
+        m.visual = trimesh.visual.ColorVisuals(m, face_colors=np.c_[obj.colors, np.full(len(obj.colors), 255, np.uint8)])
+        world.replace(name, paint_body(m, color), closed=False)
+    return oid
