@@ -95,12 +95,14 @@ class PositiveSet:
 
 def load_positives(root: str | Path, labels: str = "truth", window: tuple[int, int] = (48, 32),
                    fit: str = "pad", min_beta_deg: float | None = None,
-                   paths: set[str] | None = None) -> PositiveSet:
+                   paths: set[str] | None = None, mirror: bool = False) -> PositiveSet:
     """Positive samples of a dataset folder (see the module docstring).
 
-    ``paths``: only these positives (e.g. a training split). Frames without a box (not
-    found / car hidden) are skipped and counted; a box outside its image or a window larger
-    than every box is a ValueError.
+    ``paths``: only these positives (e.g. a training split). ``mirror``: each sample also
+    mirrored left to right (a car is left-right symmetric: the mirror image of the view
+    from azimuth alpha is the view from -alpha, in another light). Frames without a box
+    (not found / car hidden) are skipped and counted; a box outside its image or a window
+    larger than every box is a ValueError.
     """
     root = Path(root)
     rows = read_labels(root, labels)
@@ -133,7 +135,11 @@ def load_positives(root: str | Path, labels: str = "truth", window: tuple[int, i
     if largest[0] < W and largest[1] < H:
         raise ValueError(f"window {W}x{H} larger than every box (largest {largest[0]}x{largest[1]}): "
                          "choose a smaller --window")
-    return PositiveSet(np.stack(samples), ps, bs, skipped)
+    arr = np.stack(samples)
+    if mirror:
+        arr = np.concatenate([arr, arr[:, :, ::-1]])
+        ps, bs = ps + [p + "#mirror" for p in ps], bs + bs
+    return PositiveSet(np.ascontiguousarray(arr), ps, bs, skipped)
 
 
 class NegativeImages:
