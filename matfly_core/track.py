@@ -674,13 +674,17 @@ class CamShiftTracker:
     """Hue-histogram CAMShift tracker: ``init(image, box)`` then ``update(image)`` per frame.
 
     backend: ``"cv2"`` (``cv2.CamShift``, fast, used in the loop) or ``"numpy"``
-    (:func:`camshift`, the chapter's version; same windows).
+    (:func:`camshift`, the chapter's version; same windows). smooth_px: a median filter of
+    this size on every frame before the colour conversion (0: none).
     """
 
     def __init__(self, histogram: HueHistogramParams = HueHistogramParams(),
-                 camshift: CamShiftParams = CamShiftParams(), backend: str = "cv2") -> None:
+                 camshift: CamShiftParams = CamShiftParams(), backend: str = "cv2", smooth_px: int = 0) -> None:
         if backend not in ("cv2", "numpy"):
             raise ValueError(f"backend must be 'cv2' or 'numpy', got {backend!r}")
+        if smooth_px not in (0, 3, 5):
+            raise ValueError(f"smooth_px must be 0 (off), 3 or 5, got {smooth_px!r}")
+        self.smooth_px = smooth_px
         if not isinstance(histogram, HueHistogramParams):
             raise ValueError(f"histogram must be HueHistogramParams, got {type(histogram).__name__}")
         if not isinstance(camshift, CamShiftParams):
@@ -692,6 +696,11 @@ class CamShiftTracker:
         self.window: Optional[Box] = None
         self.shape: Optional[tuple[int, int]] = None
         self.last_prob: Optional[np.ndarray] = None
+
+    @property
+    def uses_brightness(self) -> bool:
+        """True when the colour model is the brightness-and-hue one (a target without hue)."""
+        return self.hist is not None and len(self.hist) > self.histogram_params.bins
 
     def probability(self, image: ArrayLike) -> np.ndarray:
         """Back-projection of the current histogram on ``image`` (uint8, (H, W))."""
@@ -707,18 +716,26 @@ class CamShiftTracker:
         same image from ``box``, so that the window (and its mass, the selector's reference)
         is in the tracker's own measure. Raises ValueError for a bad image or box and
         :class:`EmptyHistogramError` when the box holds no trustworthy colour."""
-        img = check_image(image)
+        img = self._prepared(image)
         b = clip_box(box, img.shape)
         hist_fn = hue_histogram if self.backend == "cv2" else hue_histogram_numpy
         hist = hist_fn(img, b, self.histogram_params)
         self.hist, self.window, self.shape = hist, b, img.shape[:2]
-        return self.update(img)
+        return self._step(img)
+
+    def _prepared(self, image: ArrayLike) -> np.ndarray:
+        """The checked image, median-filtered over ``smooth_px`` when set (sensor noise
+        scatters the hue and saturation of single pixels; the median puts them back)."""
+        img = check_image(image)
+        return cv2.medianBlur(img, self.smooth_px) if self.smooth_px else img
 
     def update(self, image: ArrayLike) -> TrackResult:
         """One CAMShift step from the last window on ``image``."""
         if self.window is None:
             raise ValueError("tracker not initialised: call init(image, box) first")
-        img = check_image(image)
+        return self._step(self._prepared(image))
+
+    def _step(self, img: np.ndarray) -> TrackResult:
         if img.shape[:2] != self.shape:
             raise ValueError(f"image shape {img.shape[:2]} differs from the shape at init {self.shape}")
         prob = self.probability(img)

@@ -4,8 +4,10 @@ Two vision blocks (the interface is :class:`matfly_core.blocks.VisionBlock`):
 
 * :class:`SelectorVision` - the paper's system: a detector on the first frame and whenever
   the selector distrusts the tracker, CAMShift otherwise (:class:`matfly_core.track.TargetSelector`).
-  Its detector is any :class:`~matfly_core.blocks.DetectorBlock`; the flights use the shipped
-  cascade, :func:`load_cascade_detector` (``vision="cascade"``).
+  Its detector is any :class:`~matfly_core.blocks.DetectorBlock`; the flights use the book's
+  default detector (:func:`matfly_core.detect.default.default_detector`: the shipped
+  following-view cascade, fused and refined), :func:`load_cascade_detector`
+  (``vision="cascade"``).
 * :class:`GroundTruthVision` - the oracle: the tight box of the car's pixels from the
   renderer's id image (``vision="ground_truth"``), so that control errors and vision errors
   can be told apart.
@@ -22,11 +24,11 @@ import numpy as np
 from .blocks import DetectorBlock, Observation
 from .resources import data_file
 
-__all__ = ["Observation", "GroundTruthVision", "SelectorVision", "load_cascade_detector",
+__all__ = ["Observation", "GroundTruthVision", "SelectorVision", "flight_tracker", "load_cascade_detector",
            "DEFAULT_CASCADE", "VISION_MODES"]
 
-#: the small cascade shipped with the library (built by ``assets/build_cascade.py``)
-DEFAULT_CASCADE = data_file("cascades/car_400x300.xml")
+#: the default detector's cascade, shipped with the library (built by ``assets/build_cascade.py``)
+DEFAULT_CASCADE = data_file("cascades/car_following_400x300.xml")
 #: the named vision blocks of ``FlightConfig.vision``
 VISION_MODES = ("ground_truth", "cascade")
 
@@ -66,6 +68,18 @@ class _TimedDetector:
         return out
 
 
+def flight_tracker() -> Any:
+    """The flights' tracker: CAMShift (:class:`~matfly_core.track.CamShiftTracker`) on frames
+    median-filtered over 5 x 5 px. Sensor noise scatters single pixels' hue and saturation,
+    the back-projection turns speckled and the window's size jumps, so the selector keeps
+    re-detecting. Measured on the 33 s object_tracking flight (stand-off RMS after 3 s,
+    detector runs): blue car clean 0.88 m / 1 without the median, 0.93 m / 1 with it; blue
+    car with noise sigma 6 and blur 1 px 5.38 m / 77 and 0.85 m / 2; white car 3.07 m / 5 and
+    2.24 m / 11; two_cars 7.75 m / 7 and 4.26 m / 10."""
+    from .track import CamShiftTracker
+    return CamShiftTracker(smooth_px=5)
+
+
 class SelectorVision:
     """The paper's vision: detector on the first frame and on re-detection, CAMShift
     otherwise (:class:`matfly_core.track.TargetSelector`).
@@ -73,15 +87,18 @@ class SelectorVision:
     detector: a :class:`~matfly_core.blocks.DetectorBlock` (``detect(rgb)``) or a plain
     callable; fusion: the many-boxes-to-one rule of ``detect.detector.fuse_boxes``
     ("max" | "average" | "matfly"); criteria: the selector's
-    :class:`~matfly_core.track.SelectorCriteria` (default: the book's)."""
+    :class:`~matfly_core.track.SelectorCriteria` (default: the book's); tracker: a
+    :class:`~matfly_core.blocks.TrackerBlock` (default: :func:`flight_tracker`)."""
 
     name = "cascade"
 
-    def __init__(self, detector: DetectorBlock | Any, fusion: str = "max", criteria: Any = None) -> None:
+    def __init__(self, detector: DetectorBlock | Any, fusion: str = "max", criteria: Any = None,
+                 tracker: Any = None) -> None:
         from .detect.detector import fuse_boxes
         from .track import SelectorCriteria, TargetSelector
         self.timed = _TimedDetector(detector)
-        self.selector = TargetSelector(self.timed, criteria=criteria or SelectorCriteria(),
+        self.selector = TargetSelector(self.timed, tracker=tracker or flight_tracker(),
+                                       criteria=criteria or SelectorCriteria(),
                                        fuse=lambda boxes: fuse_boxes(boxes, fusion))
 
     def reset(self) -> None:
@@ -97,24 +114,13 @@ class SelectorVision:
                            sel.reason, frozenset(sel.flags), sel.detection, t_det, total - t_det)
 
 
-def load_cascade_detector(path: str | os.PathLike | None, width: int = 400, height: int = 300) -> Any:
-    """A ``Cv2CascadeDetector`` on the cascade XML ``path`` (None: :data:`DEFAULT_CASCADE`)
-    for ``width`` x ``height`` px frames. ValueError when the file is missing or is not an
-    OpenCV cascade."""
-    from .detect.detector import Cv2CascadeDetector
-    from .detect.opencv_xml import load_cascade
-    p = Path(path) if path is not None else DEFAULT_CASCADE
-    if not p.is_file():
-        hint = " (build it: python assets/build_cascade.py)" if path is None else ""
-        raise ValueError(f"detector file {str(p)!r} does not exist{hint}")
-    try:
-        load_cascade(p)                       # our parser: a clear error for non-cascades
-    except Exception as exc:                  # noqa: BLE001 - any parse failure is bad input
-        raise ValueError(f"detector file {str(p)!r} is not an OpenCV cascade XML: {exc}") from None
-    min_side = max(8, int(round(min(width, height) * 0.04)))
-    # min_neighbors 16: the shipped 5-stage cascade fires on the car at many neighbouring
-    # windows, on clutter at a few. Measured on 88 flight-like views of the lane change
-    # (10-18 m behind, 4-5 m up, 400 x 300): misses / false boxes / max-fused IoU >= 0.3
-    # = 0 / 37 / 72 % with 3 neighbours, 0 / 5 / 94 % with 12, 0 / 4 / 95 % with 16,
-    # 2 / 3 / 97 % with 24.
-    return Cv2CascadeDetector(p, scale_factor=1.1, min_neighbors=16, min_size=(min_side, min_side))
+def load_cascade_detector(path: str | os.PathLike | None = None, width: int = 400, height: int = 300) -> Any:
+    """The detector of ``vision="cascade"``: the book's default detector
+    (:func:`matfly_core.detect.default.default_detector`) on the cascade XML ``path``
+    (None: :data:`DEFAULT_CASCADE`), for ``width`` x ``height`` px frames. ValueError when
+    the file is missing or is not an OpenCV cascade."""
+    from .detect.default import default_detector
+    for name, v in (("width", width), ("height", height)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 16:
+            raise ValueError(f"frame {name} must be a whole number of pixels >= 16, got {v!r}")
+    return default_detector(path=path)
