@@ -2,6 +2,8 @@
 
     python -m matfly_core fly --scenario two_cars --out runs/two_cars      # cascade + CAMShift (default)
     python -m matfly_core fly --vision ground_truth --out runs/gt         # the renderer's true boxes
+    python -m matfly_core fly --car-color 240,240,240 --effects noise=6,blur=1 --out runs/white_noisy
+    python -m matfly_core fly --car-model my_car.glb --out runs/mine      # any car, scaled to the sedan's length
 
 The flight is :func:`matfly_core.sim.write_flight` of the scenario's configuration
 (:meth:`matfly_core.sim.FlightConfig.for_scenario`); the folder's files are described in
@@ -15,6 +17,7 @@ import json
 from .flight_outputs import json_default
 from .io import check_writable
 from .reference import ReferenceGains
+from .render_effects import Effects
 from .sim import FlightConfig, write_flight
 from .vision import DEFAULT_CASCADE, VISION_MODES
 
@@ -35,6 +38,16 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--height", type=int, default=300, help="onboard image height, px (300)")
     p.add_argument("--gains", default="default", help="reference generator gains: default | paper")
     p.add_argument("--offset", default=None, help="two_cars: second car offset name (ahead, side, same, ahead_left)")
+    p.add_argument("--car-color", default=None, metavar="R,G,B|NAME",
+                   help="the followed car's body colour, 0-255 each, or white, black, silver, blue, red, yellow "
+                        "(default: the scenario's)")
+    p.add_argument("--car-model", default=None, metavar="FILE",
+                   help="a glTF/GLB/OBJ car drawn as the followed car, scaled to the sedan's 4.70 m "
+                        "(its own colours, or --car-color's body paint); coupe.glb and microcar.glb ship with "
+                        "the library")
+    p.add_argument("--effects", default=None, metavar="KEY=VALUE,...",
+                   help="the onboard camera's effects, fresh noise every frame: noise=SIGMA (grey levels), "
+                        "blur=SIGMA (px), vignetting=0..1, exposure=GAIN, gamma=EXP, jpeg=QUALITY, seed=N")
     p.add_argument("--out", default=None, help="output folder (default runs/fly/<scenario>)")
     p.add_argument("--no-video", action="store_true", help="skip onboard.mp4")
     p.add_argument("--no-replay", action="store_true", help="skip replay.html")
@@ -49,6 +62,11 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
     gains = None if args.gains == "default" else ReferenceGains.paper()
     if args.detector is not None and args.vision != "cascade":
         raise ValueError(f"--detector is used by --vision cascade only, got --vision {args.vision}")
+    color = None
+    if args.car_color is not None:
+        from .car_bodies import parse_car_color
+        color = parse_car_color(args.car_color)
+    effects = Effects.parse(args.effects) if args.effects is not None else None
     sp = {}
     if args.offset is not None:
         if args.scenario != "two_cars":
@@ -56,7 +74,8 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
         sp["offset"] = args.offset
     return FlightConfig.for_scenario(args.scenario, vision=args.vision, detector=args.detector,
                                      duration=args.duration, seed=args.seed, width=args.width,
-                                     height=args.height, reference_gains=gains, scenario_params=sp)
+                                     height=args.height, reference_gains=gains, scenario_params=sp,
+                                     car_color=color, car_model=args.car_model, effects=effects)
 
 
 def _cmd(args: argparse.Namespace) -> int:

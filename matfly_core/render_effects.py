@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-__all__ = ["Effects", "gaussian_kernel"]
+__all__ = ["Effects", "EffectsRenderer", "gaussian_kernel"]
 
 
 def _check_number(name: str, value: float, lo: float, hi: float, lo_open: bool = False) -> float:
@@ -146,3 +146,22 @@ class Effects:
                 v = int(v)
             kw[names[key]] = v
         return cls(**kw)
+
+
+class EffectsRenderer:
+    """A renderer block seen through a camera's :class:`Effects`: every frame of the wrapped
+    renderer gets the effects, with fresh noise per frame (seed ``effects.seed + k`` for
+    the k-th frame since construction), the RGB image only (depth and ids stay exact)."""
+
+    def __init__(self, renderer, effects: Effects) -> None:
+        if not isinstance(effects, Effects):
+            raise ValueError(f"effects must be an Effects, got {type(effects).__name__}")
+        self.renderer, self.effects, self.frames = renderer, effects, 0
+
+    def render(self, world, camera):
+        frame = self.renderer.render(world, camera)
+        if self.effects.active:
+            from dataclasses import replace
+            frame.rgb = replace(self.effects, seed=self.effects.seed + self.frames).apply(frame.rgb)
+        self.frames += 1
+        return frame

@@ -68,6 +68,30 @@ def _check_common(p: Any) -> None:
         raise ValueError(f"seed must be a non-negative integer, got {p.seed!r}")
     if not (math.isfinite(p.duration) and 0 < p.duration <= 120):
         raise ValueError(f"duration must be in (0, 120] s, got {p.duration!r}")
+    if p.car_color is not None:
+        c = np.asarray(p.car_color, dtype=float).reshape(-1) if np.ndim(p.car_color) else np.zeros(0)
+        if c.shape != (3,) or not np.all(np.isfinite(c)) or np.any(c < 0) or np.any(c > 255) \
+                or np.any(c != np.round(c)):
+            raise ValueError(f"car_color must be 3 whole RGB values in 0..255, got {p.car_color!r}")
+        object.__setattr__(p, "car_color", tuple(int(v) for v in c))
+    if p.car_model is not None:
+        from pathlib import Path
+        if not isinstance(p.car_model, (str, Path)) or not str(p.car_model):
+            raise ValueError(f"car_model must be a model file's path, got {p.car_model!r}")
+        object.__setattr__(p, "car_model", str(p.car_model))
+
+
+#: the followed car's length when a model file stands in for it (m: the sedan's, Skoda Octavia)
+CAR_MODEL_LENGTH = 4.70
+
+
+def _dress_followed(world: World, params: Any) -> World:
+    """The followed car "car" as the params ask: a model file (scaled to the sedan's length,
+    repainted when ``car_color`` is given) or the sedan in ``car_color``."""
+    if params.car_model is not None:
+        from .car_bodies import load_car_model
+        load_car_model(world, "car", params.car_model, CAR_MODEL_LENGTH, params.car_color)
+    return world
 
 
 @dataclass(frozen=True)
@@ -75,7 +99,9 @@ class ObjectTrackingParams:
     """One blue car doing the double lane change.
 
     seed: clutter seed of the world; duration (s); esp: ESP on/off; mu: road friction (-);
-    top_speed: final speed of the profile (m/s, MAT-Fly 22.2).
+    top_speed: final speed of the profile (m/s, MAT-Fly 22.2); car_color: the car's body
+    colour, RGB 0-255 (None: blue); car_model: a glTF/OBJ file drawn in the car's place,
+    scaled to its length (None: the sedan).
     """
 
     seed: int = 0
@@ -83,6 +109,8 @@ class ObjectTrackingParams:
     esp: bool = True
     mu: float = _car.LANE_CHANGE_MU
     top_speed: float = 22.2
+    car_color: tuple[int, int, int] | None = None
+    car_model: str | None = None
 
     def __post_init__(self) -> None:
         _check_common(self)
@@ -98,6 +126,8 @@ class TwoCarsParams:
     VR-axes triple [x, y_up, z] (m). Default "ahead_left" (0.5 m ahead, 2.5 m to the left):
     the offset with which the yellow car hides about half of the followed red car in the
     onboard view during the lane change, so the selector has an occlusion to recover from.
+    car_color, car_model: the followed car's colour (None: red) and model file (None: the
+    sedan), as for ``object_tracking``.
     """
 
     seed: int = 0
@@ -105,6 +135,8 @@ class TwoCarsParams:
     offset: str | tuple[float, float, float] = "ahead_left"
     mu: float = _car.LANE_CHANGE_MU
     top_speed: float = 22.2
+    car_color: tuple[int, int, int] | None = None
+    car_model: str | None = None
 
     def __post_init__(self) -> None:
         _check_common(self)
@@ -131,7 +163,8 @@ class SpeedChangeParams:
 
     hill_height: largest height difference of the road (m, MAT-Fly 8.7);
     cruise_speed (m/s) until ``speed_up_time`` (s), then a sharp speed-up to
-    ``top_speed`` (m/s) within ``speed_up_duration`` (s); mu: dry road.
+    ``top_speed`` (m/s) within ``speed_up_duration`` (s); mu: dry road; car_color,
+    car_model: the car's colour (None: blue) and model file, as for ``object_tracking``.
     """
 
     seed: int = 0
@@ -142,6 +175,8 @@ class SpeedChangeParams:
     speed_up_duration: float = 5.0
     top_speed: float = 37.0
     mu: float = 1.0
+    car_color: tuple[int, int, int] | None = None
+    car_model: str | None = None
 
     def __post_init__(self) -> None:
         _check_common(self)
@@ -238,7 +273,8 @@ def _lane_change_run(esp: bool, mu: float, top_speed: float, duration: float) ->
 
 def object_tracking(params: ObjectTrackingParams = ObjectTrackingParams()) -> Scenario:
     """One blue ESP-on car doing the double lane change (MAT-Fly's object-tracking run)."""
-    world = _default_world(params.seed, BLUE).copy()
+    color = params.car_color if params.car_color is not None and params.car_model is None else BLUE
+    world = _dress_followed(_default_world(params.seed, tuple(color)).copy(), params)
     traj = _lane_change_run(params.esp, params.mu, params.top_speed, params.duration)
     sc = Scenario("object_tracking", params, world, {"car": traj}, params.duration, "car")
     sc.world_at(0.0)
@@ -249,7 +285,8 @@ def two_cars(params: TwoCarsParams = TwoCarsParams()) -> Scenario:
     """Red ESP-on car "car" (followed) and yellow ESP-off car "car2", offset by
     ``params.offset`` (VR axes, see the module doc)."""
     from .scene import add_car
-    world = _default_world(params.seed, RED).copy()
+    color = params.car_color if params.car_color is not None and params.car_model is None else RED
+    world = _dress_followed(_default_world(params.seed, tuple(color)).copy(), params)
     add_car(world, "car2", YELLOW)
     on = _lane_change_run(True, params.mu, params.top_speed, params.duration)
     off = _lane_change_run(False, params.mu, params.top_speed, params.duration)
@@ -450,17 +487,17 @@ def _speed_change_run(params: SpeedChangeParams) -> CarTrajectory:
 
 
 @lru_cache(maxsize=4)
-def _speed_change_world(hill_height: float, seed: int) -> World:
-    from .scene import add_car
+def _speed_change_world(hill_height: float, seed: int, color: tuple[int, int, int] = BLUE) -> World:
+    from .scene import DEFAULT_SUN, add_car
     road = hilly_road(hill_height, 0)
-    world = World(Sky(sun_direction=(-0.40, 0.35, 0.85)))
+    world = World(Sky(sun_direction=DEFAULT_SUN))
     world.add("ground", road.ground, kind="ground", closed=False)
     world.add("road", road.mesh, kind="road", closed=False)
     world.add("lane_markings", road.markings, kind="marking", closed=False)
     trees, houses = _hilly_clutter(road, seed)
     world.add("trees", trees, kind="tree", closed=False)
     world.add("buildings", houses, kind="building", closed=False)
-    add_car(world, "car", BLUE)
+    add_car(world, "car", color)
     world.meta.update({"scenario": "speed_change", "seed": int(seed), "hill_height": hill_height,
                        "road_width": ROAD_WIDTH})
     return world
@@ -468,7 +505,9 @@ def _speed_change_world(hill_height: float, seed: int) -> World:
 
 def speed_change(params: SpeedChangeParams = SpeedChangeParams()) -> Scenario:
     """The hilly road with the sharp speed-up (blue car "car", ESP on, dry road)."""
-    world = _speed_change_world(float(params.hill_height), int(params.seed)).copy()
+    color = params.car_color if params.car_color is not None and params.car_model is None else BLUE
+    world = _dress_followed(_speed_change_world(float(params.hill_height), int(params.seed), tuple(color)).copy(),
+                            params)
     traj = _speed_change_run(params)
     sc = Scenario("speed_change", params, world, {"car": traj}, params.duration, "car",
                   road=hilly_road(params.hill_height, 0).path)

@@ -41,6 +41,7 @@ from .drone import DragQuadrotor, Quadrotor, body_pose
 from .flight_outputs import BLOCK_NAMES, FlightResult, VideoSink, log_arrays, summarise, write_files
 from .io import staged_dir
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
+from .render_effects import Effects, EffectsRenderer
 from .track import iou as box_iou
 from .vision import VISION_MODES, GroundTruthVision, SelectorVision, load_cascade_detector
 # names that lived here before the blocks had their own modules stay importable from sim
@@ -102,7 +103,12 @@ class FlightConfig:
     the flight as "unstable" [deg]; lost_timeout_s: no box for longer ends it as
     "lost_target" [s]; fusion: the detector's many-to-one box rule ("max" | "average");
     air_drag_cda: drag area C_d A of the airframe [m^2] (0: no air drag, the drone model
-    as it is; > 0 wraps the vehicle in :class:`~matfly_core.drone.DragQuadrotor`).
+    as it is; > 0 wraps the vehicle in :class:`~matfly_core.drone.DragQuadrotor`);
+    car_color: the followed car's body colour, RGB 0-255 (None: the scenario's);
+    car_model: a glTF/OBJ file drawn as the followed car, scaled to the sedan's length
+    (None: the sedan; a bare file name may name a model shipped in ``data/models``);
+    effects: the onboard camera's :class:`~matfly_core.render_effects.Effects` (fresh noise
+    every frame), None for clean frames.
     """
 
     scenario: str = "object_tracking"
@@ -125,6 +131,9 @@ class FlightConfig:
     fusion: str = "max"
     air_drag_cda: float = 0.0
     scenario_params: dict = field(default_factory=dict)
+    car_color: Optional[tuple] = None
+    car_model: Optional[str] = None
+    effects: Optional[Effects] = None
 
     def __post_init__(self) -> None:
         from .scenarios import scenario_names
@@ -168,6 +177,20 @@ class FlightConfig:
             raise ValueError(f"fusion must be 'max', 'average' or 'matfly', got {self.fusion!r}")
         if not isinstance(self.scenario_params, dict):
             raise ValueError("scenario_params must be a dict of the scenario's parameters")
+        if self.car_color is not None:
+            c = self.car_color
+            ok = isinstance(c, (tuple, list, np.ndarray)) and len(c) == 3 and all(
+                not isinstance(v, bool) and isinstance(v, (int, float, np.integer, np.floating)) and math.isfinite(v)
+                and 0 <= v <= 255 and float(v) == round(float(v)) for v in c)
+            if not ok:
+                raise ValueError(f"car_color must be 3 whole RGB values in 0..255, got {c!r}")
+            object.__setattr__(self, "car_color", tuple(int(v) for v in c))
+        if self.car_model is not None:
+            from .car_bodies import find_car_model
+            find_car_model(self.car_model)            # ValueError now, before anything flies
+            object.__setattr__(self, "car_model", str(self.car_model))
+        if self.effects is not None and not isinstance(self.effects, Effects):
+            raise ValueError(f"effects must be None or an Effects, got {type(self.effects).__name__}")
 
     def with_(self, **changes) -> "FlightConfig":
         return replace(self, **changes)
@@ -201,6 +224,7 @@ class FlightConfig:
         d = {f.name: getattr(self, f.name) for f in fields(self)}
         d["reference_gains"] = asdict(self.reference_gains)
         d["flight_gains"] = asdict(self.flight_gains)
+        d["effects"] = None if self.effects is None else asdict(self.effects)
         return d
 
 
@@ -244,6 +268,9 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
         params.setdefault("seed", config.seed)
         if config.duration is not None:
             params.setdefault("duration", float(config.duration))
+        for name in ("car_color", "car_model"):
+            if getattr(config, name) is not None:
+                params.setdefault(name, getattr(config, name))
         b.scenario = get_scenario(config.scenario, **params)
     if b.camera is None:
         b.camera = Camera(width=config.width, height=config.height)
@@ -251,6 +278,8 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
         b.mount = CameraMount()
     if b.renderer is None:
         b.renderer = Renderer()
+        if config.effects is not None and config.effects.active:
+            b.renderer = EffectsRenderer(b.renderer, config.effects)
     if b.vision is None:
         if config.vision == "ground_truth":
             b.vision = GroundTruthVision()

@@ -38,16 +38,29 @@ def test_every_flightconfig_field_and_scenario_parameter_is_a_key():
 
 
 def test_a_new_flightconfig_field_is_a_key_without_code_change(monkeypatch):
-    # a FlightConfig grown by one field (as a later version may add car colours)
-    Grown = dataclasses.make_dataclass("FlightConfig", [("car_color", str, dataclasses.field(default="blue")),
-                                                        ("effects", bool, dataclasses.field(default=False))],
+    # a FlightConfig grown by one field (as a later version may add one)
+    Grown = dataclasses.make_dataclass("FlightConfig", [("wind", str, dataclasses.field(default="calm")),
+                                                        ("gusts", bool, dataclasses.field(default=False))],
                                        bases=(FlightConfig,), frozen=True)
     monkeypatch.setattr(sim, "FlightConfig", Grown)
-    runs = Grid.parse("car_color=red,white effects=true,false seed=3").runs()
-    assert sorted((r.config.car_color, r.config.effects) for r in runs) == [
-        ("red", False), ("red", True), ("white", False), ("white", True)]
+    runs = Grid.parse("wind=calm,breeze gusts=true,false seed=3").runs()
+    assert sorted((r.config.wind, r.config.gusts) for r in runs) == [
+        ("breeze", False), ("breeze", True), ("calm", False), ("calm", True)]
     assert len({r.run_id for r in runs}) == 4
     assert all(isinstance(r.config, Grown) and r.config.seed == 3 for r in runs)
+
+
+def test_car_colours_and_camera_effects_are_keys():
+    from matfly_core.render_effects import Effects
+    runs = Grid.parse("car_color=white,black,'200,30,30' effects=none,'noise=6,blur=1' seed=0").runs()
+    got = sorted((r.labels["car_color"], r.labels["effects"], r.config.car_color, r.config.effects) for r in runs)
+    assert len(got) == 6 and len({r.run_id for r in runs}) == 6
+    assert ("white", "none", (240, 240, 238), None) in got
+    assert ("200,30,30", "noise=6,blur=1", (200, 30, 30), Effects(noise_sigma=6, blur_sigma=1)) in got
+    with pytest.raises(ValueError, match="car colour"):
+        Grid.parse("car_color=mauve").runs()
+    with pytest.raises(ValueError, match="effect"):
+        Grid.parse("effects='fog=1'").runs()
 
 
 def test_values_ranges_tuples_and_the_runs_they_make():

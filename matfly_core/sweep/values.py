@@ -377,10 +377,44 @@ def _flight_gains_parser() -> Parser:
     return _dataclass_parser(FlightGains, {"default": UNSET, "paper": Derived("paper", paper_with_tilt)})
 
 
+def _car_color_parser() -> Parser:
+    from ..car_bodies import parse_car_color
+
+    def parse(raw: Any) -> list[Value]:
+        if isinstance(raw, str) and raw.strip().lower() in _NONE:
+            return [Value("none", None)]
+        if isinstance(raw, (list, tuple)):
+            raw = ",".join(str(v) for v in raw)
+        raw = _unquote(str(raw).strip()) or str(raw).strip()
+        try:
+            rgb = parse_car_color(raw)
+        except ValueError as exc:
+            raise GridValueError(str(exc)) from None
+        text = str(raw).strip()
+        return [Value(text.lower() if text.isalpha() else "{},{},{}".format(*rgb), rgb)]
+    return parse
+
+
+def _effects_parser() -> Parser:
+    from ..render_effects import Effects
+
+    def parse(raw: Any) -> list[Value]:
+        text = _unquote(str(raw).strip()) or str(raw).strip()
+        if text.lower() in _NONE or text == "":
+            return [Value("none", None)]
+        try:
+            return [Value(text, Effects.parse(text))]
+        except ValueError as exc:
+            raise GridValueError(str(exc)) from None
+    return parse
+
+
 #: keys with a parser of their own (else the field's annotation decides): key -> factory.
 #: A block key (vision, reference generator, controller) that takes a user's class as
 #: "package.module:Class" gets its parser here.
 KEY_PARSERS: dict[str, Callable[[], Parser]] = {
     "reference_gains": _reference_gains_parser,
     "flight_gains": _flight_gains_parser,
+    "car_color": _car_color_parser,
+    "effects": _effects_parser,
 }
