@@ -15,6 +15,7 @@ COMMAND_MODULES = [
     "matfly_core.dataset",
     "matfly_core.labelling",
     "matfly_core.detect.cli",
+    "matfly_core.detect.views_eval",
     "matfly_core.flight_cli",
     "matfly_core.sweep.cli",
     "matfly_core.benchmarks",

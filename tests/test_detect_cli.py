@@ -73,9 +73,14 @@ def test_compare_detectors_table_with_stage_counts_and_refined_hits(toy, tmp_pat
     out = tmp_path / "cmp"
     rc = main(["compare-detectors", str(toy), "--runs", "haar:truth,haar:truth:1,hog:truth", "--stages", "2",
                "--window", "24x16", "--pool", "800", "--max-neg", "150", "--holdout", "0.3",
-               "--min-beta-eval", "0", "--min-beta", "0", "--out", str(out)])
+               "--min-beta-eval", "0", "--min-beta", "0", "--views", "3", "--view-conditions", "blue,white",
+               "--out", str(out)])
     assert rc == 0
     res = json.loads((out / "compare.json").read_text())["results"]
+    for r in res:                 # flight-like views: per condition and sector
+        assert set(r["views"]["conditions"]) == {"blue", "white"}
+        assert sum(s["n"] for s in r["views"]["conditions"]["white"]["sectors"].values()) == 3
+        assert 0 <= r["views"]["negatives"]["blue_noisy"]["false_box_rate"] <= 1
     assert [(r["detector"], r["stages"]) for r in res][1:] == [("haar", 1), ("hog", None)]
     assert 1 <= res[0]["stages"] <= 2
     for r in res:
@@ -84,9 +89,11 @@ def test_compare_detectors_table_with_stage_counts_and_refined_hits(toy, tmp_pat
     assert (out / "haar_truth.xml").is_file() and (out / "haar_truth_1st.xml").is_file()
     assert json.loads((out / "haar_truth.report.json").read_text())["stages"]
     assert main(["compare-detectors", str(toy), "--runs", "hog:truth", "--window", "24x16", "--max-neg", "150",
-                 "--holdout", "0.3", "--min-beta-eval", "0", "--min-beta", "0", "--out", str(out)]) == 0
+                 "--holdout", "0.3", "--min-beta-eval", "0", "--min-beta", "0", "--views", "0", "--out", str(out)]) == 0
     assert sorted(p.name for p in out.iterdir()) == ["compare.json", "hog_truth.report.json", "hog_truth.xml"]
     for bad in ("haar:truth:0", "haar:truth:x", "sift:truth", "haar:auto:2:3"):
         assert main(["compare-detectors", str(toy), "--runs", bad, "--out", str(tmp_path / "bad")]) == 2
     assert capsys.readouterr().err.count("FEATURE:LABELS[:STAGES]") == 4
+    assert main(["compare-detectors", str(toy), "--view-conditions", "purple", "--out", str(tmp_path / "bad")]) == 2
+    assert main(["compare-detectors", str(toy), "--paper-set", str(toy), "--out", str(tmp_path / "bad")]) == 2
     assert not (tmp_path / "bad").exists()

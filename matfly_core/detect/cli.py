@@ -169,8 +169,21 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from .evaluate import evaluate, run_detector
     from .refine import refine_detections
     from .hog import HogDetector
+    from .refine import RefinedDetector
+    from .views_eval import evaluate_views, format_view_scores
+    from ..flight_views import CONDITIONS
     check_writable(args.out, "comparison folder", replace=True)
     root = _dataset(args.dir)
+    view_conditions = [c.strip() for c in args.view_conditions.split(",") if c.strip()]
+    for c in view_conditions:
+        if c not in CONDITIONS:
+            raise ValueError(f"--view-conditions: unknown condition {c!r}; allowed: {', '.join(CONDITIONS)}")
+    if args.paper_set:
+        _dataset(args.paper_set)
+        from ..dataset import load_meta
+        if load_meta(args.paper_set).get("params", {}).get("variation") != "paper":
+            raise ValueError(f"--paper-set {args.paper_set!r} is not a paper-variation dataset "
+                             "(acquire --variation paper)")
     window = parse_window(args.window)
     eval_size = parse_window(args.eval_min_size) if args.eval_min_size else window
     runs = []
@@ -218,6 +231,9 @@ def _cmd_compare(args: argparse.Namespace) -> int:
                      hit_rate_other_fusions=other, hit_rate_refined=ref["hit_rate"],
                      false_box_rate_neg_refined=ref["false_box_rate_neg"], ms_per_frame_refined=ref["ms_per_frame"],
                      n_weak=(obj.n_weak if feature != "hog" else None))
+            if args.views > 0:      # flight-like views: per condition and sector, the box fused and refined
+                m["views"] = evaluate_views(RefinedDetector(det, args.fusion), conditions=view_conditions,
+                                            n=args.views, seed=args.views_seed, n_negatives=args.views)
             results.append(m)
             print(f"[compare] {feature}/{labels}/{stages}: hit {m['hit_rate']:.3f} ({m['hit_rate_refined']:.3f} refined), "
                   f"false box (neg) {m['false_box_rate_neg']:.3f}, AP {m['ap']:.3f}, {m['ms_per_frame']:.1f} ms/frame")
@@ -228,11 +244,50 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         for m in results:
             print("  ".join((f"{m[h]:.3f}" if isinstance(m[h], float) else str(m[h])).ljust(w)
                             for h, w in zip(head, width)))
+        for m in results:
+            if "views" in m:
+                print(format_view_scores(m["views"], f"{m['detector']}/{m['labels']}/{m['stages']} on flight-like "
+                                                     f"views (seed {args.views_seed}), box fused and refined"))
+        gap = reality_gap(args.paper_set, root, work, args.views, args.views_seed) if args.paper_set else None
+        if gap is not None:
+            print(format_reality_gap(gap))
         atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
-                                                             "n_frames": len(frames), "results": results},
+                                                             "n_frames": len(frames), "results": results,
+                                                             "reality_gap": gap},
                                                             indent=1, default=str))
     print(f"[compare] written {out / 'compare.json'}")
     return 0
+
+
+def reality_gap(paper_root, randomized_root, work: Path, n: int, seed: int) -> dict:
+    """The default detector's cascade trained (:func:`.default.train_default_cascade`) on the
+    paper's set and on the randomised set, each scored on clean flight-like views (the
+    paper's blue sedan) and on randomised ones (any paint, body, light, camera effects):
+    ``{"paper": {"clean": rate, "randomized": rate, ...}, "randomized": {...}}``."""
+    from .default import DefaultDetector, train_default_cascade
+    from .views_eval import evaluate_views
+    out: dict = {}
+    for name, root in (("paper", Path(paper_root)), ("randomized", Path(randomized_root))):
+        t0 = time.perf_counter()
+        cascade, rep = train_default_cascade(root)
+        path = work / f"gap_{name}.xml"
+        save_detector(cascade, "haar", path, rep | {"seconds": time.perf_counter() - t0})
+        s = evaluate_views(DefaultDetector([path]), conditions=("blue", "randomized"), n=max(n, 1), seed=seed,
+                           n_negatives=max(n, 1))
+        out[name] = {"clean": s["conditions"]["blue"]["hit_rate"], "randomized": s["conditions"]["randomized"]["hit_rate"],
+                     "false_boxes_clean": s["negatives"]["blue"]["false_box_rate"],
+                     "false_boxes_noisy": s["negatives"]["blue_noisy"]["false_box_rate"], "scores": s}
+    return out
+
+
+def format_reality_gap(gap: dict) -> str:
+    """The reality-gap table of :func:`reality_gap` as text."""
+    lines = ["reality gap: hits on flight-like views (the default detector's design on each cascade)",
+             "trained on        clean views (blue sedan)   randomised views   false boxes (clean / noisy)"]
+    for name, g in gap.items():
+        lines.append(f"{name + ' set':17s} {100 * g['clean']:6.1f} %                   {100 * g['randomized']:6.1f} %"
+                     f"           {100 * g['false_boxes_clean']:.1f} / {100 * g['false_boxes_noisy']:.1f} %")
+    return "\n".join(lines)
 
 
 def _common(p: argparse.ArgumentParser) -> None:
@@ -277,5 +332,13 @@ def register_cli(sub) -> None:
     q.add_argument("--eval-min-size", default=None,
                    help="test positives: car at least this WxH (default: the window)")
     q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
+    q.add_argument("--views", type=int, default=100,
+                   help="also score each detector on this many flight-like views per condition (0: none; 100)")
+    q.add_argument("--views-seed", type=int, default=2, help="seed of the flight-like views (default 2)")
+    q.add_argument("--view-conditions", default="blue,red,yellow,white,black,silver,blue_noisy,coupe_model,randomized",
+                   help="the conditions of the flight-like views (see matfly_core.flight_views.CONDITIONS)")
+    q.add_argument("--paper-set", default=None,
+                   help="a paper-variation dataset: also train the default detector's cascade on it and on DIR and "
+                        "print the reality-gap table (each scored on clean and on randomised views)")
     _common(q)
     q.set_defaults(func=_cmd_compare)

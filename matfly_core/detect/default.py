@@ -31,10 +31,11 @@ from .detector import Box, Cv2CascadeDetector, fuse_boxes, to_gray
 from .refine import RefineParams, refine_box
 
 #: the refinement of the default detector: GrabCut on a crop 40 % larger than the box on
-#: each side, shrunk to 96 px, one iteration (:class:`.refine.RefineParams`' defaults)
+#: each side, shrunk to 128 px, one iteration (:class:`.refine.RefineParams`' defaults)
 DEFAULT_REFINE = RefineParams()
 
-__all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", "default_detector"]
+__all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", "default_detector",
+           "TRAINING", "following_positives", "train_default_cascade"]
 
 #: the shipped cascade of the default detector (inside the package's data folder)
 DEFAULT_DETECTOR_FILE = "cascades/car_following_400x300.xml"
@@ -51,7 +52,7 @@ class DefaultDetectorParams:
 
     blur_px: int = 3
     scale_factor: float = 1.2
-    min_neighbors: int = 8
+    min_neighbors: int = 16
     min_size: tuple[int, int] = (16, 16)
     fusion: str = "strongest"
     refine: Optional[RefineParams] = DEFAULT_REFINE
@@ -122,3 +123,49 @@ def default_detector(params: DefaultDetectorParams = DefaultDetectorParams(),
     except Exception as exc:  # noqa: BLE001 - any parse failure is bad input
         raise ValueError(f"detector file {str(p)!r} is not an OpenCV cascade XML: {exc}") from None
     return DefaultDetector([p], params)
+
+
+#: how the default detector's cascade is trained (:func:`train_default_cascade`): Haar on
+#: the truth labels, a 28 x 24 window (boxes padded to its aspect), views within 60 deg of
+#: end-on and at least 45 deg from the top of the hemisphere, mirrored samples, 6 stages of
+#: hit rate 0.995 and false-alarm rate 0.1 (1e-6 in all), up to 200 stumps a stage,
+#: 20,000 features drawn, 2,000 positives and 4,000 re-mined negatives a stage, seed 0
+TRAINING = dict(feature="haar", labels="truth", window=(28, 24), max_offset_deg=60.0, min_beta=45.0, mirror=True,
+                stages=6, min_hit_rate=0.995, max_false_alarm=0.1, max_weak_count=200, pool=20000, max_pos=2000,
+                max_neg=4000, fit="pad", seed=0)
+
+
+def following_positives(root: str | Path, max_offset_deg: float) -> set[str]:
+    """The positives of a dataset seen within ``max_offset_deg`` of end-on (behind or in
+    front of the car, the views a following drone has): hemisphere azimuth alpha with
+    ``arccos(|cos alpha|) <= max_offset_deg``."""
+    import csv
+    if not 0 <= max_offset_deg <= 90:
+        raise ValueError(f"max_offset_deg must be in [0, 90] degrees, got {max_offset_deg!r}")
+    path = Path(root) / "labels_truth.csv"
+    if not path.is_file():
+        raise ValueError(f"{str(root)!r} holds no dataset (no labels_truth.csv)")
+    keep = set()
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            if np.degrees(np.arccos(abs(np.cos(float(r["alpha"]))))) <= max_offset_deg + 1e-9:
+                keep.add(r["path"])
+    return keep
+
+
+def train_default_cascade(root: str | Path, settings: dict | None = None, pos_paths: set[str] | None = None,
+                          neg_paths=None, log=print):
+    """Train the default detector's cascade on the dataset folder ``root`` with
+    :data:`TRAINING` (``settings`` overrides some of it); ``pos_paths`` / ``neg_paths``
+    restrict it to a split. Returns (Cascade, report dict)."""
+    from .cli import train_detector
+    t = dict(TRAINING, **(settings or {}))
+    keep = following_positives(root, t["max_offset_deg"])
+    if pos_paths is not None:
+        keep &= set(pos_paths)
+    cascade, rep = train_detector(Path(root), t["feature"], t["stages"], t["labels"], tuple(t["window"]),
+                                  t["min_hit_rate"], t["max_false_alarm"], t["seed"], t["pool"], t["max_pos"],
+                                  t["max_neg"], t["fit"], t["min_beta"], pos_paths=keep, neg_paths=neg_paths,
+                                  log=log, mirror=t["mirror"], max_weak_count=t["max_weak_count"])
+    rep["settings"] = t
+    return cascade, rep

@@ -52,8 +52,8 @@ class RefineParams:
     """margin: the crop is the box grown by this share of its width and height on each side
     (0.4; the labeller's settings below were chosen at 0.3);
     method: "grabcut" or "labeller" (:data:`REFINE_METHODS`);
-    GrabCut: grow: its rectangle is the box grown by this share (0.15); max_side: the crop
-    is shrunk to at most this many px (96); iterations: GrabCut's (1); median_px: median
+    GrabCut: grow: its rectangle is the box grown by this share (0.1); max_side: the crop
+    is shrunk to at most this many px (128); iterations: GrabCut's (1); median_px: median
     filter of the crop, px (3; 0 off); min_cover: the region's box must cover at least this
     share of the detector's box (0.1), else the detector's box stays;
     labeller: close_frac: the morphological close, share of the crop's shorter side (0.15:
@@ -70,8 +70,8 @@ class RefineParams:
     max_centre_dist: float = 0.35
     min_cover: float = 0.1
     method: str = "grabcut"
-    grow: float = 0.15
-    max_side: int = 96
+    grow: float = 0.1
+    max_side: int = 128
     iterations: int = 1
     median_px: int = 3
 

@@ -19,7 +19,8 @@ from ..flight_views import CONDITIONS, SECTORS, ViewCondition, ViewParams, fligh
 from .detector import fuse_boxes
 from .evaluate import iou
 
-__all__ = ["locator", "score_views", "evaluate_views", "format_view_scores", "DEFAULT_NEGATIVE_CONDITIONS"]
+__all__ = ["locator", "score_views", "evaluate_views", "format_view_scores", "evaluate_seeds", "format_seed_scores",
+           "register_cli", "DEFAULT_NEGATIVE_CONDITIONS"]
 
 #: car-free views are scored clean and through the noisy camera
 DEFAULT_NEGATIVE_CONDITIONS = ("blue", "blue_noisy")
@@ -100,3 +101,95 @@ def format_view_scores(scores: dict, title: str = "") -> str:
     fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths))  # noqa: E731
     lines = ([title] if title else []) + [fmt(head), fmt(["-" * w for w in widths])] + [fmt(b) for b in body]
     return "\n".join(lines)
+
+
+def evaluate_seeds(detector: Any, seeds: Iterable[int], **kw) -> dict:
+    """:func:`evaluate_views` on each seed: ``{"seeds": [...], "runs": [scores, ...],
+    "summary": {...}}``, the summary with each rate's mean, min and max over the seeds."""
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise ValueError("at least one view seed is needed")
+    runs = [evaluate_views(detector, seed=s, **kw) for s in seeds]
+    summary: dict = {"conditions": {}, "negatives": {}}
+
+    def spread(values):
+        v = [x for x in values if x is not None]
+        return {"mean": float(np.mean(v)), "min": float(np.min(v)), "max": float(np.max(v))} if v else None
+    for name in runs[0]["conditions"]:
+        per = [r["conditions"][name] for r in runs]
+        summary["conditions"][name] = {
+            "n": sum(p["n"] for p in per), "hit_rate": spread([p["hit_rate"] for p in per]),
+            "iou_median": spread([p["iou_median"] for p in per]),
+            "ms_per_frame": spread([p["ms_per_frame"] for p in per]),
+            "sectors": {sec: spread([p["sectors"][sec]["hit_rate"] for p in per]) for sec in per[0]["sectors"]}}
+    for name in runs[0]["negatives"]:
+        per = [r["negatives"][name] for r in runs]
+        summary["negatives"][name] = {"n": sum(p["n"] for p in per),
+                                      "false_box_rate": spread([p["false_box_rate"] for p in per]),
+                                      "ms_per_frame": spread([p["ms_per_frame"] for p in per])}
+    return {"seeds": seeds, "runs": runs, "summary": summary}
+
+
+def format_seed_scores(result: dict, title: str = "") -> str:
+    """The table of :func:`evaluate_seeds`: each rate as mean (min-max) over the seeds."""
+    def pct(s):
+        if s is None:
+            return "-"
+        if s["min"] == s["max"]:
+            return f"{100 * s['mean']:.1f} %"
+        return f"{100 * s['mean']:.1f} % ({100 * s['min']:.0f}-{100 * s['max']:.0f})"
+    head = ["condition", "views", "hits", "0-15 deg", "15-30 deg", "30-46 deg", "IoU median", "ms/frame"]
+    body = []
+    S = result["summary"]
+    for name, s in S["conditions"].items():
+        body.append([name, str(s["n"]), pct(s["hit_rate"]), pct(s["sectors"].get("0-15")),
+                     pct(s["sectors"].get("15-30")), pct(s["sectors"].get("30-46")),
+                     f"{s['iou_median']['mean']:.3f}", f"{s['ms_per_frame']['mean']:.1f}"])
+    for name, s in S["negatives"].items():
+        body.append([f"car-free ({name})", str(s["n"]), "false boxes " + pct(s["false_box_rate"]), "", "", "", "",
+                     f"{s['ms_per_frame']['mean']:.1f}"])
+    widths = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
+    fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths))  # noqa: E731
+    seeds = ", ".join(map(str, result["seeds"]))
+    lines = ([title] if title else []) + [f"view seeds {seeds}; rates: mean (min-max) over the seeds",
+                                          fmt(head), fmt(["-" * w for w in widths])] + [fmt(b) for b in body]
+    return "\n".join(lines)
+
+
+def _cmd_score(args) -> int:
+    import json
+    from pathlib import Path
+    from ..io import atomic_write_text, check_writable
+    from .default import default_detector
+    out = check_writable(args.out, "scores folder") if args.out else None
+    seeds = [int(s) for s in str(args.seeds).split(",") if s.strip()]
+    conditions = [c.strip() for c in args.conditions.split(",") if c.strip()]
+    for c in conditions:
+        if c not in CONDITIONS:
+            raise ValueError(f"unknown view condition {c!r}; allowed: {', '.join(CONDITIONS)}")
+    for name in ("n", "negatives"):
+        if getattr(args, name) < 1:
+            raise ValueError(f"--{name} must be >= 1, got {getattr(args, name)}")
+    det = default_detector(path=args.detector)
+    res = evaluate_seeds(det, seeds, conditions=conditions, n=args.n, n_negatives=args.negatives,
+                         progress=not args.quiet)
+    print(format_seed_scores(res, f"default detector ({args.detector or 'shipped'}) on flight-like views"))
+    if out is not None:
+        Path(out).mkdir(parents=True, exist_ok=True)
+        atomic_write_text(Path(out) / "view_scores.json", json.dumps(res, indent=1, default=str))
+        print(f"written {Path(out) / 'view_scores.json'}")
+    return 0
+
+
+def register_cli(sub) -> None:
+    """``score-detector``: the default detector on flight-like views, per condition and sector."""
+    p = sub.add_parser("score-detector", help="the default detector on flight-like test views: hits per car colour, "
+                                              "body, camera noise and view sector, false boxes on car-free views")
+    p.add_argument("--detector", default=None, help="cascade XML (default: the shipped one)")
+    p.add_argument("--n", type=int, default=200, help="views per condition and seed (default 200)")
+    p.add_argument("--negatives", type=int, default=300, help="car-free views per negative condition and seed (300)")
+    p.add_argument("--seeds", default="2,3,4", help="view seeds, comma-separated (default 2,3,4)")
+    p.add_argument("--conditions", default=",".join(CONDITIONS), help=f"default: all ({', '.join(CONDITIONS)})")
+    p.add_argument("--out", default=None, help="folder for view_scores.json")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_cmd_score)

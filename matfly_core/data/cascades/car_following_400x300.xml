@@ -11,7 +11,7 @@
     <maxFalseAlarm>0.1</maxFalseAlarm>
     <weightTrimRate>0.95</weightTrimRate>
     <maxDepth>1</maxDepth>
-    <maxWeakCount>100</maxWeakCount>
+    <maxWeakCount>200</maxWeakCount>
   </stageParams>
   <featureParams>
     <maxCatCount>0</maxCatCount>
@@ -22,1162 +22,1423 @@
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.25090289</stageThreshold>
+      <maxWeakCount>26</maxWeakCount>
+      <stageThreshold>-1.18925834</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 0 -0.070529595</internalNodes>
-          <leafValues>0.526627243 -0.779408395</leafValues></_>
+          <internalNodes>0 -1 0 -0.105433829</internalNodes>
+          <leafValues>0.559677422 -0.657918155</leafValues></_>
         <_>
-          <internalNodes>0 -1 1 -0.00251240353</internalNodes>
-          <leafValues>0.400366366 -0.611128032</leafValues></_>
+          <internalNodes>0 -1 1 -0.00145193329</internalNodes>
+          <leafValues>0.498843074 -0.489628285</leafValues></_>
         <_>
-          <internalNodes>0 -1 2 -0.00999171659</internalNodes>
-          <leafValues>0.42331937 -0.460204691</leafValues></_>
+          <internalNodes>0 -1 2 0.00284623774</internalNodes>
+          <leafValues>-0.400309563 0.43984741</leafValues></_>
         <_>
-          <internalNodes>0 -1 3 -0.00407649763</internalNodes>
-          <leafValues>0.574133217 -0.268853188</leafValues></_>
+          <internalNodes>0 -1 3 -0.00443706196</internalNodes>
+          <leafValues>0.590779543 -0.243558496</leafValues></_>
         <_>
-          <internalNodes>0 -1 4 -0.0544038564</internalNodes>
-          <leafValues>0.508609474 -0.233698353</leafValues></_>
+          <internalNodes>0 -1 4 -0.00662547536</internalNodes>
+          <leafValues>0.53806299 -0.239672095</leafValues></_>
         <_>
-          <internalNodes>0 -1 5 -0.00239329645</internalNodes>
-          <leafValues>0.436962038 -0.277704149</leafValues></_>
+          <internalNodes>0 -1 5 -0.00376137532</internalNodes>
+          <leafValues>0.468339503 -0.240523055</leafValues></_>
         <_>
-          <internalNodes>0 -1 6 -0.00240278151</internalNodes>
-          <leafValues>0.478622556 -0.226322621</leafValues></_>
+          <internalNodes>0 -1 6 -0.00363276666</internalNodes>
+          <leafValues>0.392440438 -0.282556295</leafValues></_>
         <_>
-          <internalNodes>0 -1 7 -0.0881563127</internalNodes>
-          <leafValues>0.793034077 -0.13425003</leafValues></_>
+          <internalNodes>0 -1 7 -0.00969104376</internalNodes>
+          <leafValues>0.667193353 -0.127236813</leafValues></_>
         <_>
-          <internalNodes>0 -1 8 0.00173957669</internalNodes>
-          <leafValues>-0.295246452 0.498935938</leafValues></_>
+          <internalNodes>0 -1 8 -0.0055867862</internalNodes>
+          <leafValues>0.457430422 -0.285810173</leafValues></_>
         <_>
-          <internalNodes>0 -1 9 -0.00159768108</internalNodes>
-          <leafValues>-0.836466908 0.1347958</leafValues></_>
+          <internalNodes>0 -1 9 -0.00819863193</internalNodes>
+          <leafValues>0.586516678 -0.188980103</leafValues></_>
         <_>
-          <internalNodes>0 -1 10 -0.115524992</internalNodes>
-          <leafValues>0.416750997 -0.293212116</leafValues></_>
+          <internalNodes>0 -1 10 -0.00583986845</internalNodes>
+          <leafValues>0.554463863 -0.170202702</leafValues></_>
         <_>
-          <internalNodes>0 -1 11 0.00610657083</internalNodes>
-          <leafValues>-0.195872217 0.533692777</leafValues></_>
+          <internalNodes>0 -1 11 -0.022419747</internalNodes>
+          <leafValues>0.517414868 -0.184150591</leafValues></_>
         <_>
-          <internalNodes>0 -1 12 0.00244246144</internalNodes>
-          <leafValues>-0.210502118 0.452587515</leafValues></_>
+          <internalNodes>0 -1 12 0.0134416744</internalNodes>
+          <leafValues>-0.156814665 0.582066536</leafValues></_>
         <_>
-          <internalNodes>0 -1 13 -0.00232207938</internalNodes>
-          <leafValues>0.579157412 -0.162439257</leafValues></_>
+          <internalNodes>0 -1 13 -0.00374296261</internalNodes>
+          <leafValues>0.296371698 -0.419184566</leafValues></_>
         <_>
-          <internalNodes>0 -1 14 -0.0190040115</internalNodes>
-          <leafValues>0.473767906 -0.191390857</leafValues></_>
+          <internalNodes>0 -1 14 -0.0725542307</internalNodes>
+          <leafValues>0.59157449 -0.172673106</leafValues></_>
         <_>
-          <internalNodes>0 -1 15 -0.0011600221</internalNodes>
-          <leafValues>0.486094683 -0.198786691</leafValues></_>
+          <internalNodes>0 -1 15 0.00117670931</internalNodes>
+          <leafValues>-0.295692742 0.428343564</leafValues></_>
         <_>
-          <internalNodes>0 -1 16 -0.00158121483</internalNodes>
-          <leafValues>0.333858967 -0.319352329</leafValues></_>
+          <internalNodes>0 -1 16 0.00295460969</internalNodes>
+          <leafValues>-0.287740588 0.338577211</leafValues></_>
         <_>
-          <internalNodes>0 -1 17 0.0156219136</internalNodes>
-          <leafValues>0.177627921 -0.725509584</leafValues></_>
+          <internalNodes>0 -1 17 -0.0546289757</internalNodes>
+          <leafValues>0.745707095 -0.126740739</leafValues></_>
         <_>
-          <internalNodes>0 -1 18 0.114259519</internalNodes>
-          <leafValues>-0.167254224 0.837625086</leafValues></_>
+          <internalNodes>0 -1 18 -0.000998930191</internalNodes>
+          <leafValues>-0.746916413 0.143415958</leafValues></_>
         <_>
-          <internalNodes>0 -1 19 -0.064995259</internalNodes>
-          <leafValues>0.60439229 -0.129176423</leafValues></_>
+          <internalNodes>0 -1 19 -0.00186138717</internalNodes>
+          <leafValues>-0.69055146 0.114657</leafValues></_>
+        <_>
+          <internalNodes>0 -1 20 -0.00129540893</internalNodes>
+          <leafValues>0.545208633 -0.155778512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 21 -0.0310653728</internalNodes>
+          <leafValues>0.528630912 -0.154879421</leafValues></_>
+        <_>
+          <internalNodes>0 -1 22 -0.000823051785</internalNodes>
+          <leafValues>0.385518759 -0.197481126</leafValues></_>
+        <_>
+          <internalNodes>0 -1 23 0.0157789215</internalNodes>
+          <leafValues>-0.0751821324 0.825835168</leafValues></_>
+        <_>
+          <internalNodes>0 -1 24 -0.0541735515</internalNodes>
+          <leafValues>0.440833658 -0.180264622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 25 -0.0124808457</internalNodes>
+          <leafValues>0.356998742 -0.225671828</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>36</maxWeakCount>
-      <stageThreshold>-1.25591791</stageThreshold>
+      <maxWeakCount>41</maxWeakCount>
+      <stageThreshold>-1.01802325</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 20 -0.140412271</internalNodes>
-          <leafValues>0.516629696 -0.763426244</leafValues></_>
+          <internalNodes>0 -1 26 0.00191097602</internalNodes>
+          <leafValues>-0.630683124 0.30090341</leafValues></_>
         <_>
-          <internalNodes>0 -1 21 0.00195168273</internalNodes>
-          <leafValues>-0.4994708 0.192960113</leafValues></_>
+          <internalNodes>0 -1 27 0.00291359378</internalNodes>
+          <leafValues>-0.330897331 0.410176814</leafValues></_>
         <_>
-          <internalNodes>0 -1 22 0.00387843931</internalNodes>
-          <leafValues>-0.21458976 0.581090927</leafValues></_>
+          <internalNodes>0 -1 28 -0.00260531739</internalNodes>
+          <leafValues>0.274410456 -0.318387449</leafValues></_>
         <_>
-          <internalNodes>0 -1 23 0.00246686442</internalNodes>
-          <leafValues>-0.250400603 0.419828057</leafValues></_>
+          <internalNodes>0 -1 29 0.00121650659</internalNodes>
+          <leafValues>-0.188957155 0.447097063</leafValues></_>
         <_>
-          <internalNodes>0 -1 24 -0.00170758693</internalNodes>
-          <leafValues>0.303691894 -0.31418246</leafValues></_>
+          <internalNodes>0 -1 30 -0.00900091324</internalNodes>
+          <leafValues>0.189510897 -0.40350908</leafValues></_>
         <_>
-          <internalNodes>0 -1 25 -0.00281314831</internalNodes>
-          <leafValues>0.452056825 -0.208697066</leafValues></_>
+          <internalNodes>0 -1 31 -0.00809426419</internalNodes>
+          <leafValues>0.331288487 -0.278816372</leafValues></_>
         <_>
-          <internalNodes>0 -1 26 -0.00838504732</internalNodes>
-          <leafValues>0.277979791 -0.348911613</leafValues></_>
+          <internalNodes>0 -1 32 0.00155765121</internalNodes>
+          <leafValues>-0.155788973 0.542747021</leafValues></_>
         <_>
-          <internalNodes>0 -1 27 -0.00326840347</internalNodes>
-          <leafValues>0.20968923 -0.347991258</leafValues></_>
+          <internalNodes>0 -1 33 0.00221845391</internalNodes>
+          <leafValues>-0.187901288 0.390931904</leafValues></_>
         <_>
-          <internalNodes>0 -1 28 -0.00196819287</internalNodes>
-          <leafValues>0.418306977 -0.195235372</leafValues></_>
+          <internalNodes>0 -1 34 -0.00437828572</internalNodes>
+          <leafValues>-0.881945908 0.130467892</leafValues></_>
         <_>
-          <internalNodes>0 -1 29 0.0015319027</internalNodes>
-          <leafValues>-0.179107249 0.396778017</leafValues></_>
+          <internalNodes>0 -1 35 -0.0646026134</internalNodes>
+          <leafValues>0.39807564 -0.188173071</leafValues></_>
         <_>
-          <internalNodes>0 -1 30 -0.0927532017</internalNodes>
-          <leafValues>0.74457854 -0.103053384</leafValues></_>
+          <internalNodes>0 -1 36 -0.00100937882</internalNodes>
+          <leafValues>0.388331294 -0.173749328</leafValues></_>
         <_>
-          <internalNodes>0 -1 31 -0.0160847753</internalNodes>
-          <leafValues>0.530434668 -0.133152112</leafValues></_>
+          <internalNodes>0 -1 37 -0.00321020652</internalNodes>
+          <leafValues>0.454426616 -0.156969577</leafValues></_>
         <_>
-          <internalNodes>0 -1 32 -0.00279643014</internalNodes>
-          <leafValues>-0.739241481 0.10555914</leafValues></_>
+          <internalNodes>0 -1 38 -0.00302129774</internalNodes>
+          <leafValues>0.633021772 -0.108583562</leafValues></_>
         <_>
-          <internalNodes>0 -1 33 -0.00723727886</internalNodes>
-          <leafValues>0.303125858 -0.241526917</leafValues></_>
+          <internalNodes>0 -1 39 0.00100544584</internalNodes>
+          <leafValues>-0.155582666 0.467292458</leafValues></_>
         <_>
-          <internalNodes>0 -1 34 0.0161916316</internalNodes>
-          <leafValues>-0.147224993 0.431114554</leafValues></_>
+          <internalNodes>0 -1 40 -0.0374413878</internalNodes>
+          <leafValues>0.415747672 -0.138510823</leafValues></_>
         <_>
-          <internalNodes>0 -1 35 -0.00255900947</internalNodes>
-          <leafValues>0.279482305 -0.230671272</leafValues></_>
+          <internalNodes>0 -1 41 0.00253355294</internalNodes>
+          <leafValues>-0.152169123 0.407039404</leafValues></_>
         <_>
-          <internalNodes>0 -1 36 -0.014568436</internalNodes>
-          <leafValues>0.286804557 -0.245134145</leafValues></_>
+          <internalNodes>0 -1 42 -0.0354270041</internalNodes>
+          <leafValues>0.586782575 -0.128675997</leafValues></_>
         <_>
-          <internalNodes>0 -1 37 -0.00339719583</internalNodes>
-          <leafValues>0.552470028 -0.118483707</leafValues></_>
+          <internalNodes>0 -1 43 -0.0446855761</internalNodes>
+          <leafValues>0.253049493 -0.274610758</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 -0.00329033937</internalNodes>
-          <leafValues>0.620023429 -0.0944096148</leafValues></_>
+          <internalNodes>0 -1 44 0.0466276407</internalNodes>
+          <leafValues>-0.12970525 0.565372944</leafValues></_>
         <_>
-          <internalNodes>0 -1 39 -0.0267902352</internalNodes>
-          <leafValues>0.68917042 -0.0989198759</leafValues></_>
+          <internalNodes>0 -1 45 0.00286542601</internalNodes>
+          <leafValues>-0.20369105 0.311760098</leafValues></_>
         <_>
-          <internalNodes>0 -1 40 -0.0099224383</internalNodes>
-          <leafValues>0.459645927 -0.125703931</leafValues></_>
+          <internalNodes>0 -1 46 -0.00133842579</internalNodes>
+          <leafValues>0.38634041 -0.166311786</leafValues></_>
         <_>
-          <internalNodes>0 -1 41 -0.00076513784</internalNodes>
-          <leafValues>0.362013936 -0.223903969</leafValues></_>
+          <internalNodes>0 -1 47 -0.00241048611</internalNodes>
+          <leafValues>0.276742309 -0.219624981</leafValues></_>
         <_>
-          <internalNodes>0 -1 42 0.00128862378</internalNodes>
-          <leafValues>0.0975265875 -0.616540074</leafValues></_>
+          <internalNodes>0 -1 48 -0.0090564834</internalNodes>
+          <leafValues>0.349438727 -0.159145325</leafValues></_>
         <_>
-          <internalNodes>0 -1 43 0.0311111063</internalNodes>
-          <leafValues>-0.133368716 0.474546969</leafValues></_>
+          <internalNodes>0 -1 49 -0.167681992</internalNodes>
+          <leafValues>0.585857928 -0.102923505</leafValues></_>
         <_>
-          <internalNodes>0 -1 44 -0.00315390574</internalNodes>
-          <leafValues>0.192452088 -0.319806725</leafValues></_>
+          <internalNodes>0 -1 50 -0.0313014202</internalNodes>
+          <leafValues>0.217836291 -0.261541426</leafValues></_>
         <_>
-          <internalNodes>0 -1 45 -0.0112888031</internalNodes>
-          <leafValues>0.658958673 -0.0780842006</leafValues></_>
+          <internalNodes>0 -1 51 0.00202865526</internalNodes>
+          <leafValues>-0.139163062 0.458783984</leafValues></_>
         <_>
-          <internalNodes>0 -1 46 0.00517110527</internalNodes>
-          <leafValues>-0.0868504047 0.568902433</leafValues></_>
+          <internalNodes>0 -1 52 0.0017320161</internalNodes>
+          <leafValues>0.0849285349 -0.682035267</leafValues></_>
         <_>
-          <internalNodes>0 -1 47 -0.0276843235</internalNodes>
-          <leafValues>0.342087239 -0.245712847</leafValues></_>
+          <internalNodes>0 -1 53 0.0633099824</internalNodes>
+          <leafValues>-0.0907484666 0.668095827</leafValues></_>
         <_>
-          <internalNodes>0 -1 48 -0.000827568234</internalNodes>
-          <leafValues>-0.633771777 0.0925697908</leafValues></_>
+          <internalNodes>0 -1 54 -0.00307445158</internalNodes>
+          <leafValues>0.312656254 -0.170960844</leafValues></_>
         <_>
-          <internalNodes>0 -1 49 -0.00400002487</internalNodes>
-          <leafValues>0.397152841 -0.146791726</leafValues></_>
+          <internalNodes>0 -1 55 -0.00396942347</internalNodes>
+          <leafValues>0.472842664 -0.107647352</leafValues></_>
         <_>
-          <internalNodes>0 -1 50 0.00310434541</internalNodes>
-          <leafValues>-0.212165281 0.273544371</leafValues></_>
+          <internalNodes>0 -1 56 -0.0207960755</internalNodes>
+          <leafValues>0.591712713 -0.0868470818</leafValues></_>
         <_>
-          <internalNodes>0 -1 51 -0.00217606104</internalNodes>
-          <leafValues>0.431682497 -0.1470512</leafValues></_>
+          <internalNodes>0 -1 57 0.00324771972</internalNodes>
+          <leafValues>-0.0957086384 0.495633364</leafValues></_>
         <_>
-          <internalNodes>0 -1 52 -0.0659552515</internalNodes>
-          <leafValues>0.376827568 -0.155402884</leafValues></_>
+          <internalNodes>0 -1 58 -0.00731336325</internalNodes>
+          <leafValues>0.315528154 -0.153863862</leafValues></_>
         <_>
-          <internalNodes>0 -1 53 -0.00297801034</internalNodes>
-          <leafValues>0.409191847 -0.128089771</leafValues></_>
+          <internalNodes>0 -1 59 -0.00915898383</internalNodes>
+          <leafValues>0.182617664 -0.283771396</leafValues></_>
         <_>
-          <internalNodes>0 -1 54 -0.0428826958</internalNodes>
-          <leafValues>-0.603173614 0.0958205312</leafValues></_>
+          <internalNodes>0 -1 60 0.00178305572</internalNodes>
+          <leafValues>-0.126252294 0.428714484</leafValues></_>
         <_>
-          <internalNodes>0 -1 55 0.000292048499</internalNodes>
-          <leafValues>-0.18906191 0.281420082</leafValues></_>
+          <internalNodes>0 -1 52 -0.00179114449</internalNodes>
+          <leafValues>-0.821416736 0.0672079548</leafValues></_>
+        <_>
+          <internalNodes>0 -1 61 -0.0941666663</internalNodes>
+          <leafValues>0.534238994 -0.108686522</leafValues></_>
+        <_>
+          <internalNodes>0 -1 46 0.00179377489</internalNodes>
+          <leafValues>-0.186881498 0.285493255</leafValues></_>
+        <_>
+          <internalNodes>0 -1 62 0.0340834633</internalNodes>
+          <leafValues>0.0813721418 -0.694099367</leafValues></_>
+        <_>
+          <internalNodes>0 -1 63 0.0507689789</internalNodes>
+          <leafValues>0.0544120371 -0.834071815</leafValues></_>
+        <_>
+          <internalNodes>0 -1 64 -0.00414372841</internalNodes>
+          <leafValues>0.598498642 -0.101181112</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>51</maxWeakCount>
-      <stageThreshold>-1.22202599</stageThreshold>
+      <maxWeakCount>69</maxWeakCount>
+      <stageThreshold>-1.02501178</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 56 0.0025009946</internalNodes>
-          <leafValues>-0.783225834 -0.106598988</leafValues></_>
+          <internalNodes>0 -1 65 -0.0926316977</internalNodes>
+          <leafValues>0.399176955 -0.613762498</leafValues></_>
         <_>
-          <internalNodes>0 -1 57 0.00319802482</internalNodes>
-          <leafValues>-0.550420284 0.0379556604</leafValues></_>
+          <internalNodes>0 -1 66 0.0110546779</internalNodes>
+          <leafValues>-0.203891277 0.426537335</leafValues></_>
         <_>
-          <internalNodes>0 -1 58 0.0724126473</internalNodes>
-          <leafValues>-0.139099434 0.694943368</leafValues></_>
+          <internalNodes>0 -1 67 -0.00181999546</internalNodes>
+          <leafValues>0.213207111 -0.262971103</leafValues></_>
         <_>
-          <internalNodes>0 -1 59 -0.00261367788</internalNodes>
-          <leafValues>-0.630348563 0.112870432</leafValues></_>
+          <internalNodes>0 -1 68 0.00549362134</internalNodes>
+          <leafValues>-0.0792549774 0.562800765</leafValues></_>
         <_>
-          <internalNodes>0 -1 60 -0.00469356123</internalNodes>
-          <leafValues>0.434803098 -0.10402441</leafValues></_>
+          <internalNodes>0 -1 16 0.00171206729</internalNodes>
+          <leafValues>-0.291499585 0.189454466</leafValues></_>
         <_>
-          <internalNodes>0 -1 61 -0.00470815226</internalNodes>
-          <leafValues>0.272533238 -0.218688294</leafValues></_>
+          <internalNodes>0 -1 69 -0.00138079363</internalNodes>
+          <leafValues>0.36572057 -0.137936041</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 -0.0112228822</internalNodes>
-          <leafValues>0.349653363 -0.163167298</leafValues></_>
+          <internalNodes>0 -1 70 -0.00088284933</internalNodes>
+          <leafValues>0.365119308 -0.166856274</leafValues></_>
         <_>
-          <internalNodes>0 -1 63 -0.00142162864</internalNodes>
-          <leafValues>-0.479807347 0.134000391</leafValues></_>
+          <internalNodes>0 -1 71 -0.00251424965</internalNodes>
+          <leafValues>-0.579516888 0.118056491</leafValues></_>
         <_>
-          <internalNodes>0 -1 64 0.00117535994</internalNodes>
-          <leafValues>-0.131611943 0.438043386</leafValues></_>
+          <internalNodes>0 -1 72 -0.0751659423</internalNodes>
+          <leafValues>0.642994106 -0.0902116671</leafValues></_>
         <_>
-          <internalNodes>0 -1 65 -0.00283268327</internalNodes>
-          <leafValues>0.40019083 -0.140527412</leafValues></_>
+          <internalNodes>0 -1 73 -0.044678688</internalNodes>
+          <leafValues>0.186911061 -0.29641518</leafValues></_>
         <_>
-          <internalNodes>0 -1 66 0.000121330078</internalNodes>
-          <leafValues>0.112734914 -0.51166296</leafValues></_>
+          <internalNodes>0 -1 74 -0.00289302412</internalNodes>
+          <leafValues>-0.653635025 0.0904204249</leafValues></_>
         <_>
-          <internalNodes>0 -1 67 0.0059111109</internalNodes>
-          <leafValues>-0.133401364 0.506919146</leafValues></_>
+          <internalNodes>0 -1 75 -0.00210388703</internalNodes>
+          <leafValues>0.319287688 -0.177829266</leafValues></_>
         <_>
-          <internalNodes>0 -1 68 -0.0463178754</internalNodes>
-          <leafValues>0.205880538 -0.287938952</leafValues></_>
+          <internalNodes>0 -1 76 -0.0629965812</internalNodes>
+          <leafValues>-0.597528696 0.0963710397</leafValues></_>
         <_>
-          <internalNodes>0 -1 69 -0.0277183466</internalNodes>
-          <leafValues>0.335315377 -0.149573773</leafValues></_>
+          <internalNodes>0 -1 77 0.00151956128</internalNodes>
+          <leafValues>-0.108773842 0.490005523</leafValues></_>
         <_>
-          <internalNodes>0 -1 70 0.00242431508</internalNodes>
-          <leafValues>-0.160970807 0.332050949</leafValues></_>
+          <internalNodes>0 -1 78 -0.000104853396</internalNodes>
+          <leafValues>-0.458461702 0.107089043</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 0.0302343331</internalNodes>
-          <leafValues>-0.121044844 0.47999236</leafValues></_>
+          <internalNodes>0 -1 79 -0.011590614</internalNodes>
+          <leafValues>0.333190441 -0.132696286</leafValues></_>
         <_>
-          <internalNodes>0 -1 71 0.000110647685</internalNodes>
-          <leafValues>0.123666763 -0.475434929</leafValues></_>
+          <internalNodes>0 -1 80 0.0209634509</internalNodes>
+          <leafValues>-0.141069427 0.394828707</leafValues></_>
         <_>
-          <internalNodes>0 -1 72 -0.000987368636</internalNodes>
-          <leafValues>0.408087045 -0.15201129</leafValues></_>
+          <internalNodes>0 -1 81 -0.00155597273</internalNodes>
+          <leafValues>-0.672199965 0.0778821632</leafValues></_>
         <_>
-          <internalNodes>0 -1 73 -0.00149502326</internalNodes>
-          <leafValues>0.347252399 -0.165055841</leafValues></_>
+          <internalNodes>0 -1 82 -0.00781469233</internalNodes>
+          <leafValues>0.637880802 -0.0779696926</leafValues></_>
         <_>
-          <internalNodes>0 -1 71 -0.000117598524</internalNodes>
-          <leafValues>-0.427096784 0.121993601</leafValues></_>
+          <internalNodes>0 -1 78 0.000100608486</internalNodes>
+          <leafValues>0.122269176 -0.347405821</leafValues></_>
         <_>
-          <internalNodes>0 -1 74 -0.000942422659</internalNodes>
-          <leafValues>0.45143503 -0.113484122</leafValues></_>
+          <internalNodes>0 -1 83 0.000649148598</internalNodes>
+          <leafValues>-0.139495641 0.286000431</leafValues></_>
         <_>
-          <internalNodes>0 -1 75 0.00204589125</internalNodes>
-          <leafValues>-0.190220356 0.261930555</leafValues></_>
+          <internalNodes>0 -1 84 -0.0137432348</internalNodes>
+          <leafValues>0.637338042 -0.064226158</leafValues></_>
         <_>
-          <internalNodes>0 -1 76 -0.000991434907</internalNodes>
-          <leafValues>0.347803742 -0.17125915</leafValues></_>
+          <internalNodes>0 -1 85 0.00295345904</internalNodes>
+          <leafValues>-0.290263981 0.151483655</leafValues></_>
         <_>
-          <internalNodes>0 -1 77 -0.0252831895</internalNodes>
-          <leafValues>0.506428063 -0.0942627266</leafValues></_>
+          <internalNodes>0 -1 86 0.00744862063</internalNodes>
+          <leafValues>-0.0840349719 0.504572928</leafValues></_>
         <_>
-          <internalNodes>0 -1 78 -0.00357136619</internalNodes>
-          <leafValues>-0.563601971 0.0941162854</leafValues></_>
+          <internalNodes>0 -1 87 0.00247978419</internalNodes>
+          <leafValues>-0.10913375 0.35109055</leafValues></_>
         <_>
-          <internalNodes>0 -1 79 -0.000614351127</internalNodes>
-          <leafValues>0.241751388 -0.177350193</leafValues></_>
+          <internalNodes>0 -1 88 -0.000772107742</internalNodes>
+          <leafValues>0.339174181 -0.123551786</leafValues></_>
         <_>
-          <internalNodes>0 -1 80 -0.00463881064</internalNodes>
-          <leafValues>0.509412348 -0.0870830491</leafValues></_>
+          <internalNodes>0 -1 89 -0.000922290725</internalNodes>
+          <leafValues>0.487031579 -0.0746598989</leafValues></_>
         <_>
-          <internalNodes>0 -1 81 -0.0038615095</internalNodes>
-          <leafValues>0.340423018 -0.126456007</leafValues></_>
+          <internalNodes>0 -1 90 0.00116094144</internalNodes>
+          <leafValues>-0.151321396 0.242461875</leafValues></_>
         <_>
-          <internalNodes>0 -1 82 -0.00313862087</internalNodes>
-          <leafValues>-0.806483567 0.0606137179</leafValues></_>
+          <internalNodes>0 -1 91 -0.00109176023</internalNodes>
+          <leafValues>-0.660713315 0.0586363599</leafValues></_>
         <_>
-          <internalNodes>0 -1 83 0.127965659</internalNodes>
-          <leafValues>-0.0766675249 0.690923333</leafValues></_>
+          <internalNodes>0 -1 92 -0.00144478469</internalNodes>
+          <leafValues>0.395588219 -0.0964611024</leafValues></_>
         <_>
-          <internalNodes>0 -1 84 -0.00111487578</internalNodes>
-          <leafValues>0.286719829 -0.168807104</leafValues></_>
+          <internalNodes>0 -1 1 -0.0017032933</internalNodes>
+          <leafValues>0.156563193 -0.256165922</leafValues></_>
         <_>
-          <internalNodes>0 -1 85 -0.000118223252</internalNodes>
-          <leafValues>-0.375318736 0.120745435</leafValues></_>
+          <internalNodes>0 -1 93 -0.0171089396</internalNodes>
+          <leafValues>0.403770626 -0.111344784</leafValues></_>
         <_>
-          <internalNodes>0 -1 86 -0.0633800924</internalNodes>
-          <leafValues>0.577890694 -0.0771789178</leafValues></_>
+          <internalNodes>0 -1 94 0.000119729775</internalNodes>
+          <leafValues>0.110728659 -0.356962889</leafValues></_>
         <_>
-          <internalNodes>0 -1 87 0.00231570657</internalNodes>
-          <leafValues>-0.198890403 0.232435569</leafValues></_>
+          <internalNodes>0 -1 95 -0.00985703059</internalNodes>
+          <leafValues>0.22736302 -0.176973552</leafValues></_>
         <_>
-          <internalNodes>0 -1 88 0.000258853543</internalNodes>
-          <leafValues>0.102523096 -0.451462477</leafValues></_>
+          <internalNodes>0 -1 96 -0.0061184559</internalNodes>
+          <leafValues>0.432751119 -0.0984373689</leafValues></_>
         <_>
-          <internalNodes>0 -1 89 -0.010848742</internalNodes>
-          <leafValues>0.359442264 -0.127709448</leafValues></_>
+          <internalNodes>0 -1 97 -0.0195667222</internalNodes>
+          <leafValues>0.692672372 -0.0574090518</leafValues></_>
         <_>
-          <internalNodes>0 -1 90 -0.0830928311</internalNodes>
-          <leafValues>0.498091549 -0.0911877453</leafValues></_>
+          <internalNodes>0 -1 98 -0.00124286907</internalNodes>
+          <leafValues>0.378348559 -0.114189669</leafValues></_>
         <_>
-          <internalNodes>0 -1 91 0.0152108259</internalNodes>
-          <leafValues>-0.0618864223 0.643999219</leafValues></_>
+          <internalNodes>0 -1 74 0.00220346963</internalNodes>
+          <leafValues>0.0796642005 -0.45326829</leafValues></_>
         <_>
-          <internalNodes>0 -1 92 -0.0086552985</internalNodes>
-          <leafValues>0.347861826 -0.123121105</leafValues></_>
+          <internalNodes>0 -1 99 -0.0343525708</internalNodes>
+          <leafValues>0.416677117 -0.0896455869</leafValues></_>
         <_>
-          <internalNodes>0 -1 93 0.00362517498</internalNodes>
-          <leafValues>-0.215560883 0.193174154</leafValues></_>
+          <internalNodes>0 -1 100 -0.00219672406</internalNodes>
+          <leafValues>0.214722499 -0.18922025</leafValues></_>
         <_>
-          <internalNodes>0 -1 94 -0.00237131352</internalNodes>
-          <leafValues>0.440900326 -0.0976016074</leafValues></_>
+          <internalNodes>0 -1 101 -0.00127110886</internalNodes>
+          <leafValues>0.40914458 -0.0962050557</leafValues></_>
         <_>
-          <internalNodes>0 -1 95 -0.0027885267</internalNodes>
-          <leafValues>0.334440529 -0.131737038</leafValues></_>
+          <internalNodes>0 -1 102 -0.002389309</internalNodes>
+          <leafValues>0.338082761 -0.108160712</leafValues></_>
         <_>
-          <internalNodes>0 -1 96 0.0948159248</internalNodes>
-          <leafValues>0.113190658 -0.397717267</leafValues></_>
+          <internalNodes>0 -1 103 -0.00143107888</internalNodes>
+          <leafValues>-0.705931723 0.0582912341</leafValues></_>
         <_>
-          <internalNodes>0 -1 97 -0.00485445932</internalNodes>
-          <leafValues>0.134015486 -0.307433069</leafValues></_>
+          <internalNodes>0 -1 104 -0.00121476129</internalNodes>
+          <leafValues>0.499549359 -0.0838916227</leafValues></_>
         <_>
-          <internalNodes>0 -1 98 0.0187912807</internalNodes>
-          <leafValues>-0.106080405 0.533097625</leafValues></_>
+          <internalNodes>0 -1 105 -0.00105331291</internalNodes>
+          <leafValues>0.276031375 -0.132506892</leafValues></_>
         <_>
-          <internalNodes>0 -1 99 0.194601923</internalNodes>
-          <leafValues>0.049581483 -0.873558581</leafValues></_>
+          <internalNodes>0 -1 106 -0.000220089685</internalNodes>
+          <leafValues>-0.387798667 0.0912112445</leafValues></_>
         <_>
-          <internalNodes>0 -1 100 0.00474050362</internalNodes>
-          <leafValues>-0.276293188 0.14241682</leafValues></_>
+          <internalNodes>0 -1 107 -0.0206822641</internalNodes>
+          <leafValues>0.265146583 -0.136329502</leafValues></_>
         <_>
-          <internalNodes>0 -1 101 -0.00228289096</internalNodes>
-          <leafValues>0.465191811 -0.0858486667</leafValues></_>
+          <internalNodes>0 -1 108 -0.002211618</internalNodes>
+          <leafValues>0.168032631 -0.251943052</leafValues></_>
         <_>
-          <internalNodes>0 -1 102 0.00149071228</internalNodes>
-          <leafValues>-0.175170019 0.239342272</leafValues></_>
+          <internalNodes>0 -1 109 -0.0047784904</internalNodes>
+          <leafValues>0.398667574 -0.105257951</leafValues></_>
         <_>
-          <internalNodes>0 -1 103 0.00141902012</internalNodes>
-          <leafValues>-0.0925359502 0.43170014</leafValues></_>
+          <internalNodes>0 -1 110 -0.000253866543</internalNodes>
+          <leafValues>-0.266889483 0.144150823</leafValues></_>
         <_>
-          <internalNodes>0 -1 88 -0.000233691622</internalNodes>
-          <leafValues>-0.367602944 0.11292056</leafValues></_>
+          <internalNodes>0 -1 111 -0.00156623707</internalNodes>
+          <leafValues>0.582083702 -0.0681626573</leafValues></_>
+        <_>
+          <internalNodes>0 -1 112 -0.00244296156</internalNodes>
+          <leafValues>0.161429107 -0.231784239</leafValues></_>
+        <_>
+          <internalNodes>0 -1 113 -0.00280268257</internalNodes>
+          <leafValues>0.272586346 -0.138673335</leafValues></_>
+        <_>
+          <internalNodes>0 -1 114 0.00426871749</internalNodes>
+          <leafValues>-0.0857200772 0.362162918</leafValues></_>
+        <_>
+          <internalNodes>0 -1 115 -0.0024393592</internalNodes>
+          <leafValues>-0.494784176 0.0689049959</leafValues></_>
+        <_>
+          <internalNodes>0 -1 116 -0.0151590277</internalNodes>
+          <leafValues>0.654214382 -0.055687651</leafValues></_>
+        <_>
+          <internalNodes>0 -1 117 -0.00410200655</internalNodes>
+          <leafValues>0.187136084 -0.180303231</leafValues></_>
+        <_>
+          <internalNodes>0 -1 118 0.00128789095</internalNodes>
+          <leafValues>-0.206474498 0.191052884</leafValues></_>
+        <_>
+          <internalNodes>0 -1 119 0.322975636</internalNodes>
+          <leafValues>0.0516938306 -0.727451444</leafValues></_>
+        <_>
+          <internalNodes>0 -1 120 -0.026468616</internalNodes>
+          <leafValues>-0.480359465 0.0579364672</leafValues></_>
+        <_>
+          <internalNodes>0 -1 121 0.000686700107</internalNodes>
+          <leafValues>0.152822316 -0.275318027</leafValues></_>
+        <_>
+          <internalNodes>0 -1 122 -0.00260076416</internalNodes>
+          <leafValues>0.267684579 -0.138514131</leafValues></_>
+        <_>
+          <internalNodes>0 -1 123 0.0440925285</internalNodes>
+          <leafValues>-0.0466452017 0.644169092</leafValues></_>
+        <_>
+          <internalNodes>0 -1 124 0.00150561694</internalNodes>
+          <leafValues>-0.139170855 0.252620488</leafValues></_>
+        <_>
+          <internalNodes>0 -1 125 -0.00621642172</internalNodes>
+          <leafValues>0.278679103 -0.119302176</leafValues></_>
+        <_>
+          <internalNodes>0 -1 126 -0.00749178743</internalNodes>
+          <leafValues>0.508872211 -0.0697752088</leafValues></_>
+        <_>
+          <internalNodes>0 -1 127 0.00373082655</internalNodes>
+          <leafValues>0.0839570686 -0.402342647</leafValues></_>
+        <_>
+          <internalNodes>0 -1 128 0.00963245146</internalNodes>
+          <leafValues>-0.0628994405 0.592020988</leafValues></_>
+        <_>
+          <internalNodes>0 -1 129 0.000971084635</internalNodes>
+          <leafValues>-0.173606381 0.193011343</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>72</maxWeakCount>
-      <stageThreshold>-1.10342538</stageThreshold>
+      <maxWeakCount>90</maxWeakCount>
+      <stageThreshold>-0.906333923</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 104 -0.175582558</internalNodes>
-          <leafValues>-0.0839936584 -0.731597662</leafValues></_>
+          <internalNodes>0 -1 130 0.00430443278</internalNodes>
+          <leafValues>-0.599896193 0.0129171154</leafValues></_>
         <_>
-          <internalNodes>0 -1 105 0.0184419714</internalNodes>
-          <leafValues>-0.281786948 0.314526886</leafValues></_>
+          <internalNodes>0 -1 131 -0.00151506567</internalNodes>
+          <leafValues>0.308558613 -0.207438305</leafValues></_>
         <_>
-          <internalNodes>0 -1 106 -0.00445203856</internalNodes>
-          <leafValues>-0.914229989 0.0633999407</leafValues></_>
+          <internalNodes>0 -1 132 -0.000226676755</internalNodes>
+          <leafValues>-0.469376534 0.101535074</leafValues></_>
         <_>
-          <internalNodes>0 -1 107 -0.000261164445</internalNodes>
-          <leafValues>-0.538581967 0.0766825378</leafValues></_>
+          <internalNodes>0 -1 132 0.000229420111</internalNodes>
+          <leafValues>0.149681598 -0.537002265</leafValues></_>
         <_>
-          <internalNodes>0 -1 108 0.000710180146</internalNodes>
-          <leafValues>-0.123770624 0.3123945</leafValues></_>
+          <internalNodes>0 -1 133 -0.00253670383</internalNodes>
+          <leafValues>0.53662163 -0.0922508016</leafValues></_>
         <_>
-          <internalNodes>0 -1 109 -0.00328938244</internalNodes>
-          <leafValues>-0.620112538 0.0520569235</leafValues></_>
+          <internalNodes>0 -1 134 -0.0057913065</internalNodes>
+          <leafValues>0.238800004 -0.192066595</leafValues></_>
         <_>
-          <internalNodes>0 -1 110 0.00104194903</internalNodes>
-          <leafValues>-0.0844238773 0.546535969</leafValues></_>
+          <internalNodes>0 -1 135 -0.00128598209</internalNodes>
+          <leafValues>-0.658860207 0.0748688504</leafValues></_>
         <_>
-          <internalNodes>0 -1 111 0.000376601529</internalNodes>
-          <leafValues>0.118132032 -0.376155406</leafValues></_>
+          <internalNodes>0 -1 136 0.0405611023</internalNodes>
+          <leafValues>-0.112368733 0.350669473</leafValues></_>
         <_>
-          <internalNodes>0 -1 112 -0.00204477855</internalNodes>
-          <leafValues>0.471563131 -0.0827983618</leafValues></_>
+          <internalNodes>0 -1 137 -0.00206145807</internalNodes>
+          <leafValues>0.167325884 -0.214008301</leafValues></_>
         <_>
-          <internalNodes>0 -1 16 -0.0019609686</internalNodes>
-          <leafValues>0.172000527 -0.219987437</leafValues></_>
+          <internalNodes>0 -1 138 -0.00167210598</internalNodes>
+          <leafValues>0.390813053 -0.0861686617</leafValues></_>
         <_>
-          <internalNodes>0 -1 47 0.0166202597</internalNodes>
-          <leafValues>-0.0873945504 0.530875742</leafValues></_>
+          <internalNodes>0 -1 139 -0.000211206119</internalNodes>
+          <leafValues>-0.452107877 0.0690500289</leafValues></_>
         <_>
-          <internalNodes>0 -1 113 -0.00160016585</internalNodes>
-          <leafValues>0.222669259 -0.198880285</leafValues></_>
+          <internalNodes>0 -1 140 -0.00251936074</internalNodes>
+          <leafValues>0.270690799 -0.122865289</leafValues></_>
         <_>
-          <internalNodes>0 -1 114 0.00296530267</internalNodes>
-          <leafValues>-0.111410275 0.346180558</leafValues></_>
+          <internalNodes>0 -1 141 0.0264116563</internalNodes>
+          <leafValues>-0.0819276273 0.413778245</leafValues></_>
         <_>
-          <internalNodes>0 -1 115 0.000529303215</internalNodes>
-          <leafValues>0.0961639732 -0.412349343</leafValues></_>
+          <internalNodes>0 -1 142 -0.0115068434</internalNodes>
+          <leafValues>0.109722413 -0.359526098</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 -0.0333280638</internalNodes>
-          <leafValues>0.393567711 -0.100263752</leafValues></_>
+          <internalNodes>0 -1 143 -0.00114500965</internalNodes>
+          <leafValues>0.339515924 -0.160483062</leafValues></_>
         <_>
-          <internalNodes>0 -1 117 -0.00140460138</internalNodes>
-          <leafValues>0.327832997 -0.115721203</leafValues></_>
+          <internalNodes>0 -1 144 -0.0126478188</internalNodes>
+          <leafValues>0.291941732 -0.130783007</leafValues></_>
         <_>
-          <internalNodes>0 -1 118 -0.0105019528</internalNodes>
-          <leafValues>0.124814577 -0.326002479</leafValues></_>
+          <internalNodes>0 -1 145 -0.00354812061</internalNodes>
+          <leafValues>0.347430646 -0.0957599953</leafValues></_>
         <_>
-          <internalNodes>0 -1 9 -0.00218580989</internalNodes>
-          <leafValues>-0.848754048 0.038478449</leafValues></_>
+          <internalNodes>0 -1 146 -0.000133187103</internalNodes>
+          <leafValues>-0.399059087 0.0912653953</leafValues></_>
         <_>
-          <internalNodes>0 -1 119 0.11905133</internalNodes>
-          <leafValues>0.0335494541 -0.812096775</leafValues></_>
+          <internalNodes>0 -1 147 -0.00513942633</internalNodes>
+          <leafValues>-0.546778023 0.0564030446</leafValues></_>
         <_>
-          <internalNodes>0 -1 120 0.00134720653</internalNodes>
-          <leafValues>-0.131717369 0.270203978</leafValues></_>
+          <internalNodes>0 -1 148 -0.000702049467</internalNodes>
+          <leafValues>0.317438066 -0.114657462</leafValues></_>
         <_>
-          <internalNodes>0 -1 121 0.0219165478</internalNodes>
-          <leafValues>-0.0834240094 0.471019268</leafValues></_>
+          <internalNodes>0 -1 149 -0.00164774491</internalNodes>
+          <leafValues>0.275662392 -0.11408183</leafValues></_>
         <_>
-          <internalNodes>0 -1 122 -0.00636264682</internalNodes>
-          <leafValues>0.26876837 -0.12851201</leafValues></_>
+          <internalNodes>0 -1 150 -0.000393675611</internalNodes>
+          <leafValues>0.243866682 -0.142749697</leafValues></_>
         <_>
-          <internalNodes>0 -1 123 -0.000308908144</internalNodes>
-          <leafValues>-0.388327003 0.0840979367</leafValues></_>
+          <internalNodes>0 -1 151 -0.00189115223</internalNodes>
+          <leafValues>0.450436085 -0.0699535608</leafValues></_>
         <_>
-          <internalNodes>0 -1 124 0.0144950375</internalNodes>
-          <leafValues>-0.138275772 0.234693453</leafValues></_>
+          <internalNodes>0 -1 152 -0.000121910736</internalNodes>
+          <leafValues>-0.328739882 0.103916727</leafValues></_>
         <_>
-          <internalNodes>0 -1 125 -0.00066490157</internalNodes>
-          <leafValues>0.359135032 -0.111506552</leafValues></_>
+          <internalNodes>0 -1 153 0.000406387349</internalNodes>
+          <leafValues>-0.182189122 0.191796675</leafValues></_>
         <_>
-          <internalNodes>0 -1 126 0.0169854909</internalNodes>
-          <leafValues>-0.190744743 0.175439462</leafValues></_>
+          <internalNodes>0 -1 154 -0.00504294876</internalNodes>
+          <leafValues>0.502104104 -0.0718779936</leafValues></_>
         <_>
-          <internalNodes>0 -1 127 0.00122337078</internalNodes>
-          <leafValues>-0.0958042815 0.374914259</leafValues></_>
+          <internalNodes>0 -1 155 -0.0726800412</internalNodes>
+          <leafValues>0.352537602 -0.101142593</leafValues></_>
         <_>
-          <internalNodes>0 -1 128 -0.00207849452</internalNodes>
-          <leafValues>-0.694409251 0.0532418713</leafValues></_>
+          <internalNodes>0 -1 156 -0.704668045</internalNodes>
+          <leafValues>-0.852131605 0.0377991125</leafValues></_>
         <_>
-          <internalNodes>0 -1 129 0.000314708159</internalNodes>
-          <leafValues>0.130152032 -0.235836387</leafValues></_>
+          <internalNodes>0 -1 157 0.107373163</internalNodes>
+          <leafValues>0.0244191494 -0.94703114</leafValues></_>
         <_>
-          <internalNodes>0 -1 130 -0.00495599629</internalNodes>
-          <leafValues>0.408714503 -0.0784739703</leafValues></_>
+          <internalNodes>0 -1 158 -0.00155854668</internalNodes>
+          <leafValues>0.216077238 -0.146307573</leafValues></_>
         <_>
-          <internalNodes>0 -1 131 -0.000439935771</internalNodes>
-          <leafValues>-0.250480086 0.142719373</leafValues></_>
+          <internalNodes>0 -1 159 0.000283518515</internalNodes>
+          <leafValues>0.0783900693 -0.410630316</leafValues></_>
         <_>
-          <internalNodes>0 -1 132 -0.00369255757</internalNodes>
-          <leafValues>0.281922787 -0.116400048</leafValues></_>
+          <internalNodes>0 -1 160 0.00180747535</internalNodes>
+          <leafValues>-0.0682856143 0.471404046</leafValues></_>
         <_>
-          <internalNodes>0 -1 133 0.090150997</internalNodes>
-          <leafValues>0.0371700563 -0.823237598</leafValues></_>
+          <internalNodes>0 -1 81 0.00185043353</internalNodes>
+          <leafValues>0.0631671846 -0.506786942</leafValues></_>
         <_>
-          <internalNodes>0 -1 134 -0.0471336246</internalNodes>
-          <leafValues>-0.802608311 0.0275438149</leafValues></_>
+          <internalNodes>0 -1 161 -0.00252292724</internalNodes>
+          <leafValues>0.595606446 -0.0556126796</leafValues></_>
         <_>
-          <internalNodes>0 -1 135 -0.000412171852</internalNodes>
-          <leafValues>-0.382685304 0.0754559487</leafValues></_>
+          <internalNodes>0 -1 162 -0.000439336</internalNodes>
+          <leafValues>0.201487094 -0.14694567</leafValues></_>
         <_>
-          <internalNodes>0 -1 63 -0.00460718386</internalNodes>
-          <leafValues>-0.817385256 0.0338919833</leafValues></_>
+          <internalNodes>0 -1 159 -0.000268362463</internalNodes>
+          <leafValues>-0.342194647 0.0906597301</leafValues></_>
         <_>
-          <internalNodes>0 -1 136 0.00183930504</internalNodes>
-          <leafValues>-0.0967980623 0.358082145</leafValues></_>
+          <internalNodes>0 -1 163 -0.00337207154</internalNodes>
+          <leafValues>0.34431383 -0.0929026157</leafValues></_>
         <_>
-          <internalNodes>0 -1 137 -0.00189758069</internalNodes>
-          <leafValues>0.243005618 -0.135256499</leafValues></_>
+          <internalNodes>0 -1 164 0.00450817496</internalNodes>
+          <leafValues>-0.0688913539 0.409795821</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 0.00390903838</internalNodes>
-          <leafValues>-0.124409698 0.316225559</leafValues></_>
+          <internalNodes>0 -1 165 -0.0923843682</internalNodes>
+          <leafValues>0.451716036 -0.0678852648</leafValues></_>
         <_>
-          <internalNodes>0 -1 139 -0.0269215591</internalNodes>
-          <leafValues>0.295795858 -0.108400896</leafValues></_>
+          <internalNodes>0 -1 166 -0.00808249786</internalNodes>
+          <leafValues>0.212193102 -0.148213401</leafValues></_>
         <_>
-          <internalNodes>0 -1 140 0.00280500716</internalNodes>
-          <leafValues>-0.130560741 0.300639302</leafValues></_>
+          <internalNodes>0 -1 167 0.00101340679</internalNodes>
+          <leafValues>-0.195552513 0.216792122</leafValues></_>
         <_>
-          <internalNodes>0 -1 116 -0.0103771016</internalNodes>
-          <leafValues>0.216659859 -0.163132638</leafValues></_>
+          <internalNodes>0 -1 168 0.00918491557</internalNodes>
+          <leafValues>-0.0514192916 0.614539087</leafValues></_>
         <_>
-          <internalNodes>0 -1 141 -0.0189757459</internalNodes>
-          <leafValues>0.16723007 -0.212207869</leafValues></_>
+          <internalNodes>0 -1 169 0.00132153218</internalNodes>
+          <leafValues>-0.181899741 0.170772731</leafValues></_>
         <_>
-          <internalNodes>0 -1 142 0.0156366266</internalNodes>
-          <leafValues>-0.111179627 0.29217121</leafValues></_>
+          <internalNodes>0 -1 170 0.000308250543</internalNodes>
+          <leafValues>-0.128879383 0.249254912</leafValues></_>
         <_>
-          <internalNodes>0 -1 143 0.0225501116</internalNodes>
-          <leafValues>-0.0382534713 0.82416147</leafValues></_>
+          <internalNodes>0 -1 171 -0.00253223069</internalNodes>
+          <leafValues>-0.515809298 0.0637190938</leafValues></_>
         <_>
-          <internalNodes>0 -1 144 -0.00144142075</internalNodes>
-          <leafValues>-0.289663821 0.110605009</leafValues></_>
+          <internalNodes>0 -1 172 -0.00719746202</internalNodes>
+          <leafValues>0.251145542 -0.129578575</leafValues></_>
         <_>
-          <internalNodes>0 -1 145 -0.00219148351</internalNodes>
-          <leafValues>0.185288057 -0.167266741</leafValues></_>
+          <internalNodes>0 -1 173 -0.0214543566</internalNodes>
+          <leafValues>0.486440361 -0.0559608266</leafValues></_>
         <_>
-          <internalNodes>0 -1 146 -0.0670635104</internalNodes>
-          <leafValues>0.263179213 -0.116462164</leafValues></_>
+          <internalNodes>0 -1 174 0.0484541729</internalNodes>
+          <leafValues>0.0866897553 -0.364909559</leafValues></_>
         <_>
-          <internalNodes>0 -1 147 0.00188195356</internalNodes>
-          <leafValues>-0.110500693 0.287988514</leafValues></_>
+          <internalNodes>0 -1 173 0.000988740008</internalNodes>
+          <leafValues>-0.136950403 0.202840403</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 0.000248720113</internalNodes>
-          <leafValues>0.0851733312 -0.402139753</leafValues></_>
+          <internalNodes>0 -1 175 -0.000486799574</internalNodes>
+          <leafValues>-0.384807527 0.0801118687</leafValues></_>
         <_>
-          <internalNodes>0 -1 62 -0.0169668905</internalNodes>
-          <leafValues>0.312221944 -0.107189693</leafValues></_>
+          <internalNodes>0 -1 176 -0.00189558393</internalNodes>
+          <leafValues>0.376821905 -0.0855343491</leafValues></_>
         <_>
-          <internalNodes>0 -1 148 -0.00026951317</internalNodes>
-          <leafValues>-0.421098232 0.0770559385</leafValues></_>
+          <internalNodes>0 -1 177 -0.00218355609</internalNodes>
+          <leafValues>0.365603209 -0.0758948848</leafValues></_>
         <_>
-          <internalNodes>0 -1 149 -1.07582136e-05</internalNodes>
-          <leafValues>0.147057101 -0.193254396</leafValues></_>
+          <internalNodes>0 -1 178 -0.0311380364</internalNodes>
+          <leafValues>0.118015707 -0.272934198</leafValues></_>
         <_>
-          <internalNodes>0 -1 150 -0.0108103836</internalNodes>
-          <leafValues>0.319752067 -0.118485779</leafValues></_>
+          <internalNodes>0 -1 44 0.0841683149</internalNodes>
+          <leafValues>-0.0498198681 0.607277453</leafValues></_>
         <_>
-          <internalNodes>0 -1 151 -0.00777774304</internalNodes>
-          <leafValues>0.540365875 -0.059556134</leafValues></_>
+          <internalNodes>0 -1 179 0.000879748841</internalNodes>
+          <leafValues>-0.100782946 0.291137069</leafValues></_>
         <_>
-          <internalNodes>0 -1 152 -0.00381698692</internalNodes>
-          <leafValues>0.161766082 -0.187043503</leafValues></_>
+          <internalNodes>0 -1 180 -0.199316978</internalNodes>
+          <leafValues>0.920526266 -0.0301441066</leafValues></_>
         <_>
-          <internalNodes>0 -1 153 -0.0364163071</internalNodes>
-          <leafValues>0.380693972 -0.0897401348</leafValues></_>
+          <internalNodes>0 -1 181 -0.0681023151</internalNodes>
+          <leafValues>-0.70746547 0.0522848032</leafValues></_>
         <_>
-          <internalNodes>0 -1 154 -0.0026108583</internalNodes>
-          <leafValues>0.275686383 -0.12017598</leafValues></_>
+          <internalNodes>0 -1 182 0.000267280964</internalNodes>
+          <leafValues>0.0550732389 -0.463635236</leafValues></_>
         <_>
-          <internalNodes>0 -1 155 -0.00174805406</internalNodes>
-          <leafValues>0.412459046 -0.0800571218</leafValues></_>
+          <internalNodes>0 -1 183 -0.000313154655</internalNodes>
+          <leafValues>0.143069625 -0.186743811</leafValues></_>
         <_>
-          <internalNodes>0 -1 156 -0.000572364253</internalNodes>
-          <leafValues>0.19652845 -0.158923402</leafValues></_>
+          <internalNodes>0 -1 184 -0.0214448124</internalNodes>
+          <leafValues>0.267314881 -0.118099637</leafValues></_>
         <_>
-          <internalNodes>0 -1 157 -0.0013164971</internalNodes>
-          <leafValues>0.255867183 -0.110209383</leafValues></_>
+          <internalNodes>0 -1 185 0.000989867607</internalNodes>
+          <leafValues>-0.114705443 0.235281274</leafValues></_>
         <_>
-          <internalNodes>0 -1 158 -0.00113599538</internalNodes>
-          <leafValues>0.467630416 -0.0665495321</leafValues></_>
+          <internalNodes>0 -1 186 -0.000440027972</internalNodes>
+          <leafValues>-0.552139103 0.0493758842</leafValues></_>
         <_>
-          <internalNodes>0 -1 159 0.00113866467</internalNodes>
-          <leafValues>0.104820624 -0.305659771</leafValues></_>
+          <internalNodes>0 -1 187 0.00286867842</internalNodes>
+          <leafValues>-0.110011645 0.25162518</leafValues></_>
         <_>
-          <internalNodes>0 -1 160 -3.24491484e-05</internalNodes>
-          <leafValues>0.113547504 -0.259947151</leafValues></_>
+          <internalNodes>0 -1 188 -0.00601128861</internalNodes>
+          <leafValues>-0.67415297 0.0426113419</leafValues></_>
         <_>
-          <internalNodes>0 -1 161 0.0176939983</internalNodes>
-          <leafValues>-0.0555548035 0.520321608</leafValues></_>
+          <internalNodes>0 -1 189 -0.000866326271</internalNodes>
+          <leafValues>0.226575807 -0.117636211</leafValues></_>
         <_>
-          <internalNodes>0 -1 162 -0.00249097263</internalNodes>
-          <leafValues>0.114606887 -0.348040283</leafValues></_>
+          <internalNodes>0 -1 190 -0.00830771774</internalNodes>
+          <leafValues>0.321349025 -0.0800082088</leafValues></_>
         <_>
-          <internalNodes>0 -1 163 -0.000132271292</internalNodes>
-          <leafValues>-0.394852638 0.069623217</leafValues></_>
+          <internalNodes>0 -1 191 -0.0111595988</internalNodes>
+          <leafValues>0.561439991 -0.0432211459</leafValues></_>
         <_>
-          <internalNodes>0 -1 164 -0.00177248323</internalNodes>
-          <leafValues>0.264722049 -0.113558218</leafValues></_>
+          <internalNodes>0 -1 192 0.000383423059</internalNodes>
+          <leafValues>-0.261309266 0.108752355</leafValues></_>
         <_>
-          <internalNodes>0 -1 165 -0.0417026244</internalNodes>
-          <leafValues>-0.309286863 0.106766284</leafValues></_>
+          <internalNodes>0 -1 193 0.00116561353</internalNodes>
+          <leafValues>-0.124349028 0.226419032</leafValues></_>
         <_>
-          <internalNodes>0 -1 166 -0.0160116889</internalNodes>
-          <leafValues>0.533489347 -0.0730103031</leafValues></_>
+          <internalNodes>0 -1 194 0.0954874754</internalNodes>
+          <leafValues>0.0947847664 -0.278829724</leafValues></_>
         <_>
-          <internalNodes>0 -1 167 0.00041278507</internalNodes>
-          <leafValues>-0.115327552 0.247724578</leafValues></_>
+          <internalNodes>0 -1 195 -0.000293186225</internalNodes>
+          <leafValues>-0.418195099 0.0639439151</leafValues></_>
         <_>
-          <internalNodes>0 -1 168 0.000242502341</internalNodes>
-          <leafValues>0.0672637746 -0.40876621</leafValues></_>
+          <internalNodes>0 -1 196 -0.00973698869</internalNodes>
+          <leafValues>0.533275306 -0.0504793189</leafValues></_>
+        <_>
+          <internalNodes>0 -1 79 -0.00686966814</internalNodes>
+          <leafValues>0.23021403 -0.11046198</leafValues></_>
+        <_>
+          <internalNodes>0 -1 197 -0.0112608327</internalNodes>
+          <leafValues>-0.738991261 0.0358818658</leafValues></_>
+        <_>
+          <internalNodes>0 -1 198 -0.000384898623</internalNodes>
+          <leafValues>0.150335878 -0.174988046</leafValues></_>
+        <_>
+          <internalNodes>0 -1 199 0.00163476705</internalNodes>
+          <leafValues>-0.0905205831 0.308441371</leafValues></_>
+        <_>
+          <internalNodes>0 -1 200 -0.000587022805</internalNodes>
+          <leafValues>0.121586971 -0.223352969</leafValues></_>
+        <_>
+          <internalNodes>0 -1 154 0.00563538959</internalNodes>
+          <leafValues>-0.0539098084 0.563322127</leafValues></_>
+        <_>
+          <internalNodes>0 -1 201 -0.018368708</internalNodes>
+          <leafValues>0.506918013 -0.0562564693</leafValues></_>
+        <_>
+          <internalNodes>0 -1 202 -0.000364129897</internalNodes>
+          <leafValues>-0.347261667 0.0922712535</leafValues></_>
+        <_>
+          <internalNodes>0 -1 203 -0.00232315203</internalNodes>
+          <leafValues>-0.476428032 0.0517526455</leafValues></_>
+        <_>
+          <internalNodes>0 -1 204 0.00289579248</internalNodes>
+          <leafValues>-0.0725052357 0.398899972</leafValues></_>
+        <_>
+          <internalNodes>0 -1 205 -0.00512942206</internalNodes>
+          <leafValues>0.171752557 -0.160145491</leafValues></_>
+        <_>
+          <internalNodes>0 -1 206 0.000126391329</internalNodes>
+          <leafValues>0.0937396809 -0.280392736</leafValues></_>
+        <_>
+          <internalNodes>0 -1 207 -8.78949595e-06</internalNodes>
+          <leafValues>0.132930011 -0.196616977</leafValues></_>
+        <_>
+          <internalNodes>0 -1 208 -0.00419759471</internalNodes>
+          <leafValues>0.397531599 -0.0640223622</leafValues></_>
+        <_>
+          <internalNodes>0 -1 209 -0.0147072067</internalNodes>
+          <leafValues>0.512537539 -0.044304125</leafValues></_>
+        <_>
+          <internalNodes>0 -1 210 -0.000956524513</internalNodes>
+          <leafValues>0.223337576 -0.125827432</leafValues></_>
+        <_>
+          <internalNodes>0 -1 211 0.00231656269</internalNodes>
+          <leafValues>-0.165327922 0.159711346</leafValues></_>
+        <_>
+          <internalNodes>0 -1 212 -0.000954675721</internalNodes>
+          <leafValues>0.301251024 -0.116741545</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>85</maxWeakCount>
-      <stageThreshold>-1.10890985</stageThreshold>
+      <maxWeakCount>113</maxWeakCount>
+      <stageThreshold>-0.905847847</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 86 0.084964633</internalNodes>
-          <leafValues>-0.691776395 0.260273963</leafValues></_>
+          <internalNodes>0 -1 213 -0.071655035</internalNodes>
+          <leafValues>0.129239231 -0.528289616</leafValues></_>
         <_>
-          <internalNodes>0 -1 169 0.00111967232</internalNodes>
-          <leafValues>-0.354533732 0.123139232</leafValues></_>
+          <internalNodes>0 -1 214 0.0550557822</internalNodes>
+          <leafValues>-0.170613021 0.378376096</leafValues></_>
         <_>
-          <internalNodes>0 -1 170 -0.166184932</internalNodes>
-          <leafValues>-0.732556701 0.0428826362</leafValues></_>
+          <internalNodes>0 -1 215 0.055050198</internalNodes>
+          <leafValues>-0.0816774145 0.469350517</leafValues></_>
         <_>
-          <internalNodes>0 -1 171 -0.00241632713</internalNodes>
-          <leafValues>0.353690803 -0.113458402</leafValues></_>
+          <internalNodes>0 -1 216 0.361469984</internalNodes>
+          <leafValues>0.0375811309 -0.862829268</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 -0.000297641353</internalNodes>
-          <leafValues>-0.403820634 0.0888946205</leafValues></_>
+          <internalNodes>0 -1 217 -9.80418845e-05</internalNodes>
+          <leafValues>-0.357393503 0.0956932083</leafValues></_>
         <_>
-          <internalNodes>0 -1 173 -0.00394039322</internalNodes>
-          <leafValues>0.379809022 -0.0823107809</leafValues></_>
+          <internalNodes>0 -1 218 -0.00203966117</internalNodes>
+          <leafValues>0.478801221 -0.0832068622</leafValues></_>
         <_>
-          <internalNodes>0 -1 174 0.0270930603</internalNodes>
-          <leafValues>0.0981276557 -0.364459366</leafValues></_>
+          <internalNodes>0 -1 219 -0.00025515072</internalNodes>
+          <leafValues>-0.33636874 0.107348971</leafValues></_>
         <_>
-          <internalNodes>0 -1 172 0.000183745142</internalNodes>
-          <leafValues>0.0814235583 -0.379687071</leafValues></_>
+          <internalNodes>0 -1 220 -0.113994285</internalNodes>
+          <leafValues>0.202662155 -0.182160407</leafValues></_>
         <_>
-          <internalNodes>0 -1 175 -0.00201869849</internalNodes>
-          <leafValues>-0.524420679 0.0640632808</leafValues></_>
+          <internalNodes>0 -1 221 0.00255753286</internalNodes>
+          <leafValues>-0.0659575611 0.410155773</leafValues></_>
         <_>
-          <internalNodes>0 -1 176 -0.00128823891</internalNodes>
-          <leafValues>0.392956525 -0.0974310189</leafValues></_>
+          <internalNodes>0 -1 222 0.00463861646</internalNodes>
+          <leafValues>-0.0634571686 0.437646836</leafValues></_>
         <_>
-          <internalNodes>0 -1 177 0.155809775</internalNodes>
-          <leafValues>0.0420521684 -0.754559219</leafValues></_>
+          <internalNodes>0 -1 223 0.00202764291</internalNodes>
+          <leafValues>0.0531430617 -0.538637578</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 -9.04486951e-05</internalNodes>
-          <leafValues>-0.316148013 0.11319185</leafValues></_>
+          <internalNodes>0 -1 224 0.00270888326</internalNodes>
+          <leafValues>-0.0849491358 0.418138117</leafValues></_>
         <_>
-          <internalNodes>0 -1 179 -0.000443911995</internalNodes>
-          <leafValues>0.242723629 -0.145972177</leafValues></_>
+          <internalNodes>0 -1 225 0.00199447921</internalNodes>
+          <leafValues>0.0681207478 -0.563496947</leafValues></_>
         <_>
-          <internalNodes>0 -1 180 -0.0609306358</internalNodes>
-          <leafValues>-0.806506276 0.038801115</leafValues></_>
+          <internalNodes>0 -1 226 -0.00325412792</internalNodes>
+          <leafValues>0.11645557 -0.232586443</leafValues></_>
         <_>
-          <internalNodes>0 -1 181 -0.000681774865</internalNodes>
-          <leafValues>-0.239673644 0.120786898</leafValues></_>
+          <internalNodes>0 -1 227 -0.0592545271</internalNodes>
+          <leafValues>-0.392626911 0.103047751</leafValues></_>
         <_>
-          <internalNodes>0 -1 182 -0.00527940458</internalNodes>
-          <leafValues>0.477653444 -0.0713266134</leafValues></_>
+          <internalNodes>0 -1 228 -0.00572625082</internalNodes>
+          <leafValues>0.36557731 -0.0728833377</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 0.000509632053</internalNodes>
-          <leafValues>0.131162494 -0.252138466</leafValues></_>
+          <internalNodes>0 -1 229 0.000238000765</internalNodes>
+          <leafValues>0.12756677 -0.221317306</leafValues></_>
         <_>
-          <internalNodes>0 -1 184 -0.697142184</internalNodes>
-          <leafValues>-0.784881473 0.0364619158</leafValues></_>
+          <internalNodes>0 -1 230 -0.00262679579</internalNodes>
+          <leafValues>0.209645674 -0.128817603</leafValues></_>
         <_>
-          <internalNodes>0 -1 185 0.0338661671</internalNodes>
-          <leafValues>-0.0886880234 0.42974329</leafValues></_>
+          <internalNodes>0 -1 231 -0.00982206594</internalNodes>
+          <leafValues>0.203170642 -0.133103445</leafValues></_>
         <_>
-          <internalNodes>0 -1 186 -0.113644719</internalNodes>
-          <leafValues>-0.312697709 0.117694721</leafValues></_>
+          <internalNodes>0 -1 232 0.0270396918</internalNodes>
+          <leafValues>0.0626372695 -0.445923358</leafValues></_>
         <_>
-          <internalNodes>0 -1 187 0.0113462713</internalNodes>
-          <leafValues>0.0361505188 -0.799548388</leafValues></_>
+          <internalNodes>0 -1 233 0.0109905824</internalNodes>
+          <leafValues>-0.051064413 0.631702602</leafValues></_>
         <_>
-          <internalNodes>0 -1 188 0.0102816056</internalNodes>
-          <leafValues>-0.0932251215 0.375277281</leafValues></_>
+          <internalNodes>0 -1 234 0.00434978306</internalNodes>
+          <leafValues>0.0494387373 -0.636039138</leafValues></_>
         <_>
-          <internalNodes>0 -1 189 0.00110349758</internalNodes>
-          <leafValues>-0.0807623118 0.366340905</leafValues></_>
+          <internalNodes>0 -1 235 -0.000994734233</internalNodes>
+          <leafValues>0.24329187 -0.114661135</leafValues></_>
         <_>
-          <internalNodes>0 -1 190 -0.0010146288</internalNodes>
-          <leafValues>-0.853110075 0.038179256</leafValues></_>
+          <internalNodes>0 -1 236 -0.0421526879</internalNodes>
+          <leafValues>0.530531645 -0.0526280813</leafValues></_>
         <_>
-          <internalNodes>0 -1 191 -0.00505180424</internalNodes>
-          <leafValues>0.183383465 -0.149087131</leafValues></_>
+          <internalNodes>0 -1 237 -0.000102590639</internalNodes>
+          <leafValues>-0.342810363 0.0750607997</leafValues></_>
         <_>
-          <internalNodes>0 -1 192 -0.00905645639</internalNodes>
-          <leafValues>0.442807585 -0.0654554367</leafValues></_>
+          <internalNodes>0 -1 238 -0.0110420939</internalNodes>
+          <leafValues>0.109805919 -0.256987542</leafValues></_>
         <_>
-          <internalNodes>0 -1 193 -0.136522681</internalNodes>
-          <leafValues>0.416394383 -0.0654392466</leafValues></_>
+          <internalNodes>0 -1 239 -0.00101696211</internalNodes>
+          <leafValues>0.313596576 -0.0777673945</leafValues></_>
         <_>
-          <internalNodes>0 -1 194 -0.00730605144</internalNodes>
-          <leafValues>0.296213537 -0.0964661837</leafValues></_>
+          <internalNodes>0 -1 240 -0.00312252506</internalNodes>
+          <leafValues>0.364806056 -0.0675265566</leafValues></_>
         <_>
-          <internalNodes>0 -1 138 -0.00267254608</internalNodes>
-          <leafValues>0.216838568 -0.152480766</leafValues></_>
+          <internalNodes>0 -1 152 0.000109410023</internalNodes>
+          <leafValues>0.082992658 -0.293530971</leafValues></_>
         <_>
-          <internalNodes>0 -1 195 -0.000944773317</internalNodes>
-          <leafValues>0.37307179 -0.0820195824</leafValues></_>
+          <internalNodes>0 -1 241 0.0116020748</internalNodes>
+          <leafValues>-0.0623226799 0.443014205</leafValues></_>
         <_>
-          <internalNodes>0 -1 196 0.00541077834</internalNodes>
-          <leafValues>-0.0490547866 0.581553102</leafValues></_>
+          <internalNodes>0 -1 242 -0.000225698052</internalNodes>
+          <leafValues>-0.22292766 0.107967466</leafValues></_>
         <_>
-          <internalNodes>0 -1 197 -0.214266449</internalNodes>
-          <leafValues>0.37280947 -0.0735650212</leafValues></_>
+          <internalNodes>0 -1 243 0.0906062722</internalNodes>
+          <leafValues>0.0266965404 -0.796047151</leafValues></_>
         <_>
-          <internalNodes>0 -1 198 0.000552694313</internalNodes>
-          <leafValues>-0.142769456 0.244539931</leafValues></_>
+          <internalNodes>0 -1 244 0.000355437369</internalNodes>
+          <leafValues>-0.116619498 0.182816997</leafValues></_>
         <_>
-          <internalNodes>0 -1 199 -0.00927017536</internalNodes>
-          <leafValues>0.115579508 -0.272099555</leafValues></_>
+          <internalNodes>0 -1 245 0.00168386102</internalNodes>
+          <leafValues>0.0789460167 -0.313188106</leafValues></_>
         <_>
-          <internalNodes>0 -1 200 -0.000285573828</internalNodes>
-          <leafValues>0.206175521 -0.148397326</leafValues></_>
+          <internalNodes>0 -1 246 -0.0259688273</internalNodes>
+          <leafValues>-0.143198609 0.176802546</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 0.0103137232</internalNodes>
-          <leafValues>-0.0609877892 0.545898139</leafValues></_>
+          <internalNodes>0 -1 247 -0.00409024814</internalNodes>
+          <leafValues>0.162211478 -0.188546389</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 0.000142509496</internalNodes>
-          <leafValues>0.0848712698 -0.424912065</leafValues></_>
+          <internalNodes>0 -1 248 0.00438096793</internalNodes>
+          <leafValues>-0.126332387 0.188075393</leafValues></_>
         <_>
-          <internalNodes>0 -1 202 -0.000114946903</internalNodes>
-          <leafValues>-0.318980068 0.0998845249</leafValues></_>
+          <internalNodes>0 -1 128 0.00923096575</internalNodes>
+          <leafValues>-0.0473629236 0.463367313</leafValues></_>
         <_>
-          <internalNodes>0 -1 203 -0.000394715607</internalNodes>
-          <leafValues>0.18775928 -0.178446114</leafValues></_>
+          <internalNodes>0 -1 249 0.000432080531</internalNodes>
+          <leafValues>0.0708562359 -0.361088008</leafValues></_>
         <_>
-          <internalNodes>0 -1 204 0.0634233505</internalNodes>
-          <leafValues>-0.0489457734 0.747031689</leafValues></_>
+          <internalNodes>0 -1 250 -0.00527142314</internalNodes>
+          <leafValues>0.268687695 -0.0996904075</leafValues></_>
         <_>
-          <internalNodes>0 -1 205 -0.00463469513</internalNodes>
-          <leafValues>0.275079548 -0.117029808</leafValues></_>
+          <internalNodes>0 -1 251 -0.00106307678</internalNodes>
+          <leafValues>0.344710827 -0.065251641</leafValues></_>
         <_>
-          <internalNodes>0 -1 206 0.00166533189</internalNodes>
-          <leafValues>-0.106687069 0.257538408</leafValues></_>
+          <internalNodes>0 -1 237 9.75320072e-05</internalNodes>
+          <leafValues>0.0847508833 -0.279062182</leafValues></_>
         <_>
-          <internalNodes>0 -1 207 0.00285084057</internalNodes>
-          <leafValues>-0.188646674 0.146075711</leafValues></_>
+          <internalNodes>0 -1 252 0.00337653863</internalNodes>
+          <leafValues>-0.0533186011 0.427159488</leafValues></_>
         <_>
-          <internalNodes>0 -1 208 0.011349488</internalNodes>
-          <leafValues>-0.0491537862 0.611058056</leafValues></_>
+          <internalNodes>0 -1 253 -0.00971926283</internalNodes>
+          <leafValues>0.0962329879 -0.239889532</leafValues></_>
         <_>
-          <internalNodes>0 -1 209 -0.0622425377</internalNodes>
-          <leafValues>-0.344746083 0.0855898932</leafValues></_>
+          <internalNodes>0 -1 254 0.000767489895</internalNodes>
+          <leafValues>0.106663838 -0.210664809</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 -0.00548724271</internalNodes>
-          <leafValues>0.446718156 -0.0620629862</leafValues></_>
+          <internalNodes>0 -1 255 -0.0331533812</internalNodes>
+          <leafValues>-0.451245517 0.0672523677</leafValues></_>
         <_>
-          <internalNodes>0 -1 210 -0.00180282118</internalNodes>
-          <leafValues>0.250995368 -0.112375252</leafValues></_>
+          <internalNodes>0 -1 256 0.002640408</internalNodes>
+          <leafValues>-0.120671704 0.222618178</leafValues></_>
         <_>
-          <internalNodes>0 -1 211 8.71095253e-05</internalNodes>
-          <leafValues>0.112499498 -0.244852379</leafValues></_>
+          <internalNodes>0 -1 257 -0.0100911967</internalNodes>
+          <leafValues>0.36472553 -0.0638915896</leafValues></_>
         <_>
-          <internalNodes>0 -1 212 -0.00217393157</internalNodes>
-          <leafValues>0.207573041 -0.14488101</leafValues></_>
+          <internalNodes>0 -1 258 0.000126046332</internalNodes>
+          <leafValues>0.0864103734 -0.295448005</leafValues></_>
         <_>
-          <internalNodes>0 -1 213 0.000245667121</internalNodes>
-          <leafValues>0.075635992 -0.404504299</leafValues></_>
+          <internalNodes>0 -1 259 -0.000411926652</internalNodes>
+          <leafValues>0.11104992 -0.191457614</leafValues></_>
         <_>
-          <internalNodes>0 -1 214 0.0152755901</internalNodes>
-          <leafValues>-0.0743734539 0.409685075</leafValues></_>
+          <internalNodes>0 -1 260 0.00106982468</internalNodes>
+          <leafValues>-0.0939636678 0.276115835</leafValues></_>
         <_>
-          <internalNodes>0 -1 215 0.0693283156</internalNodes>
-          <leafValues>0.03527743 -0.868020892</leafValues></_>
+          <internalNodes>0 -1 261 -0.00045770104</internalNodes>
+          <leafValues>0.20176813 -0.114850879</leafValues></_>
         <_>
-          <internalNodes>0 -1 216 0.0134560596</internalNodes>
-          <leafValues>0.0370179676 -0.611662388</leafValues></_>
+          <internalNodes>0 -1 71 0.00248191878</internalNodes>
+          <leafValues>0.0458894968 -0.436780721</leafValues></_>
         <_>
-          <internalNodes>0 -1 217 0.00267524226</internalNodes>
-          <leafValues>-0.0801824555 0.391412467</leafValues></_>
+          <internalNodes>0 -1 262 0.000276488514</internalNodes>
+          <leafValues>0.0536508225 -0.370795965</leafValues></_>
         <_>
-          <internalNodes>0 -1 218 -0.000358820544</internalNodes>
-          <leafValues>-0.21959509 0.11444784</leafValues></_>
+          <internalNodes>0 -1 263 -0.00220362796</internalNodes>
+          <leafValues>0.479208976 -0.0463840701</leafValues></_>
         <_>
-          <internalNodes>0 -1 219 -0.00203475263</internalNodes>
-          <leafValues>-0.435843408 0.0562512875</leafValues></_>
+          <internalNodes>0 -1 264 -0.229965761</internalNodes>
+          <leafValues>-0.563903391 0.0404747576</leafValues></_>
         <_>
-          <internalNodes>0 -1 220 0.00902491249</internalNodes>
-          <leafValues>-0.0887451321 0.273520052</leafValues></_>
+          <internalNodes>0 -1 265 0.000565580558</internalNodes>
+          <leafValues>-0.0974735841 0.220519692</leafValues></_>
         <_>
-          <internalNodes>0 -1 221 -0.169111341</internalNodes>
-          <leafValues>0.166636661 -0.158558309</leafValues></_>
+          <internalNodes>0 -1 266 -0.0565426126</internalNodes>
+          <leafValues>0.310060352 -0.0696983859</leafValues></_>
         <_>
-          <internalNodes>0 -1 222 0.0237489622</internalNodes>
-          <leafValues>0.122562021 -0.234977469</leafValues></_>
+          <internalNodes>0 -1 267 -0.00107751368</internalNodes>
+          <leafValues>0.241735592 -0.0981792212</leafValues></_>
         <_>
-          <internalNodes>0 -1 223 -0.00767823216</internalNodes>
-          <leafValues>-0.757557571 0.0339470692</leafValues></_>
+          <internalNodes>0 -1 268 -0.015699219</internalNodes>
+          <leafValues>0.571950078 -0.0385787562</leafValues></_>
         <_>
-          <internalNodes>0 -1 224 -0.00693297572</internalNodes>
-          <leafValues>0.336871415 -0.0826217905</leafValues></_>
+          <internalNodes>0 -1 262 -0.000294376398</internalNodes>
+          <leafValues>-0.346093595 0.0743936673</leafValues></_>
         <_>
-          <internalNodes>0 -1 225 0.0185789913</internalNodes>
-          <leafValues>-0.105809644 0.254742563</leafValues></_>
+          <internalNodes>0 -1 269 -0.00111397938</internalNodes>
+          <leafValues>0.355168492 -0.0730356053</leafValues></_>
         <_>
-          <internalNodes>0 -1 226 -0.000578230713</internalNodes>
-          <leafValues>0.315573007 -0.111736938</leafValues></_>
+          <internalNodes>0 -1 270 -0.0194478445</internalNodes>
+          <leafValues>-0.267664969 0.0808551311</leafValues></_>
         <_>
-          <internalNodes>0 -1 227 0.00161827658</internalNodes>
-          <leafValues>0.0828280374 -0.32153976</leafValues></_>
+          <internalNodes>0 -1 271 -0.00178479287</internalNodes>
+          <leafValues>0.158090189 -0.163683519</leafValues></_>
         <_>
-          <internalNodes>0 -1 228 -0.00772931054</internalNodes>
-          <leafValues>0.38495189 -0.0633489788</leafValues></_>
+          <internalNodes>0 -1 133 -0.00213417225</internalNodes>
+          <leafValues>0.354672521 -0.0633104295</leafValues></_>
         <_>
-          <internalNodes>0 -1 229 0.00985278003</internalNodes>
-          <leafValues>0.0971681252 -0.262895644</leafValues></_>
+          <internalNodes>0 -1 272 0.00231251959</internalNodes>
+          <leafValues>-0.100893885 0.219479576</leafValues></_>
         <_>
-          <internalNodes>0 -1 230 -0.234772831</internalNodes>
-          <leafValues>-0.62716949 0.0372530855</leafValues></_>
+          <internalNodes>0 -1 258 -0.000115916642</internalNodes>
+          <leafValues>-0.245546013 0.0881128237</leafValues></_>
         <_>
-          <internalNodes>0 -1 231 0.0474366993</internalNodes>
-          <leafValues>0.0245656446 -0.833123028</leafValues></_>
+          <internalNodes>0 -1 273 -0.00143448915</internalNodes>
+          <leafValues>0.256328821 -0.0839590877</leafValues></_>
         <_>
-          <internalNodes>0 -1 232 -0.00325337471</internalNodes>
-          <leafValues>0.378459811 -0.0702694133</leafValues></_>
+          <internalNodes>0 -1 274 0.00566993095</internalNodes>
+          <leafValues>0.0506263562 -0.447170883</leafValues></_>
         <_>
-          <internalNodes>0 -1 233 0.000740152434</internalNodes>
-          <leafValues>-0.122578874 0.187445417</leafValues></_>
+          <internalNodes>0 -1 275 0.00150772324</internalNodes>
+          <leafValues>-0.105202354 0.242888778</leafValues></_>
         <_>
-          <internalNodes>0 -1 88 0.000427914551</internalNodes>
-          <leafValues>0.0483759716 -0.481152833</leafValues></_>
+          <internalNodes>0 -1 276 -0.000500255148</internalNodes>
+          <leafValues>0.160241067 -0.129934326</leafValues></_>
         <_>
-          <internalNodes>0 -1 234 0.000427430263</internalNodes>
-          <leafValues>-0.120247759 0.193969533</leafValues></_>
+          <internalNodes>0 -1 277 0.0936354175</internalNodes>
+          <leafValues>0.0340632908 -0.617406607</leafValues></_>
         <_>
-          <internalNodes>0 -1 235 0.00119759003</internalNodes>
-          <leafValues>-0.144318312 0.164767072</leafValues></_>
+          <internalNodes>0 -1 278 0.00244770409</internalNodes>
+          <leafValues>-0.0760005116 0.274982363</leafValues></_>
         <_>
-          <internalNodes>0 -1 236 0.00096758001</internalNodes>
-          <leafValues>-0.156428531 0.204203829</leafValues></_>
+          <internalNodes>0 -1 279 -0.00166775193</internalNodes>
+          <leafValues>-0.454602987 0.0490789711</leafValues></_>
         <_>
-          <internalNodes>0 -1 237 -0.00989626721</internalNodes>
-          <leafValues>0.241484746 -0.1071904</leafValues></_>
+          <internalNodes>0 -1 280 -0.0425860658</internalNodes>
+          <leafValues>-0.454146385 0.0415375978</leafValues></_>
         <_>
-          <internalNodes>0 -1 238 0.117069677</internalNodes>
-          <leafValues>0.0707182363 -0.413708001</leafValues></_>
+          <internalNodes>0 -1 281 0.00162358908</internalNodes>
+          <leafValues>-0.139170736 0.163555741</leafValues></_>
         <_>
-          <internalNodes>0 -1 239 0.183450937</internalNodes>
-          <leafValues>-0.0366392769 0.751536906</leafValues></_>
+          <internalNodes>0 -1 282 -0.0201104041</internalNodes>
+          <leafValues>-0.40419814 0.059119679</leafValues></_>
         <_>
-          <internalNodes>0 -1 240 0.00121408072</internalNodes>
-          <leafValues>-0.0921509713 0.283480108</leafValues></_>
+          <internalNodes>0 -1 283 0.00227164803</internalNodes>
+          <leafValues>0.0597725622 -0.325102508</leafValues></_>
         <_>
-          <internalNodes>0 -1 241 -0.000481929164</internalNodes>
-          <leafValues>0.19861035 -0.145159438</leafValues></_>
+          <internalNodes>0 -1 284 0.00097598962</internalNodes>
+          <leafValues>-0.070936799 0.282669753</leafValues></_>
         <_>
-          <internalNodes>0 -1 183 0.0116747525</internalNodes>
-          <leafValues>0.0604462214 -0.428637981</leafValues></_>
+          <internalNodes>0 -1 285 0.000349811307</internalNodes>
+          <leafValues>-0.11968939 0.191296309</leafValues></_>
         <_>
-          <internalNodes>0 -1 242 -0.00154902856</internalNodes>
-          <leafValues>0.516375065 -0.0575684831</leafValues></_>
+          <internalNodes>0 -1 175 0.000235563552</internalNodes>
+          <leafValues>0.0877023861 -0.243031725</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 0.000990106375</internalNodes>
-          <leafValues>0.0669924468 -0.415736616</leafValues></_>
+          <internalNodes>0 -1 286 0.101120919</internalNodes>
+          <leafValues>0.0320558324 -0.602764785</leafValues></_>
         <_>
-          <internalNodes>0 -1 243 -0.000340161787</internalNodes>
-          <leafValues>-0.257169247 0.10004057</leafValues></_>
+          <internalNodes>0 -1 287 0.00362060079</internalNodes>
+          <leafValues>-0.0600173995 0.410218477</leafValues></_>
         <_>
-          <internalNodes>0 -1 244 -0.00129369902</internalNodes>
-          <leafValues>0.369432479 -0.0876540467</leafValues></_>
+          <internalNodes>0 -1 288 0.000452809792</internalNodes>
+          <leafValues>0.0854031891 -0.300573409</leafValues></_>
         <_>
-          <internalNodes>0 -1 245 0.00439879112</internalNodes>
-          <leafValues>0.0735586584 -0.360080451</leafValues></_>
+          <internalNodes>0 -1 289 -0.00142752472</internalNodes>
+          <leafValues>0.40827173 -0.0484685376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 290 0.0163773373</internalNodes>
+          <leafValues>0.0318514146 -0.652727664</leafValues></_>
+        <_>
+          <internalNodes>0 -1 291 -0.000568742515</internalNodes>
+          <leafValues>-0.183294266 0.119182222</leafValues></_>
+        <_>
+          <internalNodes>0 -1 89 0.00103244116</internalNodes>
+          <leafValues>-0.0688893795 0.43080157</leafValues></_>
+        <_>
+          <internalNodes>0 -1 292 0.0470656827</internalNodes>
+          <leafValues>-0.0320824608 0.579754353</leafValues></_>
+        <_>
+          <internalNodes>0 -1 12 -0.0311304964</internalNodes>
+          <leafValues>0.389000058 -0.0523730852</leafValues></_>
+        <_>
+          <internalNodes>0 -1 55 -0.0105698761</internalNodes>
+          <leafValues>0.454232067 -0.0511304997</leafValues></_>
+        <_>
+          <internalNodes>0 -1 293 0.000463349861</internalNodes>
+          <leafValues>-0.17796649 0.109762363</leafValues></_>
+        <_>
+          <internalNodes>0 -1 294 -0.0026041707</internalNodes>
+          <leafValues>0.266074747 -0.0887953341</leafValues></_>
+        <_>
+          <internalNodes>0 -1 295 -0.0491258875</internalNodes>
+          <leafValues>-0.300259441 0.0745458826</leafValues></_>
+        <_>
+          <internalNodes>0 -1 296 -0.0014843191</internalNodes>
+          <leafValues>-0.268508375 0.0775108933</leafValues></_>
+        <_>
+          <internalNodes>0 -1 297 -0.0725364313</internalNodes>
+          <leafValues>0.673246801 -0.0328423567</leafValues></_>
+        <_>
+          <internalNodes>0 -1 298 -0.0116147604</internalNodes>
+          <leafValues>0.344081402 -0.0545505211</leafValues></_>
+        <_>
+          <internalNodes>0 -1 299 -0.00581849413</internalNodes>
+          <leafValues>0.206742674 -0.109457716</leafValues></_>
+        <_>
+          <internalNodes>0 -1 300 0.00355841802</internalNodes>
+          <leafValues>0.0400086492 -0.486753434</leafValues></_>
+        <_>
+          <internalNodes>0 -1 301 -0.142074957</internalNodes>
+          <leafValues>-0.89466244 0.0202478897</leafValues></_>
+        <_>
+          <internalNodes>0 -1 302 -0.00682195788</internalNodes>
+          <leafValues>0.231708676 -0.0842639208</leafValues></_>
+        <_>
+          <internalNodes>0 -1 303 -0.0208772682</internalNodes>
+          <leafValues>0.325532258 -0.060314063</leafValues></_>
+        <_>
+          <internalNodes>0 -1 304 -0.0061284313</internalNodes>
+          <leafValues>0.305517495 -0.0623058192</leafValues></_>
+        <_>
+          <internalNodes>0 -1 305 0.000766107114</internalNodes>
+          <leafValues>-0.156359971 0.130286336</leafValues></_>
+        <_>
+          <internalNodes>0 -1 241 -0.00750709791</internalNodes>
+          <leafValues>0.173993513 -0.129390121</leafValues></_>
+        <_>
+          <internalNodes>0 -1 306 -0.000403012731</internalNodes>
+          <leafValues>-0.345477015 0.0719379783</leafValues></_>
+        <_>
+          <internalNodes>0 -1 307 0.0198497772</internalNodes>
+          <leafValues>-0.0683563277 0.317930192</leafValues></_>
+        <_>
+          <internalNodes>0 -1 308 -0.00452705007</internalNodes>
+          <leafValues>0.302398026 -0.0687470362</leafValues></_>
+        <_>
+          <internalNodes>0 -1 121 0.000408813474</internalNodes>
+          <leafValues>0.105080254 -0.207729444</leafValues></_>
+        <_>
+          <internalNodes>0 -1 309 -0.000377603516</internalNodes>
+          <leafValues>-0.188501626 0.126361921</leafValues></_>
+        <_>
+          <internalNodes>0 -1 310 -0.00185766281</internalNodes>
+          <leafValues>0.212991506 -0.112296648</leafValues></_>
+        <_>
+          <internalNodes>0 -1 311 0.00570112467</internalNodes>
+          <leafValues>0.0358830467 -0.596266031</leafValues></_>
+        <_>
+          <internalNodes>0 -1 312 -0.0269772224</internalNodes>
+          <leafValues>0.325295359 -0.069267422</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>78</maxWeakCount>
-      <stageThreshold>-0.416943848</stageThreshold>
+      <maxWeakCount>120</maxWeakCount>
+      <stageThreshold>-0.609492302</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 246 -0.0794611126</internalNodes>
-          <leafValues>0.511335015 -0.218816817</leafValues></_>
+          <internalNodes>0 -1 313 -0.153755546</internalNodes>
+          <leafValues>0.382488489 -0.265907556</leafValues></_>
         <_>
-          <internalNodes>0 -1 247 0.000521715148</internalNodes>
-          <leafValues>-0.157709479 0.255941093</leafValues></_>
+          <internalNodes>0 -1 314 -0.00504969899</internalNodes>
+          <leafValues>0.207837224 -0.169343159</leafValues></_>
         <_>
-          <internalNodes>0 -1 83 0.122423291</internalNodes>
-          <leafValues>-0.0779309496 0.531564891</leafValues></_>
+          <internalNodes>0 -1 315 -0.00242539449</internalNodes>
+          <leafValues>0.258628428 -0.119703867</leafValues></_>
         <_>
-          <internalNodes>0 -1 248 0.00158505049</internalNodes>
-          <leafValues>-0.165842414 0.19154878</leafValues></_>
+          <internalNodes>0 -1 316 0.0012947123</internalNodes>
+          <leafValues>-0.133074433 0.279818147</leafValues></_>
         <_>
-          <internalNodes>0 -1 249 0.0320059769</internalNodes>
-          <leafValues>-0.0962285474 0.358296216</leafValues></_>
+          <internalNodes>0 -1 317 -0.00676761288</internalNodes>
+          <leafValues>0.359797359 -0.0928691477</leafValues></_>
         <_>
-          <internalNodes>0 -1 250 0.00551559683</internalNodes>
-          <leafValues>0.0628197119 -0.415743321</leafValues></_>
+          <internalNodes>0 -1 318 0.00150314765</internalNodes>
+          <leafValues>-0.118066333 0.217602238</leafValues></_>
         <_>
-          <internalNodes>0 -1 251 0.0849731863</internalNodes>
-          <leafValues>-0.0702626333 0.361598194</leafValues></_>
+          <internalNodes>0 -1 319 0.000420057564</internalNodes>
+          <leafValues>0.0961349159 -0.282750726</leafValues></_>
         <_>
-          <internalNodes>0 -1 178 0.000333229138</internalNodes>
-          <leafValues>0.0707218051 -0.455465227</leafValues></_>
+          <internalNodes>0 -1 320 0.00201972714</internalNodes>
+          <leafValues>0.0643173009 -0.525427759</leafValues></_>
         <_>
-          <internalNodes>0 -1 76 -0.000434621354</internalNodes>
-          <leafValues>0.232088059 -0.132338151</leafValues></_>
+          <internalNodes>0 -1 321 0.020427607</internalNodes>
+          <leafValues>-0.0643140599 0.530583918</leafValues></_>
         <_>
-          <internalNodes>0 -1 201 0.00372055708</internalNodes>
-          <leafValues>-0.0708108693 0.422146678</leafValues></_>
+          <internalNodes>0 -1 150 -9.26738358e-05</internalNodes>
+          <leafValues>0.18980737 -0.154476866</leafValues></_>
         <_>
-          <internalNodes>0 -1 38 -0.00953819696</internalNodes>
-          <leafValues>0.713802397 -0.0497471429</leafValues></_>
+          <internalNodes>0 -1 322 -0.0364604369</internalNodes>
+          <leafValues>0.235016122 -0.119817801</leafValues></_>
         <_>
-          <internalNodes>0 -1 252 -0.000426567189</internalNodes>
-          <leafValues>0.171364695 -0.182989061</leafValues></_>
+          <internalNodes>0 -1 323 -0.00176483742</internalNodes>
+          <leafValues>0.407239199 -0.0735949799</leafValues></_>
         <_>
-          <internalNodes>0 -1 253 0.00126785948</internalNodes>
-          <leafValues>-0.101160742 0.314019173</leafValues></_>
+          <internalNodes>0 -1 1 -0.00187130214</internalNodes>
+          <leafValues>0.12324851 -0.232889995</leafValues></_>
         <_>
-          <internalNodes>0 -1 254 -0.000885750516</internalNodes>
-          <leafValues>-0.660440147 0.0499782749</leafValues></_>
+          <internalNodes>0 -1 324 0.0290783048</internalNodes>
+          <leafValues>-0.0739736333 0.449167818</leafValues></_>
         <_>
-          <internalNodes>0 -1 255 -0.0142353345</internalNodes>
-          <leafValues>0.32363826 -0.0995230526</leafValues></_>
+          <internalNodes>0 -1 325 0.0227343924</internalNodes>
+          <leafValues>0.0441667624 -0.622784615</leafValues></_>
         <_>
-          <internalNodes>0 -1 256 -0.000905767723</internalNodes>
-          <leafValues>-0.212458685 0.134650886</leafValues></_>
+          <internalNodes>0 -1 326 -0.0129801976</internalNodes>
+          <leafValues>0.309596181 -0.0880826637</leafValues></_>
         <_>
-          <internalNodes>0 -1 257 -0.090244621</internalNodes>
-          <leafValues>-0.98064816 0.0307357125</leafValues></_>
+          <internalNodes>0 -1 327 0.0248982031</internalNodes>
+          <leafValues>0.0528289527 -0.559706032</leafValues></_>
         <_>
-          <internalNodes>0 -1 258 0.000181530573</internalNodes>
-          <leafValues>0.0818506405 -0.332826734</leafValues></_>
+          <internalNodes>0 -1 328 -0.00104175194</internalNodes>
+          <leafValues>0.206137866 -0.128904462</leafValues></_>
         <_>
-          <internalNodes>0 -1 259 0.00380876241</internalNodes>
-          <leafValues>-0.0820082054 0.334084511</leafValues></_>
+          <internalNodes>0 -1 329 0.00114281359</internalNodes>
+          <leafValues>-0.105431296 0.222621158</leafValues></_>
         <_>
-          <internalNodes>0 -1 260 -0.00953997858</internalNodes>
-          <leafValues>0.224450216 -0.126927912</leafValues></_>
+          <internalNodes>0 -1 330 0.122291043</internalNodes>
+          <leafValues>0.0362172164 -0.68614459</leafValues></_>
         <_>
-          <internalNodes>0 -1 261 0.0510635339</internalNodes>
-          <leafValues>-0.0654526427 0.485575736</leafValues></_>
+          <internalNodes>0 -1 306 0.000364605279</internalNodes>
+          <leafValues>0.050260026 -0.413983166</leafValues></_>
         <_>
-          <internalNodes>0 -1 262 -0.00199471693</internalNodes>
-          <leafValues>0.221334651 -0.145310089</leafValues></_>
+          <internalNodes>0 -1 168 0.0132077709</internalNodes>
+          <leafValues>-0.0438951552 0.605305016</leafValues></_>
         <_>
-          <internalNodes>0 -1 263 -0.00159485638</internalNodes>
-          <leafValues>-0.391598821 0.0736036971</leafValues></_>
+          <internalNodes>0 -1 331 -0.00502509763</internalNodes>
+          <leafValues>0.209488466 -0.151051223</leafValues></_>
         <_>
-          <internalNodes>0 -1 264 0.198396608</internalNodes>
-          <leafValues>-0.0463997871 0.748292625</leafValues></_>
+          <internalNodes>0 -1 332 -0.00932653807</internalNodes>
+          <leafValues>-0.157714173 0.167761177</leafValues></_>
         <_>
-          <internalNodes>0 -1 265 -0.201872349</internalNodes>
-          <leafValues>-0.677499712 0.0524482876</leafValues></_>
+          <internalNodes>0 -1 333 -0.0751184076</internalNodes>
+          <leafValues>0.304915249 -0.0851869956</leafValues></_>
         <_>
-          <internalNodes>0 -1 266 0.00040329597</internalNodes>
-          <leafValues>0.0700994954 -0.346079826</leafValues></_>
+          <internalNodes>0 -1 334 -0.00133669679</internalNodes>
+          <leafValues>0.165270656 -0.17270869</leafValues></_>
         <_>
-          <internalNodes>0 -1 267 0.00220753904</internalNodes>
-          <leafValues>-0.0928026587 0.296819717</leafValues></_>
+          <internalNodes>0 -1 335 8.29351266e-05</internalNodes>
+          <leafValues>0.0917490497 -0.267359257</leafValues></_>
         <_>
-          <internalNodes>0 -1 268 0.000582698733</internalNodes>
-          <leafValues>-0.129798114 0.214149624</leafValues></_>
+          <internalNodes>0 -1 336 0.435057491</internalNodes>
+          <leafValues>-0.0499006435 0.464684933</leafValues></_>
         <_>
-          <internalNodes>0 -1 269 0.000683667953</internalNodes>
-          <leafValues>-0.150054783 0.192010283</leafValues></_>
+          <internalNodes>0 -1 337 -0.0396386087</internalNodes>
+          <leafValues>-0.38198781 0.0640616342</leafValues></_>
         <_>
-          <internalNodes>0 -1 270 -0.135495931</internalNodes>
-          <leafValues>-0.40883106 0.0729492828</leafValues></_>
+          <internalNodes>0 -1 338 -0.00156079349</internalNodes>
+          <leafValues>0.26906088 -0.0879250094</leafValues></_>
         <_>
-          <internalNodes>0 -1 271 0.00249505742</internalNodes>
-          <leafValues>-0.104543328 0.282343477</leafValues></_>
+          <internalNodes>0 -1 339 0.000186459438</internalNodes>
+          <leafValues>0.0671970621 -0.345908552</leafValues></_>
         <_>
-          <internalNodes>0 -1 272 -0.00395354675</internalNodes>
-          <leafValues>-0.391084164 0.0638381317</leafValues></_>
+          <internalNodes>0 -1 340 -0.57270813</internalNodes>
+          <leafValues>-0.861722231 0.0274694748</leafValues></_>
         <_>
-          <internalNodes>0 -1 273 0.000768426806</internalNodes>
-          <leafValues>-0.0734131038 0.364802629</leafValues></_>
+          <internalNodes>0 -1 341 0.0303775035</internalNodes>
+          <leafValues>-0.035530176 0.810434461</leafValues></_>
         <_>
-          <internalNodes>0 -1 274 0.00241535809</internalNodes>
-          <leafValues>0.0635686368 -0.420495361</leafValues></_>
+          <internalNodes>0 -1 342 0.114187479</internalNodes>
+          <leafValues>0.0360356867 -0.716192663</leafValues></_>
         <_>
-          <internalNodes>0 -1 275 0.00136068137</internalNodes>
-          <leafValues>-0.0822198167 0.406629235</leafValues></_>
+          <internalNodes>0 -1 343 0.0022736555</internalNodes>
+          <leafValues>0.0666183904 -0.314520538</leafValues></_>
         <_>
-          <internalNodes>0 -1 276 0.053843461</internalNodes>
-          <leafValues>0.0569341406 -0.567842424</leafValues></_>
+          <internalNodes>0 -1 344 -0.0126832528</internalNodes>
+          <leafValues>-0.316500783 0.07227844</leafValues></_>
         <_>
-          <internalNodes>0 -1 277 0.100992672</internalNodes>
-          <leafValues>0.0781275183 -0.346748739</leafValues></_>
+          <internalNodes>0 -1 345 -0.00296677416</internalNodes>
+          <leafValues>0.29320401 -0.0788023621</leafValues></_>
         <_>
-          <internalNodes>0 -1 278 -0.00520625059</internalNodes>
-          <leafValues>-0.545846164 0.042447526</leafValues></_>
+          <internalNodes>0 -1 346 -0.00187194929</internalNodes>
+          <leafValues>0.287079602 -0.07912343</leafValues></_>
         <_>
-          <internalNodes>0 -1 279 -0.00197338546</internalNodes>
-          <leafValues>0.120301254 -0.223192379</leafValues></_>
+          <internalNodes>0 -1 34 -0.00442000385</internalNodes>
+          <leafValues>-0.763289511 0.028107889</leafValues></_>
         <_>
-          <internalNodes>0 -1 280 -0.0031051212</internalNodes>
-          <leafValues>0.21405828 -0.142143503</leafValues></_>
+          <internalNodes>0 -1 157 0.090330191</internalNodes>
+          <leafValues>0.0231802221 -0.725142896</leafValues></_>
         <_>
-          <internalNodes>0 -1 281 -0.00102355238</internalNodes>
-          <leafValues>-0.241817415 0.112186886</leafValues></_>
+          <internalNodes>0 -1 347 -0.00358162075</internalNodes>
+          <leafValues>0.269749165 -0.0825499073</leafValues></_>
         <_>
-          <internalNodes>0 -1 282 -0.00394713506</internalNodes>
-          <leafValues>0.316812515 -0.103150547</leafValues></_>
+          <internalNodes>0 -1 348 0.00666250475</internalNodes>
+          <leafValues>0.069744505 -0.316263109</leafValues></_>
         <_>
-          <internalNodes>0 -1 283 -0.00242612325</internalNodes>
-          <leafValues>0.247267276 -0.116233379</leafValues></_>
+          <internalNodes>0 -1 349 -0.0562423989</internalNodes>
+          <leafValues>0.327096015 -0.0644261837</leafValues></_>
         <_>
-          <internalNodes>0 -1 284 -0.0033840742</internalNodes>
-          <leafValues>0.180662736 -0.18502444</leafValues></_>
+          <internalNodes>0 -1 350 -0.00155477528</internalNodes>
+          <leafValues>0.272946328 -0.0810596198</leafValues></_>
         <_>
-          <internalNodes>0 -1 285 0.0010542979</internalNodes>
-          <leafValues>-0.137611717 0.244113758</leafValues></_>
+          <internalNodes>0 -1 351 -0.00205774</internalNodes>
+          <leafValues>0.206475973 -0.108373128</leafValues></_>
         <_>
-          <internalNodes>0 -1 286 -0.000159948191</internalNodes>
-          <leafValues>-0.330121189 0.0881661251</leafValues></_>
+          <internalNodes>0 -1 19 -0.00160208996</internalNodes>
+          <leafValues>-0.386675447 0.0575358234</leafValues></_>
         <_>
-          <internalNodes>0 -1 287 -0.0147172809</internalNodes>
-          <leafValues>0.694289565 -0.0476956666</leafValues></_>
+          <internalNodes>0 -1 352 0.00249028252</internalNodes>
+          <leafValues>-0.0695669129 0.331817359</leafValues></_>
         <_>
-          <internalNodes>0 -1 288 -0.00567536615</internalNodes>
-          <leafValues>-0.370274633 0.102313265</leafValues></_>
+          <internalNodes>0 -1 198 -0.00101084809</internalNodes>
+          <leafValues>0.182130978 -0.135874182</leafValues></_>
         <_>
-          <internalNodes>0 -1 289 0.00077148329</internalNodes>
-          <leafValues>-0.114827655 0.312511772</leafValues></_>
+          <internalNodes>0 -1 320 -0.00329034822</internalNodes>
+          <leafValues>-0.657732666 0.034418758</leafValues></_>
         <_>
-          <internalNodes>0 -1 290 0.00133583369</internalNodes>
-          <leafValues>-0.0930609778 0.349902958</leafValues></_>
+          <internalNodes>0 -1 353 0.00296682701</internalNodes>
+          <leafValues>-0.100358345 0.215869576</leafValues></_>
         <_>
-          <internalNodes>0 -1 291 -0.00175616553</internalNodes>
-          <leafValues>0.255936116 -0.139644474</leafValues></_>
+          <internalNodes>0 -1 354 -0.00136212772</internalNodes>
+          <leafValues>-0.182796434 0.114480972</leafValues></_>
         <_>
-          <internalNodes>0 -1 292 -0.0284042507</internalNodes>
-          <leafValues>-0.528545022 0.0601738803</leafValues></_>
+          <internalNodes>0 -1 355 -0.116353989</internalNodes>
+          <leafValues>0.258138508 -0.0799467266</leafValues></_>
         <_>
-          <internalNodes>0 -1 293 -0.270348191</internalNodes>
-          <leafValues>0.774484634 -0.0479913168</leafValues></_>
+          <internalNodes>0 -1 356 0.146104738</internalNodes>
+          <leafValues>-0.0247903503 0.828258157</leafValues></_>
         <_>
-          <internalNodes>0 -1 294 0.00142988085</internalNodes>
-          <leafValues>-0.0652712509 0.445331603</leafValues></_>
+          <internalNodes>0 -1 26 0.00363907753</internalNodes>
+          <leafValues>-0.0937878639 0.230883896</leafValues></_>
         <_>
-          <internalNodes>0 -1 295 0.00145439454</internalNodes>
-          <leafValues>0.0695743859 -0.462644994</leafValues></_>
+          <internalNodes>0 -1 357 -0.000392511836</internalNodes>
+          <leafValues>-0.0974004939 0.262170047</leafValues></_>
         <_>
-          <internalNodes>0 -1 296 -0.000618131715</internalNodes>
-          <leafValues>0.310355723 -0.0924881175</leafValues></_>
+          <internalNodes>0 -1 358 -0.000123028745</internalNodes>
+          <leafValues>-0.276840657 0.073486276</leafValues></_>
         <_>
-          <internalNodes>0 -1 297 0.000817126187</internalNodes>
-          <leafValues>0.0815244615 -0.401724219</leafValues></_>
+          <internalNodes>0 -1 36 0.00296493829</internalNodes>
+          <leafValues>-0.0928574875 0.215362445</leafValues></_>
         <_>
-          <internalNodes>0 -1 298 0.00166055805</internalNodes>
-          <leafValues>-0.140261278 0.20472014</leafValues></_>
+          <internalNodes>0 -1 359 -0.000430661632</internalNodes>
+          <leafValues>0.175957516 -0.122864492</leafValues></_>
         <_>
-          <internalNodes>0 -1 299 -0.000285495771</internalNodes>
-          <leafValues>-0.435386062 0.060150221</leafValues></_>
+          <internalNodes>0 -1 360 -0.0416195616</internalNodes>
+          <leafValues>0.534013927 -0.0339021906</leafValues></_>
         <_>
-          <internalNodes>0 -1 300 0.0509288535</internalNodes>
-          <leafValues>0.0310886037 -0.776299298</leafValues></_>
+          <internalNodes>0 -1 361 -0.000227759665</internalNodes>
+          <leafValues>0.244264245 -0.0775605366</leafValues></_>
         <_>
-          <internalNodes>0 -1 64 0.000183957265</internalNodes>
-          <leafValues>-0.164445832 0.165085807</leafValues></_>
+          <internalNodes>0 -1 362 0.00364668947</internalNodes>
+          <leafValues>0.0444832928 -0.464801252</leafValues></_>
         <_>
-          <internalNodes>0 -1 301 0.00189016922</internalNodes>
-          <leafValues>-0.0705074966 0.356816381</leafValues></_>
+          <internalNodes>0 -1 363 0.0362348631</internalNodes>
+          <leafValues>0.0360072814 -0.5539518</leafValues></_>
         <_>
-          <internalNodes>0 -1 302 -0.00239315932</internalNodes>
-          <leafValues>0.18521972 -0.147112459</leafValues></_>
+          <internalNodes>0 -1 364 0.00745441671</internalNodes>
+          <leafValues>-0.0385516658 0.590301335</leafValues></_>
         <_>
-          <internalNodes>0 -1 303 -0.00335195218</internalNodes>
-          <leafValues>0.524499357 -0.0509643219</leafValues></_>
+          <internalNodes>0 -1 365 -0.00540968357</internalNodes>
+          <leafValues>-0.208436474 0.0976693258</leafValues></_>
         <_>
-          <internalNodes>0 -1 304 0.00483632647</internalNodes>
-          <leafValues>-0.0517345332 0.514561534</leafValues></_>
+          <internalNodes>0 -1 366 -0.0361060016</internalNodes>
+          <leafValues>-0.824086845 0.0240936279</leafValues></_>
         <_>
-          <internalNodes>0 -1 305 -0.000499129994</internalNodes>
-          <leafValues>0.146947429 -0.223447815</leafValues></_>
+          <internalNodes>0 -1 367 0.000948192552</internalNodes>
+          <leafValues>-0.162659183 0.129124507</leafValues></_>
         <_>
-          <internalNodes>0 -1 306 -0.00687133614</internalNodes>
-          <leafValues>0.291526884 -0.10788846</leafValues></_>
+          <internalNodes>0 -1 368 0.00397672877</internalNodes>
+          <leafValues>-0.0756617263 0.291469961</leafValues></_>
         <_>
-          <internalNodes>0 -1 307 -0.0230341144</internalNodes>
-          <leafValues>-0.552053571 0.057614807</leafValues></_>
+          <internalNodes>0 -1 369 -0.0304248221</internalNodes>
+          <leafValues>-0.42066583 0.049116686</leafValues></_>
         <_>
-          <internalNodes>0 -1 308 -0.0494328141</internalNodes>
-          <leafValues>0.168821514 -0.187424272</leafValues></_>
+          <internalNodes>0 -1 370 0.000510916754</internalNodes>
+          <leafValues>0.0649732575 -0.311835915</leafValues></_>
         <_>
-          <internalNodes>0 -1 309 0.0198518932</internalNodes>
-          <leafValues>-0.0767532811 0.400987387</leafValues></_>
+          <internalNodes>0 -1 371 0.000247106043</internalNodes>
+          <leafValues>0.0626838207 -0.29301399</leafValues></_>
         <_>
-          <internalNodes>0 -1 310 -0.0169961713</internalNodes>
-          <leafValues>0.916610181 -0.03207127</leafValues></_>
+          <internalNodes>0 -1 372 0.000168900762</internalNodes>
+          <leafValues>-0.124460593 0.161377013</leafValues></_>
         <_>
-          <internalNodes>0 -1 311 -0.0261580981</internalNodes>
-          <leafValues>-0.582840025 0.0608060099</leafValues></_>
+          <internalNodes>0 -1 330 -0.0725466385</internalNodes>
+          <leafValues>-0.326705992 0.0570359267</leafValues></_>
         <_>
-          <internalNodes>0 -1 312 -0.0324029662</internalNodes>
-          <leafValues>-0.358964086 0.0684416592</leafValues></_>
+          <internalNodes>0 -1 373 0.0400103852</internalNodes>
+          <leafValues>0.104654334 -0.228882536</leafValues></_>
         <_>
-          <internalNodes>0 -1 313 0.244049653</internalNodes>
-          <leafValues>0.0401073769 -0.783523083</leafValues></_>
+          <internalNodes>0 -1 374 0.00150786282</internalNodes>
+          <leafValues>-0.110119455 0.213981658</leafValues></_>
         <_>
-          <internalNodes>0 -1 314 -0.00518358778</internalNodes>
-          <leafValues>0.342809349 -0.0916743577</leafValues></_>
+          <internalNodes>0 -1 375 0.00123739056</internalNodes>
+          <leafValues>-0.0436467417 0.480702311</leafValues></_>
         <_>
-          <internalNodes>0 -1 315 0.000882062013</internalNodes>
-          <leafValues>-0.0979145169 0.274938464</leafValues></_>
+          <internalNodes>0 -1 376 0.00209909026</internalNodes>
+          <leafValues>0.0339753553 -0.673156083</leafValues></_>
         <_>
-          <internalNodes>0 -1 316 0.00296755088</internalNodes>
-          <leafValues>0.0396359153 -0.719566166</leafValues></_>
+          <internalNodes>0 -1 114 0.00472197495</internalNodes>
+          <leafValues>-0.0753222927 0.286650658</leafValues></_>
         <_>
-          <internalNodes>0 -1 317 0.0122592058</internalNodes>
-          <leafValues>0.0882408619 -0.292308241</leafValues></_>
+          <internalNodes>0 -1 114 -0.0239263345</internalNodes>
+          <leafValues>0.563929617 -0.0423745066</leafValues></_>
+        <_>
+          <internalNodes>0 -1 4 -0.031054832</internalNodes>
+          <leafValues>-0.42656678 0.0477970392</leafValues></_>
+        <_>
+          <internalNodes>0 -1 377 -0.0778979585</internalNodes>
+          <leafValues>0.595019996 -0.0458737612</leafValues></_>
+        <_>
+          <internalNodes>0 -1 378 0.00162259722</internalNodes>
+          <leafValues>0.0608476214 -0.352296203</leafValues></_>
+        <_>
+          <internalNodes>0 -1 379 0.000561544555</internalNodes>
+          <leafValues>-0.0923961177 0.216544554</leafValues></_>
+        <_>
+          <internalNodes>0 -1 380 -0.0473013967</internalNodes>
+          <leafValues>0.421455175 -0.0434297062</leafValues></_>
+        <_>
+          <internalNodes>0 -1 251 0.00118403917</internalNodes>
+          <leafValues>-0.0575889274 0.332179189</leafValues></_>
+        <_>
+          <internalNodes>0 -1 131 -0.000889237737</internalNodes>
+          <leafValues>0.191211745 -0.108523376</leafValues></_>
+        <_>
+          <internalNodes>0 -1 381 -0.000455335889</internalNodes>
+          <leafValues>0.107815363 -0.205527857</leafValues></_>
+        <_>
+          <internalNodes>0 -1 382 -0.100360498</internalNodes>
+          <leafValues>-0.305698395 0.0764096305</leafValues></_>
+        <_>
+          <internalNodes>0 -1 383 0.00373058487</internalNodes>
+          <leafValues>-0.103001237 0.20405665</leafValues></_>
+        <_>
+          <internalNodes>0 -1 384 -0.0197029691</internalNodes>
+          <leafValues>0.140281364 -0.156159207</leafValues></_>
+        <_>
+          <internalNodes>0 -1 385 -0.0055191908</internalNodes>
+          <leafValues>0.260568827 -0.0971497223</leafValues></_>
+        <_>
+          <internalNodes>0 -1 386 -0.026289843</internalNodes>
+          <leafValues>-0.62634027 0.0317685641</leafValues></_>
+        <_>
+          <internalNodes>0 -1 330 -0.0430434868</internalNodes>
+          <leafValues>-0.224983051 0.0861774087</leafValues></_>
+        <_>
+          <internalNodes>0 -1 387 -0.259784073</internalNodes>
+          <leafValues>0.460687429 -0.0492317267</leafValues></_>
+        <_>
+          <internalNodes>0 -1 388 -0.00056063151</internalNodes>
+          <leafValues>0.204100594 -0.0978190377</leafValues></_>
+        <_>
+          <internalNodes>0 -1 389 0.0747210532</internalNodes>
+          <leafValues>0.0553500615 -0.3947106</leafValues></_>
+        <_>
+          <internalNodes>0 -1 390 0.00634818431</internalNodes>
+          <leafValues>0.0417082012 -0.457310498</leafValues></_>
+        <_>
+          <internalNodes>0 -1 391 0.000878419552</internalNodes>
+          <leafValues>-0.0620879568 0.360115051</leafValues></_>
+        <_>
+          <internalNodes>0 -1 392 0.016912654</internalNodes>
+          <leafValues>-0.0418768898 0.473143399</leafValues></_>
+        <_>
+          <internalNodes>0 -1 291 -0.0222652834</internalNodes>
+          <leafValues>-0.38613379 0.0527880862</leafValues></_>
+        <_>
+          <internalNodes>0 -1 154 0.0032924572</internalNodes>
+          <leafValues>-0.0548780784 0.360649586</leafValues></_>
+        <_>
+          <internalNodes>0 -1 309 0.000638559228</internalNodes>
+          <leafValues>0.114173882 -0.170898229</leafValues></_>
+        <_>
+          <internalNodes>0 -1 393 -0.000781790179</internalNodes>
+          <leafValues>0.326451659 -0.0652625486</leafValues></_>
+        <_>
+          <internalNodes>0 -1 394 -0.0712295324</internalNodes>
+          <leafValues>0.19006528 -0.126818955</leafValues></_>
+        <_>
+          <internalNodes>0 -1 395 0.000114653536</internalNodes>
+          <leafValues>0.0834505036 -0.259936363</leafValues></_>
+        <_>
+          <internalNodes>0 -1 396 -0.00494063459</internalNodes>
+          <leafValues>-0.446663141 0.0445855781</leafValues></_>
+        <_>
+          <internalNodes>0 -1 397 0.000787120545</internalNodes>
+          <leafValues>-0.0813675299 0.272765487</leafValues></_>
+        <_>
+          <internalNodes>0 -1 398 -0.173065037</internalNodes>
+          <leafValues>-0.422445357 0.0443626568</leafValues></_>
+        <_>
+          <internalNodes>0 -1 399 0.0991186947</internalNodes>
+          <leafValues>-0.0258069132 0.938735306</leafValues></_>
+        <_>
+          <internalNodes>0 -1 400 -0.000179815965</internalNodes>
+          <leafValues>0.134627059 -0.152086705</leafValues></_>
+        <_>
+          <internalNodes>0 -1 401 0.00132150925</internalNodes>
+          <leafValues>-0.0791947022 0.229815945</leafValues></_>
+        <_>
+          <internalNodes>0 -1 402 0.0052660238</internalNodes>
+          <leafValues>0.0729137659 -0.254314512</leafValues></_>
+        <_>
+          <internalNodes>0 -1 403 0.00157855276</internalNodes>
+          <leafValues>-0.0541849583 0.344313592</leafValues></_>
+        <_>
+          <internalNodes>0 -1 404 -0.00364229432</internalNodes>
+          <leafValues>-0.460774451 0.0429499932</leafValues></_>
+        <_>
+          <internalNodes>0 -1 405 -0.00218375539</internalNodes>
+          <leafValues>0.171380371 -0.114039943</leafValues></_>
+        <_>
+          <internalNodes>0 -1 406 0.0024265165</internalNodes>
+          <leafValues>-0.0768585131 0.266569704</leafValues></_>
+        <_>
+          <internalNodes>0 -1 407 -0.00805665087</internalNodes>
+          <leafValues>-0.811567545 0.0245328899</leafValues></_>
+        <_>
+          <internalNodes>0 -1 408 0.000490538077</internalNodes>
+          <leafValues>-0.138932049 0.136637509</leafValues></_>
+        <_>
+          <internalNodes>0 -1 409 0.0103359567</internalNodes>
+          <leafValues>-0.0530874208 0.392840177</leafValues></_>
+        <_>
+          <internalNodes>0 -1 410 -0.00439057779</internalNodes>
+          <leafValues>0.137027398 -0.179327369</leafValues></_>
+        <_>
+          <internalNodes>0 -1 411 -0.0344834849</internalNodes>
+          <leafValues>0.490752727 -0.0481921174</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
     <_>
       <rects>
-        <_>8 3 5 12 -1.</_>
-        <_>8 7 5 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 9 10 2 -1.</_>
-        <_>5 9 5 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 6 21 5 -1.</_>
-        <_>14 6 7 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 6 6 7 -1.</_>
-        <_>24 6 2 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 7 21 12 -1.</_>
-        <_>2 11 21 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 6 15 1 -1.</_>
-        <_>5 6 5 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>21 12 6 4 -1.</_>
-        <_>23 12 2 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 14 24 10 -1.</_>
-        <_>3 19 24 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 16 2 8 -1.</_>
-        <_>11 20 2 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 3 3 7 -1.</_>
-        <_>13 3 1 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 2 18 15 -1.</_>
-        <_>9 7 18 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 4 6 8 -1.</_>
-        <_>5 4 2 8 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 13 6 5 -1.</_>
-        <_>23 13 3 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 20 4 4 -1.</_>
-        <_>13 22 4 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 0 23 9 -1.</_>
-        <_>3 3 23 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 9 6 1 -1.</_>
-        <_>18 9 2 1 3.</_>
+        <_>12 2 8 15 -1.</_>
+        <_>12 7 8 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1188,110 +1449,20 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 0 1 24 -1.</_>
-        <_>10 12 1 12 2.</_>
+        <_>15 9 12 2 -1.</_>
+        <_>21 9 6 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 5 27 4 -1.</_>
-        <_>9 5 9 4 3.</_>
+        <_>22 6 6 7 -1.</_>
+        <_>24 6 2 7 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 2 17 9 -1.</_>
-        <_>2 5 17 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 4 10 12 -1.</_>
-        <_>10 8 10 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 7 12 1 -1.</_>
-        <_>21 7 6 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 10 6 5 -1.</_>
-        <_>5 10 3 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 16 3 8 -1.</_>
-        <_>15 20 3 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 5 3 6 -1.</_>
-        <_>8 8 3 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 15 3 8 -1.</_>
-        <_>17 19 3 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 3 18 10 -1.</_>
-        <_>7 3 6 10 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 2 12 6 -1.</_>
-        <_>16 5 12 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 12 6 3 -1.</_>
-        <_>4 12 2 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 9 2 6 -1.</_>
-        <_>17 11 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 6 7 12 -1.</_>
-        <_>11 10 7 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 14 17 6 -1.</_>
-        <_>5 16 17 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 1 3 13 -1.</_>
-        <_>14 1 1 13 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 4 12 7 -1.</_>
-        <_>20 4 4 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 14 26 6 -1.</_>
-        <_>1 16 26 2 3.</_>
+        <_>0 10 9 6 -1.</_>
+        <_>3 10 3 6 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1302,74 +1473,74 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 2 12 22 -1.</_>
-        <_>16 2 4 22 3.</_>
+        <_>5 9 6 10 -1.</_>
+        <_>8 9 3 10 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>23 8 4 7 -1.</_>
-        <_>25 8 2 7 2.</_>
+        <_>6 20 17 4 -1.</_>
+        <_>6 22 17 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 21 4 3 -1.</_>
-        <_>12 22 4 1 3.</_>
+        <_>17 0 6 6 -1.</_>
+        <_>17 3 6 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 2 2 8 -1.</_>
-        <_>10 6 2 4 2.</_>
+        <_>9 16 10 6 -1.</_>
+        <_>9 18 10 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 15 9 5 -1.</_>
-        <_>6 15 3 5 3.</_>
+        <_>0 4 6 8 -1.</_>
+        <_>2 4 2 8 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>7 15 4 5 -1.</_>
-        <_>9 15 2 5 2.</_>
+        <_>3 11 17 9 -1.</_>
+        <_>3 14 17 3 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 4 3 5 -1.</_>
-        <_>13 4 1 5 3.</_>
+        <_>10 4 7 6 -1.</_>
+        <_>10 6 7 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 12 20 -1.</_>
-        <_>6 0 6 20 2.</_>
+        <_>7 1 6 8 -1.</_>
+        <_>7 5 6 4 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 6 10 3 -1.</_>
-        <_>5 6 5 3 2.</_>
+        <_>3 14 23 10 -1.</_>
+        <_>3 19 23 5 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 19 20 3 -1.</_>
-        <_>4 20 20 1 3.</_>
+        <_>14 16 2 8 -1.</_>
+        <_>14 20 2 4 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 3 8 4 -1.</_>
-        <_>9 5 8 2 2.</_>
+        <_>18 7 10 2 -1.</_>
+        <_>23 7 5 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 0 5 8 -1.</_>
-        <_>11 4 5 4 2.</_>
+        <_>13 6 4 12 -1.</_>
+        <_>13 10 4 4 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1380,44 +1551,45 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 18 18 3 -1.</_>
-        <_>5 19 18 1 3.</_>
+        <_>11 3 3 10 -1.</_>
+        <_>12 3 1 10 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 15 7 6 -1.</_>
-        <_>17 18 7 3 2.</_>
+        <_>23 12 4 2 -1.</_>
+        <_>25 12 2 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 15 4 4 -1.</_>
-        <_>15 17 4 2 2.</_>
+        <_>1 2 12 18 -1.</_>
+        <_>5 2 4 18 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 4 11 10 -1.</_>
-        <_>9 9 11 5 2.</_>
+        <_>16 16 6 4 -1.</_>
+        <_>16 16 3 2 2.</_>
+        <_>19 18 3 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 7 3 14 -1.</_>
-        <_>2 7 1 14 3.</_>
+        <_>9 3 8 4 -1.</_>
+        <_>9 5 8 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 9 14 10 -1.</_>
-        <_>15 9 7 10 2.</_>
+        <_>7 2 17 6 -1.</_>
+        <_>7 5 17 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 8 1 6 -1.</_>
-        <_>9 10 1 2 3.</_>
+        <_>6 4 12 19 -1.</_>
+        <_>10 4 4 19 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1428,8 +1600,104 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 9 14 3 -1.</_>
-        <_>21 9 7 3 2.</_>
+        <_>17 9 6 2 -1.</_>
+        <_>20 9 3 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 10 2 -1.</_>
+        <_>5 9 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 15 8 2 -1.</_>
+        <_>7 15 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 10 18 -1.</_>
+        <_>9 9 10 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 18 5 -1.</_>
+        <_>16 4 6 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 4 3 -1.</_>
+        <_>3 11 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 15 5 4 -1.</_>
+        <_>6 17 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 6 6 -1.</_>
+        <_>13 5 2 6 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 27 9 -1.</_>
+        <_>0 10 27 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 12 2 6 -1.</_>
+        <_>15 15 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 18 4 6 -1.</_>
+        <_>13 20 4 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 21 7 2 -1.</_>
+        <_>11 22 7 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 8 2 4 -1.</_>
+        <_>27 8 1 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 3 7 9 -1.</_>
+        <_>9 6 7 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 17 8 2 -1.</_>
+        <_>20 17 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 0 10 23 -1.</_>
+        <_>23 0 5 23 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 27 7 -1.</_>
+        <_>9 4 9 7 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1440,20 +1708,206 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>9 16 3 8 -1.</_>
+        <_>9 20 3 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 15 3 6 -1.</_>
+        <_>12 18 3 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 11 9 6 -1.</_>
+        <_>21 11 3 6 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 10 18 6 -1.</_>
+        <_>3 12 18 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 2 13 12 -1.</_>
+        <_>10 6 13 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 2 24 14 -1.</_>
+        <_>12 2 8 14 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 10 10 2 -1.</_>
+        <_>5 10 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 4 3 5 -1.</_>
+        <_>13 4 1 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 7 9 -1.</_>
+        <_>11 5 7 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 12 6 4 -1.</_>
+        <_>3 12 3 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 19 12 3 -1.</_>
+        <_>7 20 12 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 1 1 12 -1.</_>
+        <_>18 7 1 6 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 7 6 -1.</_>
+        <_>9 7 7 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 15 12 6 -1.</_>
+        <_>10 17 12 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 18 8 -1.</_>
+        <_>7 5 6 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 13 2 4 -1.</_>
+        <_>11 15 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 6 12 -1.</_>
+        <_>11 7 6 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 13 22 2 -1.</_>
+        <_>15 13 11 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 16 8 8 -1.</_>
+        <_>20 20 8 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 20 7 3 -1.</_>
+        <_>9 21 7 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 5 15 9 -1.</_>
+        <_>5 8 15 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 10 5 -1.</_>
+        <_>9 3 5 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 2 6 -1.</_>
+        <_>14 3 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 8 6 -1.</_>
+        <_>11 3 8 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 15 9 1 -1.</_>
+        <_>3 15 3 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 11 1 6 -1.</_>
+        <_>11 14 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>14 2 3 12 -1.</_>
         <_>15 2 1 12 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 9 6 6 -1.</_>
-        <_>23 9 3 6 2.</_>
+        <_>9 7 9 9 -1.</_>
+        <_>9 10 9 3 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 2 2 6 -1.</_>
-        <_>15 5 2 3 2.</_>
+        <_>0 2 24 18 -1.</_>
+        <_>8 2 8 18 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 1 3 13 -1.</_>
+        <_>14 1 1 13 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 3 10 -1.</_>
+        <_>25 7 1 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 13 15 8 -1.</_>
+        <_>11 13 5 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 14 4 2 -1.</_>
+        <_>3 14 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 22 1 2 -1.</_>
+        <_>25 23 1 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1464,56 +1918,580 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 3 3 10 -1.</_>
-        <_>12 3 1 10 3.</_>
+        <_>5 0 23 6 -1.</_>
+        <_>5 2 23 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 10 2 3 -1.</_>
-        <_>27 10 1 3 2.</_>
+        <_>12 3 3 7 -1.</_>
+        <_>13 3 1 7 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 15 15 2 -1.</_>
-        <_>1 16 15 1 2.</_>
+        <_>12 21 6 3 -1.</_>
+        <_>12 22 6 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>4 23 2 1 -1.</_>
-        <_>5 23 1 1 2.</_>
+        <_>8 8 1 6 -1.</_>
+        <_>8 10 1 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 20 10 3 -1.</_>
-        <_>6 20 5 3 2.</_>
+        <_>4 19 20 3 -1.</_>
+        <_>4 20 20 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 0 24 22 -1.</_>
-        <_>9 0 8 22 3.</_>
+        <_>14 9 14 3 -1.</_>
+        <_>21 9 7 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 6 14 6 -1.</_>
-        <_>8 8 14 2 3.</_>
+        <_>10 4 7 3 -1.</_>
+        <_>10 5 7 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>17 14 8 2 -1.</_>
-        <_>21 14 4 2 2.</_>
+        <_>16 15 3 4 -1.</_>
+        <_>16 17 3 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>14 9 2 1 -1.</_>
-        <_>15 9 1 1 2.</_>
+        <_>14 16 5 2 -1.</_>
+        <_>14 17 5 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 22 2 2 -1.</_>
+        <_>15 23 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 9 2 10 -1.</_>
+        <_>27 9 1 10 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 4 3 3 -1.</_>
+        <_>14 4 1 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 10 4 2 -1.</_>
+        <_>23 10 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 2 12 6 -1.</_>
+        <_>6 4 12 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 1 2 -1.</_>
+        <_>0 5 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 5 6 8 -1.</_>
+        <_>9 9 6 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 18 21 3 -1.</_>
+        <_>6 19 21 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 12 2 -1.</_>
+        <_>6 5 12 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 13 4 4 -1.</_>
+        <_>4 13 2 2 2.</_>
+        <_>6 15 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 5 10 6 -1.</_>
+        <_>10 7 10 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 15 10 4 -1.</_>
+        <_>5 15 5 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 18 1 6 -1.</_>
+        <_>21 21 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 2 7 -1.</_>
+        <_>1 7 1 7 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 6 2 -1.</_>
+        <_>13 6 2 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 14 3 1 -1.</_>
+        <_>24 14 1 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 9 6 1 -1.</_>
+        <_>9 9 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 9 2 2 -1.</_>
+        <_>11 9 1 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 0 23 9 -1.</_>
+        <_>3 3 23 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 1 10 -1.</_>
+        <_>18 7 1 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 13 5 4 -1.</_>
+        <_>18 15 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 22 12 2 -1.</_>
+        <_>10 22 6 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 22 3 2 -1.</_>
+        <_>8 23 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 8 15 3 -1.</_>
+        <_>17 8 5 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 14 6 5 -1.</_>
+        <_>4 14 2 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 6 9 3 -1.</_>
+        <_>18 6 3 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 2 3 10 -1.</_>
+        <_>16 2 1 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 20 18 3 -1.</_>
+        <_>5 21 18 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 15 15 5 -1.</_>
+        <_>11 15 5 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 8 3 10 -1.</_>
+        <_>12 13 3 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 26 16 -1.</_>
+        <_>1 13 26 8 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 21 20 3 -1.</_>
+        <_>14 21 10 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 22 16 2 -1.</_>
+        <_>15 22 8 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 18 15 1 -1.</_>
+        <_>7 18 5 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 11 6 -1.</_>
+        <_>4 2 11 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 13 5 4 -1.</_>
+        <_>6 15 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 6 14 -1.</_>
+        <_>2 6 2 14 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 21 16 3 -1.</_>
+        <_>0 22 16 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 1 6 6 -1.</_>
+        <_>22 4 6 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 4 4 -1.</_>
+        <_>12 5 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 17 6 4 -1.</_>
+        <_>13 19 6 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 8 2 6 -1.</_>
+        <_>18 11 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 15 8 2 -1.</_>
+        <_>21 15 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 21 1 3 -1.</_>
+        <_>0 22 1 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 12 4 2 -1.</_>
+        <_>26 12 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 13 18 4 -1.</_>
+        <_>16 13 6 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 3 3 -1.</_>
+        <_>12 5 1 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 13 6 -1.</_>
+        <_>8 5 13 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 7 4 9 -1.</_>
+        <_>7 7 2 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 18 3 4 -1.</_>
+        <_>17 20 3 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 9 2 1 -1.</_>
+        <_>10 9 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 7 3 14 -1.</_>
+        <_>2 7 1 14 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 27 2 -1.</_>
+        <_>9 0 9 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 7 27 8 -1.</_>
+        <_>10 7 9 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 13 6 4 -1.</_>
+        <_>11 15 6 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 10 19 6 -1.</_>
+        <_>6 12 19 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 17 8 3 -1.</_>
+        <_>11 18 8 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 10 2 1 -1.</_>
+        <_>16 10 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 6 6 7 -1.</_>
+        <_>14 6 2 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 11 2 6 -1.</_>
+        <_>23 11 1 6 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 9 6 1 -1.</_>
+        <_>18 9 2 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 12 11 2 -1.</_>
+        <_>9 13 11 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 19 6 2 -1.</_>
+        <_>6 19 3 1 2.</_>
+        <_>9 20 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 2 1 2 -1.</_>
+        <_>27 3 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 9 1 6 -1.</_>
+        <_>8 12 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 21 4 3 -1.</_>
+        <_>12 22 4 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 1 16 6 -1.</_>
+        <_>7 4 16 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 28 18 -1.</_>
+        <_>0 6 28 6 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 18 24 6 -1.</_>
+        <_>2 21 24 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 6 3 10 -1.</_>
+        <_>25 6 1 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 1 2 2 -1.</_>
+        <_>0 2 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 13 2 4 -1.</_>
+        <_>2 13 1 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 14 2 4 -1.</_>
+        <_>26 14 1 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 11 4 2 -1.</_>
+        <_>2 11 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 18 8 3 -1.</_>
+        <_>11 19 8 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 5 4 8 -1.</_>
+        <_>2 5 2 8 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 7 8 -1.</_>
+        <_>11 6 7 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 13 15 5 -1.</_>
+        <_>18 13 5 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 13 6 11 -1.</_>
+        <_>20 13 2 11 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 18 2 -1.</_>
+        <_>4 1 18 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 16 2 8 -1.</_>
+        <_>11 20 2 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 14 2 3 -1.</_>
+        <_>14 15 2 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 2 11 -1.</_>
+        <_>17 4 1 11 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 12 5 -1.</_>
+        <_>18 2 4 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 9 6 6 -1.</_>
+        <_>12 11 6 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 0 5 24 -1.</_>
+        <_>14 12 5 12 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 20 2 4 -1.</_>
+        <_>26 22 2 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1524,8 +2502,377 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 15 3 6 -1.</_>
-        <_>12 18 3 3 2.</_>
+        <_>9 19 3 4 -1.</_>
+        <_>9 21 3 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 27 11 -1.</_>
+        <_>10 1 9 11 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>23 12 4 2 -1.</_>
+        <_>23 13 4 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 9 10 15 -1.</_>
+        <_>6 9 5 15 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 14 18 4 -1.</_>
+        <_>13 14 6 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 21 1 3 -1.</_>
+        <_>26 22 1 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 0 1 6 -1.</_>
+        <_>12 3 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 7 17 6 -1.</_>
+        <_>10 9 17 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 14 10 2 -1.</_>
+        <_>18 14 5 1 2.</_>
+        <_>23 15 5 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 9 3 1 -1.</_>
+        <_>11 9 1 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 14 6 3 -1.</_>
+        <_>19 14 3 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 3 6 7 -1.</_>
+        <_>13 3 2 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 15 5 4 -1.</_>
+        <_>7 17 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 12 6 8 -1.</_>
+        <_>21 12 2 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 2 8 2 -1.</_>
+        <_>23 2 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 6 10 2 -1.</_>
+        <_>22 6 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 16 3 6 -1.</_>
+        <_>16 18 3 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 10 22 14 -1.</_>
+        <_>16 10 11 14 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 21 2 2 -1.</_>
+        <_>2 22 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 21 20 2 -1.</_>
+        <_>5 22 20 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 0 1 9 -1.</_>
+        <_>27 3 1 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 9 2 8 -1.</_>
+        <_>1 9 1 8 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 6 1 6 -1.</_>
+        <_>21 9 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 3 6 -1.</_>
+        <_>8 8 3 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 1 2 9 -1.</_>
+        <_>10 4 2 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 1 6 1 -1.</_>
+        <_>16 1 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 2 3 7 -1.</_>
+        <_>11 2 1 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 7 9 1 -1.</_>
+        <_>7 7 3 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 8 15 2 -1.</_>
+        <_>5 8 5 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 1 2 2 -1.</_>
+        <_>16 1 1 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 8 7 2 -1.</_>
+        <_>16 9 7 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 19 6 4 -1.</_>
+        <_>24 19 2 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 4 10 3 -1.</_>
+        <_>9 5 10 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 10 4 6 -1.</_>
+        <_>3 10 2 3 2.</_>
+        <_>5 13 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 16 5 6 -1.</_>
+        <_>16 19 5 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 16 4 4 -1.</_>
+        <_>16 18 4 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 8 9 -1.</_>
+        <_>11 9 8 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 7 14 10 -1.</_>
+        <_>1 7 7 5 2.</_>
+        <_>8 12 7 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 2 14 6 -1.</_>
+        <_>7 4 14 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 7 27 14 -1.</_>
+        <_>0 14 27 7 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 22 1 2 -1.</_>
+        <_>3 23 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 22 4 2 -1.</_>
+        <_>11 23 4 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 21 2 3 -1.</_>
+        <_>26 22 2 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 27 19 -1.</_>
+        <_>10 0 9 19 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 9 3 2 -1.</_>
+        <_>19 10 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 19 6 4 -1.</_>
+        <_>5 19 3 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 9 3 6 -1.</_>
+        <_>18 9 1 6 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 0 5 10 -1.</_>
+        <_>13 5 5 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 10 3 5 -1.</_>
+        <_>9 10 1 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 6 10 3 -1.</_>
+        <_>5 6 5 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 8 12 7 -1.</_>
+        <_>7 8 6 7 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 20 9 3 -1.</_>
+        <_>21 20 3 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 0 18 1 -1.</_>
+        <_>18 0 9 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 13 12 3 -1.</_>
+        <_>10 13 4 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 4 12 7 -1.</_>
+        <_>20 4 4 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 4 12 11 -1.</_>
+        <_>12 4 4 11 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 7 9 2 -1.</_>
+        <_>10 7 3 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 1 3 13 -1.</_>
+        <_>10 1 1 13 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 12 3 4 -1.</_>
+        <_>14 14 3 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 8 5 9 -1.</_>
+        <_>11 11 5 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 2 1 -1.</_>
+        <_>12 2 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 21 5 -1.</_>
+        <_>14 6 7 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1537,355 +2884,20 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 12 3 8 -1.</_>
-        <_>12 16 3 4 2.</_>
+        <_>18 19 4 3 -1.</_>
+        <_>18 20 4 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 12 6 4 -1.</_>
-        <_>10 14 6 2 2.</_>
+        <_>7 0 13 4 -1.</_>
+        <_>7 2 13 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 7 3 9 -1.</_>
-        <_>12 10 3 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 6 6 7 -1.</_>
-        <_>14 6 2 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 9 2 8 -1.</_>
-        <_>1 9 1 8 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 20 17 2 -1.</_>
-        <_>2 21 17 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 8 6 2 -1.</_>
-        <_>8 8 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 7 3 7 -1.</_>
-        <_>11 7 1 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 8 14 9 -1.</_>
-        <_>9 11 14 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 15 6 2 -1.</_>
-        <_>22 15 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 2 1 2 -1.</_>
-        <_>27 3 1 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 2 7 9 -1.</_>
-        <_>11 5 7 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 16 2 8 -1.</_>
-        <_>14 20 2 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 21 2 3 -1.</_>
-        <_>26 22 2 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 1 9 6 -1.</_>
-        <_>9 3 9 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 2 5 12 -1.</_>
-        <_>12 8 5 6 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 20 19 3 -1.</_>
-        <_>6 21 19 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 2 6 19 -1.</_>
-        <_>24 2 2 19 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 6 10 2 -1.</_>
-        <_>22 6 5 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 17 3 4 -1.</_>
-        <_>11 19 3 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 14 8 4 -1.</_>
-        <_>4 14 4 2 2.</_>
-        <_>8 16 4 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 14 24 -1.</_>
-        <_>6 12 14 12 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 8 21 2 -1.</_>
-        <_>7 8 7 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 2 12 8 -1.</_>
-        <_>9 2 4 8 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 4 16 20 -1.</_>
-        <_>16 4 8 20 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 9 14 5 -1.</_>
-        <_>19 9 7 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 18 4 4 -1.</_>
-        <_>22 18 2 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 11 16 4 -1.</_>
-        <_>12 11 8 2 2.</_>
-        <_>20 13 8 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 14 4 2 -1.</_>
-        <_>3 14 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 3 11 12 -1.</_>
-        <_>10 7 11 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 9 6 8 -1.</_>
-        <_>5 9 3 4 2.</_>
-        <_>8 13 3 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 5 6 6 -1.</_>
-        <_>13 5 2 6 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 9 2 1 -1.</_>
-        <_>10 9 1 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 9 3 2 -1.</_>
-        <_>19 10 3 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 3 3 10 -1.</_>
-        <_>16 3 1 10 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 14 2 2 -1.</_>
-        <_>25 14 1 1 2.</_>
-        <_>26 15 1 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 7 6 2 -1.</_>
-        <_>16 8 6 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 22 4 2 -1.</_>
-        <_>11 23 4 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 0 2 6 -1.</_>
-        <_>14 3 2 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 6 9 3 -1.</_>
-        <_>18 6 3 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 1 6 -1.</_>
-        <_>0 5 1 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 9 26 6 -1.</_>
-        <_>2 11 26 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 12 3 4 -1.</_>
-        <_>16 14 3 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 7 24 6 -1.</_>
-        <_>12 7 8 6 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 16 18 8 -1.</_>
-        <_>10 20 18 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 18 1 6 -1.</_>
-        <_>12 21 1 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 0 12 10 -1.</_>
-        <_>15 0 4 10 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 9 8 -1.</_>
-        <_>3 1 3 8 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 22 5 2 -1.</_>
-        <_>1 23 5 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 15 19 9 -1.</_>
-        <_>5 18 19 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 16 3 2 -1.</_>
-        <_>13 17 3 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 22 22 -1.</_>
-        <_>0 0 11 11 2.</_>
-        <_>11 11 11 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 13 2 3 -1.</_>
-        <_>27 13 1 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 3 3 8 -1.</_>
-        <_>15 3 1 8 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 22 18 2 -1.</_>
-        <_>16 22 9 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 19 9 3 -1.</_>
-        <_>15 20 9 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 22 16 2 -1.</_>
-        <_>13 22 8 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 17 6 4 -1.</_>
-        <_>8 17 3 4 2.</_>
+        <_>11 22 16 2 -1.</_>
+        <_>11 23 16 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -1896,373 +2908,44 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>25 3 3 12 -1.</_>
-        <_>25 7 3 4 3.</_>
+        <_>9 8 1 6 -1.</_>
+        <_>9 10 1 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 20 2 4 -1.</_>
-        <_>26 22 2 2 2.</_>
+        <_>2 8 18 2 -1.</_>
+        <_>2 9 18 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 15 4 4 -1.</_>
-        <_>24 15 2 2 2.</_>
-        <_>26 17 2 2 2.</_>
+        <_>21 0 6 16 -1.</_>
+        <_>21 8 6 8 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 14 6 5 -1.</_>
-        <_>4 14 2 5 3.</_>
+        <_>13 1 1 8 -1.</_>
+        <_>13 5 1 4 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 13 9 3 -1.</_>
-        <_>4 13 3 3 3.</_>
+        <_>22 11 6 5 -1.</_>
+        <_>25 11 3 5 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>8 7 13 6 -1.</_>
-        <_>8 9 13 2 3.</_>
+        <_>3 1 1 6 -1.</_>
+        <_>3 4 1 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 8 8 6 -1.</_>
-        <_>10 10 8 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 24 7 -1.</_>
-        <_>8 2 8 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 14 6 -1.</_>
-        <_>7 1 7 6 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 19 12 3 -1.</_>
-        <_>9 20 12 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 3 3 13 -1.</_>
-        <_>21 3 1 13 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 0 12 7 -1.</_>
-        <_>20 0 4 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 2 14 6 -1.</_>
-        <_>8 5 14 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 17 4 5 -1.</_>
-        <_>20 17 2 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 4 1 -1.</_>
-        <_>2 0 2 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 8 7 2 -1.</_>
-        <_>16 9 7 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 10 10 9 -1.</_>
-        <_>22 10 5 9 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 21 6 3 -1.</_>
-        <_>12 22 6 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 5 21 2 -1.</_>
-        <_>12 5 7 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 5 10 6 -1.</_>
-        <_>10 7 10 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 8 7 6 -1.</_>
-        <_>12 11 7 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 12 4 2 -1.</_>
-        <_>26 12 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 7 2 7 -1.</_>
-        <_>2 7 1 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 13 4 4 -1.</_>
-        <_>10 15 4 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 22 2 2 -1.</_>
-        <_>15 23 2 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 3 7 3 -1.</_>
-        <_>0 4 7 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 6 10 2 -1.</_>
-        <_>16 7 10 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 0 15 4 -1.</_>
-        <_>6 2 15 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 4 10 8 -1.</_>
-        <_>6 4 5 8 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 10 2 1 -1.</_>
-        <_>16 10 1 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 9 6 4 -1.</_>
-        <_>1 9 3 2 2.</_>
-        <_>4 11 3 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 6 11 10 -1.</_>
-        <_>2 11 11 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 7 22 1 -1.</_>
-        <_>16 7 11 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 16 4 4 -1.</_>
-        <_>8 16 2 2 2.</_>
-        <_>10 18 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 7 3 1 -1.</_>
-        <_>14 7 1 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 10 8 1 -1.</_>
-        <_>19 10 4 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 2 18 16 -1.</_>
-        <_>11 2 6 16 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 10 6 2 -1.</_>
-        <_>10 10 3 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 2 2 -1.</_>
-        <_>0 1 2 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>24 6 3 10 -1.</_>
-        <_>25 6 1 10 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 6 12 -1.</_>
-        <_>0 4 6 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 2 3 7 -1.</_>
-        <_>11 2 1 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 14 3 2 -1.</_>
-        <_>2 14 1 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 10 24 14 -1.</_>
-        <_>4 10 12 7 2.</_>
-        <_>16 17 12 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 21 1 3 -1.</_>
-        <_>0 22 1 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 12 11 2 -1.</_>
-        <_>9 13 11 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 0 6 9 -1.</_>
-        <_>22 3 6 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>2 21 20 2 -1.</_>
-        <_>12 21 10 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 20 9 3 -1.</_>
-        <_>10 21 9 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 22 16 2 -1.</_>
-        <_>15 22 8 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 28 18 -1.</_>
-        <_>0 6 28 6 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 2 8 6 -1.</_>
-        <_>7 4 8 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 2 13 22 -1.</_>
-        <_>7 13 13 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 1 14 -1.</_>
-        <_>0 7 1 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 0 12 3 -1.</_>
-        <_>6 0 6 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 12 2 4 -1.</_>
-        <_>26 12 1 2 2.</_>
-        <_>27 14 1 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 5 3 2 -1.</_>
-        <_>14 5 1 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 16 12 6 -1.</_>
-        <_>8 18 12 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 19 16 3 -1.</_>
-        <_>3 20 16 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 0 6 14 -1.</_>
-        <_>17 7 6 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 9 24 3 -1.</_>
-        <_>3 10 24 1 3.</_>
+        <_>1 2 9 4 -1.</_>
+        <_>4 2 3 4 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -2274,380 +2957,38 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>15 5 1 9 -1.</_>
-        <_>15 8 1 3 3.</_>
+        <_>15 21 5 3 -1.</_>
+        <_>15 22 5 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 2 16 12 -1.</_>
-        <_>3 6 16 4 3.</_>
+        <_>0 5 21 7 -1.</_>
+        <_>7 5 7 7 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 11 2 5 -1.</_>
-        <_>25 11 1 5 2.</_>
+        <_>8 22 18 2 -1.</_>
+        <_>17 22 9 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 9 24 6 -1.</_>
-        <_>8 9 8 6 3.</_>
+        <_>3 21 24 3 -1.</_>
+        <_>15 21 12 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 15 6 2 -1.</_>
-        <_>11 16 6 1 2.</_>
+        <_>2 20 21 2 -1.</_>
+        <_>2 21 21 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 0 22 2 -1.</_>
-        <_>2 1 22 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>26 1 1 2 -1.</_>
-        <_>26 2 1 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 10 2 11 -1.</_>
-        <_>1 10 1 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 4 11 8 -1.</_>
-        <_>9 8 11 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 16 12 2 -1.</_>
-        <_>19 16 4 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 16 2 6 -1.</_>
-        <_>15 18 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 8 6 6 -1.</_>
-        <_>21 8 3 6 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 3 4 4 -1.</_>
-        <_>12 5 4 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 10 26 14 -1.</_>
-        <_>0 10 13 7 2.</_>
-        <_>13 17 13 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>23 8 4 4 -1.</_>
-        <_>23 8 2 2 2.</_>
-        <_>25 10 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 0 6 1 -1.</_>
-        <_>23 0 3 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 2 21 6 -1.</_>
-        <_>7 4 21 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 1 2 2 -1.</_>
-        <_>15 1 1 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 4 12 5 -1.</_>
-        <_>9 4 4 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 2 8 18 -1.</_>
-        <_>11 2 4 18 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 22 10 2 -1.</_>
-        <_>14 22 5 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 21 10 2 -1.</_>
-        <_>8 21 5 1 2.</_>
-        <_>13 22 5 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 7 10 2 -1.</_>
-        <_>5 7 5 1 2.</_>
-        <_>10 8 5 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 10 3 5 -1.</_>
-        <_>20 10 1 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 8 26 1 -1.</_>
-        <_>13 8 13 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 2 21 15 -1.</_>
-        <_>6 7 21 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 8 8 15 -1.</_>
-        <_>3 13 8 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 5 3 13 -1.</_>
-        <_>17 5 1 13 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 18 18 3 -1.</_>
-        <_>4 19 18 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 12 26 4 -1.</_>
-        <_>1 14 26 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 12 1 4 -1.</_>
-        <_>12 14 1 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 8 6 6 -1.</_>
-        <_>11 8 2 6 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>6 17 13 3 -1.</_>
-        <_>6 18 13 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>25 6 3 16 -1.</_>
-        <_>25 14 3 8 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>15 4 13 20 -1.</_>
-        <_>15 14 13 10 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 16 9 6 -1.</_>
-        <_>18 19 9 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 21 9 1 -1.</_>
-        <_>19 21 3 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 15 12 2 -1.</_>
-        <_>11 15 6 1 2.</_>
-        <_>17 16 6 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 15 2 6 -1.</_>
-        <_>9 17 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 8 2 6 -1.</_>
-        <_>18 11 2 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>19 15 1 8 -1.</_>
-        <_>19 19 1 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 10 16 6 -1.</_>
-        <_>5 12 16 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 10 9 14 -1.</_>
-        <_>10 17 9 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 12 12 12 -1.</_>
-        <_>22 12 6 12 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 11 4 3 -1.</_>
-        <_>3 11 2 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 11 4 2 -1.</_>
-        <_>2 11 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 22 2 2 -1.</_>
-        <_>16 23 2 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>27 17 1 6 -1.</_>
-        <_>27 19 1 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 19 2 3 -1.</_>
-        <_>18 20 2 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 6 1 16 -1.</_>
-        <_>0 14 1 8 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 6 9 9 -1.</_>
-        <_>11 9 9 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 11 4 5 -1.</_>
-        <_>18 11 2 5 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 14 6 6 -1.</_>
-        <_>20 17 6 3 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 8 8 8 -1.</_>
-        <_>3 8 4 4 2.</_>
-        <_>7 12 4 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 3 6 11 -1.</_>
-        <_>14 3 2 11 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 2 26 10 -1.</_>
-        <_>13 2 13 10 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>1 8 11 2 -1.</_>
-        <_>1 9 11 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 9 3 2 -1.</_>
-        <_>8 10 3 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 7 3 2 -1.</_>
-        <_>14 7 1 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 0 10 6 -1.</_>
-        <_>10 2 10 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 6 19 18 -1.</_>
-        <_>8 15 19 9 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 13 12 11 -1.</_>
-        <_>15 13 4 11 3.</_>
+        <_>6 20 10 4 -1.</_>
+        <_>6 22 10 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -2658,86 +2999,803 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 19 6 4 -1.</_>
-        <_>5 19 3 4 2.</_>
+        <_>16 6 10 2 -1.</_>
+        <_>16 7 10 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 17 21 2 -1.</_>
-        <_>12 17 7 2 3.</_>
+        <_>14 5 4 9 -1.</_>
+        <_>14 8 4 3 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>6 1 12 6 -1.</_>
-        <_>6 3 12 2 3.</_>
+        <_>10 15 5 2 -1.</_>
+        <_>10 16 5 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>18 14 9 10 -1.</_>
-        <_>21 14 3 10 3.</_>
+        <_>0 20 2 2 -1.</_>
+        <_>0 21 2 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>20 8 2 10 -1.</_>
-        <_>21 8 1 10 2.</_>
+        <_>0 16 3 2 -1.</_>
+        <_>1 16 1 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 0 27 8 -1.</_>
-        <_>9 0 9 8 3.</_>
+        <_>0 8 25 15 -1.</_>
+        <_>0 13 25 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 9 21 15 -1.</_>
-        <_>1 14 21 5 3.</_>
+        <_>26 13 2 3 -1.</_>
+        <_>27 13 1 3 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 1 2 4 -1.</_>
-        <_>26 3 2 2 2.</_>
+        <_>7 6 14 6 -1.</_>
+        <_>7 8 14 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>13 14 5 3 -1.</_>
-        <_>13 15 5 1 3.</_>
+        <_>10 9 7 4 -1.</_>
+        <_>10 11 7 2 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>26 8 2 4 -1.</_>
-        <_>27 8 1 4 2.</_>
+        <_>6 20 15 3 -1.</_>
+        <_>6 21 15 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 9 6 6 -1.</_>
-        <_>12 11 6 2 3.</_>
+        <_>10 22 4 2 -1.</_>
+        <_>10 23 4 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 1 9 15 -1.</_>
-        <_>0 6 9 5 3.</_>
+        <_>9 6 8 12 -1.</_>
+        <_>9 12 8 6 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 11 10 1 -1.</_>
-        <_>17 11 5 1 2.</_>
+        <_>0 9 20 15 -1.</_>
+        <_>0 14 20 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>27 0 1 9 -1.</_>
-        <_>27 3 1 3 3.</_>
+        <_>3 17 18 3 -1.</_>
+        <_>3 18 18 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 3 8 -1.</_>
+        <_>2 1 1 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 7 3 11 -1.</_>
+        <_>22 7 1 11 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 9 6 1 -1.</_>
+        <_>21 9 2 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 9 4 1 -1.</_>
+        <_>7 9 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 0 12 18 -1.</_>
+        <_>19 0 4 18 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 13 4 4 -1.</_>
+        <_>1 13 2 2 2.</_>
+        <_>3 15 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 3 3 8 -1.</_>
+        <_>15 3 1 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 10 10 8 -1.</_>
+        <_>11 10 5 8 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 2 8 -1.</_>
+        <_>6 11 2 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 0 2 12 -1.</_>
+        <_>1 4 2 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 6 6 3 -1.</_>
+        <_>2 7 6 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 6 4 5 -1.</_>
+        <_>6 6 2 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 10 2 3 -1.</_>
+        <_>27 10 1 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 4 18 11 -1.</_>
+        <_>11 4 9 11 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 3 4 8 -1.</_>
+        <_>12 7 4 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 21 2 -1.</_>
+        <_>3 8 21 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 13 3 1 -1.</_>
+        <_>2 13 1 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 22 10 2 -1.</_>
+        <_>14 22 5 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 22 24 2 -1.</_>
+        <_>13 22 12 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 5 10 8 -1.</_>
+        <_>12 5 5 4 2.</_>
+        <_>17 9 5 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 17 9 6 -1.</_>
+        <_>10 20 9 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 10 6 2 -1.</_>
+        <_>10 10 3 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 7 15 11 -1.</_>
+        <_>10 7 5 11 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>21 1 3 10 -1.</_>
+        <_>22 1 1 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 4 4 12 -1.</_>
+        <_>6 10 4 6 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 2 3 6 -1.</_>
+        <_>12 4 3 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>9 13 9 10 -1.</_>
+        <_>12 13 3 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 6 3 10 -1.</_>
+        <_>17 6 1 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 17 27 3 -1.</_>
+        <_>9 17 9 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 17 9 5 -1.</_>
+        <_>17 17 3 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 4 6 -1.</_>
+        <_>11 7 4 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 14 16 3 -1.</_>
+        <_>8 15 16 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 9 2 8 -1.</_>
+        <_>13 13 2 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 2 2 -1.</_>
+        <_>0 1 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 12 10 -1.</_>
+        <_>15 0 4 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 0 16 3 -1.</_>
+        <_>5 1 16 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 20 16 2 -1.</_>
+        <_>14 20 8 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 17 10 1 -1.</_>
+        <_>9 17 5 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 1 3 13 -1.</_>
+        <_>18 1 1 13 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 17 15 4 -1.</_>
+        <_>5 17 5 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 4 10 12 -1.</_>
+        <_>10 8 10 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 11 12 12 -1.</_>
+        <_>12 11 4 12 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 12 6 3 -1.</_>
+        <_>4 12 2 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 12 6 2 -1.</_>
+        <_>3 12 2 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 18 12 2 -1.</_>
+        <_>19 18 4 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 12 6 10 -1.</_>
+        <_>6 12 2 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>27 1 1 8 -1.</_>
+        <_>27 5 1 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 7 3 7 -1.</_>
+        <_>11 7 1 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 0 5 8 -1.</_>
+        <_>11 4 5 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 6 14 10 -1.</_>
+        <_>14 6 7 5 2.</_>
+        <_>21 11 7 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>22 17 4 2 -1.</_>
+        <_>24 17 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 1 12 9 -1.</_>
+        <_>10 1 4 9 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 15 4 9 -1.</_>
+        <_>24 18 4 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 15 9 7 -1.</_>
+        <_>7 15 3 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 4 2 12 -1.</_>
+        <_>26 10 2 6 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>24 7 3 6 -1.</_>
+        <_>25 7 1 6 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 17 12 1 -1.</_>
+        <_>7 17 4 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 2 5 22 -1.</_>
+        <_>11 13 5 11 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 0 15 8 -1.</_>
+        <_>12 0 5 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 5 7 8 -1.</_>
+        <_>1 9 7 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 7 22 9 -1.</_>
+        <_>3 10 22 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>5 10 5 12 -1.</_>
+        <_>5 14 5 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>6 7 4 2 -1.</_>
+        <_>6 8 4 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 3 21 21 -1.</_>
+        <_>4 10 21 7 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 11 6 12 -1.</_>
+        <_>1 15 6 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 13 3 5 -1.</_>
+        <_>3 13 1 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 3 1 2 -1.</_>
+        <_>8 4 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 25 15 -1.</_>
+        <_>1 7 25 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>25 6 1 18 -1.</_>
+        <_>25 15 1 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 13 22 6 -1.</_>
+        <_>1 16 22 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 8 21 2 -1.</_>
+        <_>7 9 21 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 3 8 12 -1.</_>
+        <_>14 3 4 12 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 8 3 3 -1.</_>
+        <_>17 9 3 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 16 6 2 -1.</_>
+        <_>15 16 2 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 3 12 1 -1.</_>
+        <_>20 3 4 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>2 10 24 4 -1.</_>
+        <_>10 10 8 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 14 6 -1.</_>
+        <_>11 7 14 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>20 17 6 2 -1.</_>
+        <_>22 17 2 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 1 3 14 -1.</_>
+        <_>2 1 1 14 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 3 2 14 -1.</_>
+        <_>1 3 1 14 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 14 6 10 -1.</_>
+        <_>14 14 2 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 0 24 2 -1.</_>
+        <_>12 0 12 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 2 28 18 -1.</_>
+        <_>14 2 14 18 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>16 10 12 9 -1.</_>
+        <_>22 10 6 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>7 6 16 6 -1.</_>
+        <_>7 8 16 2 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 2 2 2 -1.</_>
+        <_>18 2 1 1 2.</_>
+        <_>19 3 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 12 6 4 -1.</_>
+        <_>10 14 6 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 6 12 4 -1.</_>
+        <_>15 6 4 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 11 2 2 -1.</_>
+        <_>26 11 1 1 2.</_>
+        <_>27 12 1 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 7 6 3 -1.</_>
+        <_>18 8 6 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 13 10 6 -1.</_>
+        <_>16 13 5 6 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 2 4 -1.</_>
+        <_>14 4 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 15 7 6 -1.</_>
+        <_>0 18 7 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>15 3 6 19 -1.</_>
+        <_>17 3 2 19 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 8 6 6 -1.</_>
+        <_>18 11 6 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 19 20 3 -1.</_>
+        <_>8 20 20 1 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 11 6 9 -1.</_>
+        <_>0 14 6 3 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>26 19 2 4 -1.</_>
+        <_>26 21 2 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>1 2 3 2 -1.</_>
+        <_>1 3 3 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 15 2 9 -1.</_>
+        <_>19 15 1 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>18 4 10 20 -1.</_>
+        <_>18 14 10 10 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 11 14 4 -1.</_>
+        <_>11 11 7 2 2.</_>
+        <_>18 13 7 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>10 0 4 1 -1.</_>
+        <_>12 0 2 1 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>14 2 2 4 -1.</_>
+        <_>15 2 1 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 16 15 8 -1.</_>
+        <_>5 16 5 8 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>13 3 2 11 -1.</_>
+        <_>14 3 1 11 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>12 14 3 5 -1.</_>
+        <_>13 14 1 5 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 8 10 -1.</_>
+        <_>3 1 4 5 2.</_>
+        <_>7 6 4 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 4 21 4 -1.</_>
+        <_>10 4 7 4 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>3 1 21 10 -1.</_>
+        <_>10 1 7 10 3.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>17 15 6 5 -1.</_>
+        <_>20 15 3 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>8 5 20 14 -1.</_>
+        <_>8 5 10 7 2.</_>
+        <_>18 12 10 7 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 5 16 2 -1.</_>
+        <_>19 5 8 2 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>11 14 8 5 -1.</_>
+        <_>15 14 4 5 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>4 0 10 18 -1.</_>
+        <_>4 9 10 9 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 10 2 6 -1.</_>
+        <_>19 13 2 3 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>0 4 28 8 -1.</_>
+        <_>0 4 14 4 2.</_>
+        <_>14 8 14 4 2.</_>
+      </rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>19 2 3 13 -1.</_>
+        <_>20 2 1 13 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -2749,26 +3807,26 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 6 25 2 -1.</_>
-        <_>1 7 25 1 2.</_>
+        <_>2 1 12 2 -1.</_>
+        <_>6 1 4 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 4 7 6 -1.</_>
-        <_>9 7 7 3 2.</_>
+        <_>14 21 2 2 -1.</_>
+        <_>14 22 2 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>3 5 21 10 -1.</_>
-        <_>10 5 7 10 3.</_>
+        <_>2 8 24 16 -1.</_>
+        <_>10 8 8 16 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 7 16 9 -1.</_>
-        <_>20 7 8 9 2.</_>
+        <_>26 4 2 2 -1.</_>
+        <_>26 5 2 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
@@ -2779,240 +3837,94 @@
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>12 8 15 3 -1.</_>
-        <_>17 8 5 3 3.</_>
+        <_>21 12 4 2 -1.</_>
+        <_>21 12 2 1 2.</_>
+        <_>23 13 2 1 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 11 6 7 -1.</_>
-        <_>4 11 2 7 3.</_>
+        <_>3 9 23 15 -1.</_>
+        <_>3 14 23 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 21 16 3 -1.</_>
-        <_>13 21 8 3 2.</_>
+        <_>9 3 5 15 -1.</_>
+        <_>9 8 5 5 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>16 15 6 7 -1.</_>
-        <_>18 15 2 7 3.</_>
+        <_>0 7 6 12 -1.</_>
+        <_>2 7 2 12 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>1 11 6 6 -1.</_>
-        <_>1 11 3 3 2.</_>
-        <_>4 14 3 3 2.</_>
+        <_>0 13 6 2 -1.</_>
+        <_>2 13 2 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>5 8 9 8 -1.</_>
-        <_>8 8 3 8 3.</_>
+        <_>1 10 2 9 -1.</_>
+        <_>1 13 2 3 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 16 4 6 -1.</_>
-        <_>11 18 4 2 3.</_>
+        <_>16 14 6 1 -1.</_>
+        <_>18 14 2 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>2 21 2 2 -1.</_>
-        <_>2 22 2 1 2.</_>
+        <_>19 8 3 8 -1.</_>
+        <_>20 8 1 8 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>19 1 6 3 -1.</_>
-        <_>22 1 3 3 2.</_>
+        <_>4 16 18 3 -1.</_>
+        <_>4 17 18 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>9 5 1 14 -1.</_>
-        <_>9 12 1 7 2.</_>
+        <_>10 16 8 3 -1.</_>
+        <_>10 17 8 1 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>24 13 2 6 -1.</_>
-        <_>24 13 1 3 2.</_>
-        <_>25 16 1 3 2.</_>
+        <_>9 3 3 10 -1.</_>
+        <_>10 3 1 10 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>10 0 8 6 -1.</_>
-        <_>10 3 8 3 2.</_>
+        <_>20 8 2 8 -1.</_>
+        <_>21 8 1 8 2.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 17 8 3 -1.</_>
-        <_>11 18 8 1 3.</_>
+        <_>13 4 9 6 -1.</_>
+        <_>16 4 3 6 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>11 7 8 17 -1.</_>
-        <_>15 7 4 17 2.</_>
+        <_>4 5 24 2 -1.</_>
+        <_>12 5 8 2 3.</_>
       </rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>0 4 28 12 -1.</_>
-        <_>14 4 14 12 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>22 20 6 1 -1.</_>
-        <_>25 20 3 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 3 2 11 -1.</_>
-        <_>15 3 1 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>14 14 4 4 -1.</_>
-        <_>14 14 2 2 2.</_>
-        <_>16 16 2 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>17 9 3 6 -1.</_>
-        <_>18 9 1 6 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>12 9 10 2 -1.</_>
-        <_>17 9 5 2 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>10 9 3 1 -1.</_>
-        <_>11 9 1 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>20 16 8 8 -1.</_>
-        <_>20 20 8 4 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>18 14 3 8 -1.</_>
-        <_>19 14 1 8 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>16 13 12 7 -1.</_>
-        <_>20 13 4 7 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 7 2 3 -1.</_>
-        <_>13 8 2 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>13 6 2 6 -1.</_>
-        <_>13 8 2 2 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>11 1 1 12 -1.</_>
-        <_>11 5 1 4 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 15 9 5 -1.</_>
-        <_>7 15 3 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 6 4 11 -1.</_>
-        <_>7 6 2 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>4 0 21 23 -1.</_>
-        <_>11 0 7 23 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 5 15 3 -1.</_>
-        <_>10 5 5 3 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 20 7 3 -1.</_>
-        <_>9 21 7 1 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 7 4 11 -1.</_>
-        <_>2 7 2 11 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>5 11 18 6 -1.</_>
-        <_>14 11 9 6 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>0 1 28 16 -1.</_>
-        <_>0 1 14 8 2.</_>
-        <_>14 9 14 8 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>9 0 18 1 -1.</_>
-        <_>18 0 9 1 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>3 9 2 7 -1.</_>
-        <_>4 9 1 7 2.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>8 10 3 5 -1.</_>
-        <_>9 10 1 5 3.</_>
-      </rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>7 5 21 16 -1.</_>
-        <_>14 5 7 16 3.</_>
+        <_>6 3 10 8 -1.</_>
+        <_>6 3 5 4 2.</_>
+        <_>11 7 5 4 2.</_>
       </rects>
       <tilted>0</tilted></_>
   </features>
