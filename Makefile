@@ -13,13 +13,16 @@ endif
 # pytest workers for make test (2 cores here)
 JOBS ?= 2
 
-.PHONY: setup demo test book bench clean help
+.PHONY: setup demo test book bench clean help student grade site
 
 help:
 	@echo "make demo   - the main job, headless: the object-tracking run, results in runs/demo/"
 	@echo "make test   - every test, the chapter notebooks under nbval included"
 	@echo "make book   - JupyterLab on book/"
 	@echo "make bench  - speed benchmarks: a table on screen and runs/bench/bench.json"
+	@echo "make student          - the student edition in dist/student/ (solutions, hidden tests, outputs removed)"
+	@echo "make grade NB=path    - run a notebook, print its exercises' scores, write <name>.grade.json beside it"
+	@echo "make site             - the executed book as a website in dist/site/ (index.html), offline"
 
 setup: $(STAMP)
 
@@ -46,5 +49,17 @@ bench: $(STAMP)
 	$(PY) -m pip install --quiet -r environment-bench.txt
 	$(PY) -m matfly_core bench --out runs/bench
 
+student: $(STAMP)
+	$(PY) -m matfly_core student --book book --out dist/student
+
+# NB=path of the notebook to grade; GRADE_ARGS=--full runs the full-length experiments
+grade: $(STAMP)
+	@test -n "$(NB)" || { echo "error: give the notebook to grade: make grade NB=book/07_integral_backstepping.ipynb"; exit 2; }
+	$(PY) -m matfly_core grade "$(NB)" $(GRADE_ARGS)
+
+# the chapters run once in full mode; the cache in dist/.site-cache skips unchanged ones
+site: $(STAMP)
+	$(PY) -m matfly_core site --book book --out dist/site --cache dist/.site-cache $(SITE_ARGS)
+
 clean:
-	rm -rf runs .pytest_cache .hypothesis
+	rm -rf runs .pytest_cache .hypothesis dist

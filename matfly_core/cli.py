@@ -17,6 +17,7 @@ COMMAND_MODULES = [
     "matfly_core.detect.cli",
     "matfly_core.sim",
     "matfly_core.benchmarks",
+    "matfly_core.teaching.cli",
 ]
 
 

@@ -1,0 +1,124 @@
+"""The chapters as nbgrader sees them, and running one in a fresh kernel.
+
+A chapter's exercises are nbgrader cells (``cell.metadata.nbgrader``, schema version 3):
+an *answer cell* ("autograded answer": ``solution`` true, ``grade`` false) and a *check
+cell* ("autograder tests": ``grade`` true, ``points``, ``locked``), each with a unique
+``grade_id``. A notebook with check cells is *graded*.
+"""
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+import nbformat
+from nbformat import NotebookNode
+
+__all__ = ["read_notebook", "check_cells", "is_graded", "chapter_notebooks", "kernel_env",
+           "execute_notebook", "ExecutionResult", "validate_nbgrader_metadata"]
+
+TEST_MODE_ENV = "MATFLY_TEST_MODE"
+
+
+def read_notebook(path: str | os.PathLike) -> NotebookNode:
+    """The notebook at ``path`` (nbformat 4); ValueError naming the path when it is missing
+    or not a notebook."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"notebook {str(path)!r} does not exist (give the path of a chapter's .ipynb file)")
+    try:
+        return nbformat.read(path, as_version=4)
+    except Exception as exc:  # nbformat raises several kinds on a bad file
+        raise ValueError(f"{str(path)!r} is not a Jupyter notebook: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}") from None
+
+
+def _nbgrader(cell: NotebookNode) -> Mapping:
+    return cell.get("metadata", {}).get("nbgrader", {}) or {}
+
+
+def check_cells(nb: NotebookNode) -> list[tuple[int, NotebookNode]]:
+    """(index, cell) of every graded code cell ("autograder tests") in order."""
+    return [(i, c) for i, c in enumerate(nb.cells)
+            if c.cell_type == "code" and _nbgrader(c).get("grade", False)]
+
+
+def is_graded(nb: NotebookNode) -> bool:
+    """True when the notebook carries at least one nbgrader check cell."""
+    return bool(check_cells(nb))
+
+
+def validate_nbgrader_metadata(nb: NotebookNode, name: str) -> None:
+    """nbgrader's own validation of the cells' metadata (unique grade ids, points on
+    grade cells, schema); ValueError naming the notebook and the problem."""
+    from nbgrader.nbgraderformat import MetadataValidator, ValidationError
+    try:
+        MetadataValidator().validate_nb(nb)
+    except ValidationError as exc:
+        raise ValueError(f"{name}: bad nbgrader cell metadata: {exc}") from None
+
+
+def chapter_notebooks(book: str | os.PathLike) -> list[Path]:
+    """The chapters of ``book`` (``NN_name.ipynb``) in reading order."""
+    book = Path(book)
+    if not book.is_dir():
+        raise ValueError(f"book folder {str(book)!r} does not exist")
+    found = sorted(p for p in book.glob("[0-9][0-9]_*.ipynb") if p.is_file())
+    if not found:
+        raise ValueError(f"no chapter notebooks (NN_name.ipynb) in {str(book)!r}")
+    return found
+
+
+def kernel_env(test_mode: bool, extra: Mapping[str, str] | None = None) -> dict[str, str]:
+    """The environment of a chapter's kernel: this process's, with ``MATFLY_TEST_MODE=1``
+    in test mode and without it in full mode, plus ``extra``."""
+    env = dict(os.environ)
+    env.pop(TEST_MODE_ENV, None)
+    if test_mode:
+        env[TEST_MODE_ENV] = "1"
+    env.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+    if extra:
+        env.update(extra)
+    return env
+
+
+@dataclass
+class ExecutionResult:
+    """A run of a notebook: the notebook with its outputs, how long it took (s), and what
+    stopped it early (None when every cell ran)."""
+    nb: NotebookNode
+    seconds: float
+    stopped: str | None
+
+
+def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: bool = True,
+                     timeout_s: float = 900.0, allow_errors: bool = True,
+                     env: Mapping[str, str] | None = None,
+                     store_widget_state: bool = False) -> ExecutionResult:
+    """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
+    ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
+    every check cell's verdict); a timeout or a dead kernel does, and is reported in
+    ``stopped``. ``timeout_s`` is per cell."""
+    from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
+    nb = nbformat.from_dict(nb)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    client = NotebookClient(nb, timeout=int(timeout_s), kernel_name="python3",
+                            allow_errors=allow_errors, store_widget_state=store_widget_state,
+                            resources={"metadata": {"path": str(cwd)}})
+    t0 = time.perf_counter()
+    stopped = None
+    try:
+        client.execute(env=kernel_env(test_mode, env))
+    except CellTimeoutError as exc:
+        stopped = f"a cell ran longer than {timeout_s:g} s: {str(exc).splitlines()[0]}"
+    except DeadKernelError as exc:
+        stopped = f"the kernel died: {exc}"
+    except CellExecutionError as exc:
+        if allow_errors:
+            raise
+        stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
+    return ExecutionResult(nb, time.perf_counter() - t0, stopped)
