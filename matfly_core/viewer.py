@@ -10,6 +10,10 @@ what MeshCat's JavaScript viewer expects.
   displays it in the notebook.
 * **recorder** (scripts, tests, ``MATFLY_TEST_MODE=1``): no server, no subprocess, no
   socket; the commands are only recorded.
+* **inline** (``Viewer(inline=True)`` or ``MATFLY_VIEWER=inline``): a recorder inside a
+  notebook whose kernel the browser cannot reach (JupyterHub, Binder, Colab): no server,
+  no port; :meth:`Viewer.show` embeds the recorded scene and its animation in the cell
+  output as a self-contained page (an iframe's ``srcdoc``).
 
 Both modes record, so :meth:`Viewer.static_html` always builds a self-contained page
 (MeshCat's ``main.min.js`` inlined plus the recorded commands, as MeshCat's server exports
@@ -49,7 +53,11 @@ from .io import atomic_write_text
 from .widgets import test_mode
 
 __all__ = ["Viewer", "in_jupyter_kernel", "meshcat_js_path", "mesh_geometry",
-           "rgb_to_int", "MESHCAT_ROOT"]
+           "rgb_to_int", "MESHCAT_ROOT", "VIEWER_MODE_ENV", "viewer_mode_from_env"]
+
+#: environment variable choosing the viewer's mode in notebooks: "live" or "inline"
+VIEWER_MODE_ENV = "MATFLY_VIEWER"
+VIEWER_MODES = ("live", "inline")
 
 #: root of every path this viewer writes (MeshCat's Python client uses the same)
 MESHCAT_ROOT = "meshcat"
@@ -73,6 +81,17 @@ def in_jupyter_kernel() -> bool:
         return False
     ip = get_ipython()
     return ip is not None and type(ip).__name__ == "ZMQInteractiveShell"
+
+
+def viewer_mode_from_env() -> str | None:
+    """``MATFLY_VIEWER`` as "live" or "inline" (None when unset or empty); ValueError for
+    any other value."""
+    value = os.environ.get(VIEWER_MODE_ENV, "").strip().lower()
+    if not value:
+        return None
+    if value not in VIEWER_MODES:
+        raise ValueError(f"{VIEWER_MODE_ENV}={value!r} is not a viewer mode; allowed: {', '.join(VIEWER_MODES)}")
+    return value
 
 
 def rgb_to_int(rgb: ArrayLike) -> int:
@@ -219,14 +238,22 @@ class Viewer:
     """MeshCat view of a :class:`~matfly_core.world.World`, the drone, its camera, paths.
 
     live: True starts MeshCat's server (``meshcat.Visualizer()``); False records only (no
-        server, no subprocess); None (default) is live only inside a Jupyter kernel and
-        not in test mode (``MATFLY_TEST_MODE``).
+        server, no subprocess); None (default) is live only inside a Jupyter kernel, not
+        in test mode (``MATFLY_TEST_MODE``) and not in inline mode.
+    inline: True records only and :meth:`show` embeds the scene in the cell output, for
+        kernels the browser cannot reach (JupyterHub, Binder, Colab); None (default)
+        follows ``MATFLY_VIEWER`` ("inline" or "live"; unset: live where possible).
     """
 
-    def __init__(self, live: bool | None = None) -> None:
+    def __init__(self, live: bool | None = None, inline: bool | None = None) -> None:
+        if inline is None:
+            inline = viewer_mode_from_env() == "inline"
+        elif live is True and inline:
+            raise ValueError("Viewer(live=True, inline=True): an inline viewer starts no server; choose one")
+        self.inline = bool(inline)
         if live is None:
-            live = in_jupyter_kernel() and not test_mode()
-        self.live = bool(live)
+            live = in_jupyter_kernel() and not test_mode() and not self.inline
+        self.live = bool(live) and not self.inline
         self._rec = _Recorder()
         self._paths: dict[str, str] = {}      # user name -> MeshCat path (under the root)
         self._poses: dict[str, np.ndarray] = {}  # user name -> world-from-object pose
@@ -534,8 +561,9 @@ class Viewer:
         return path
 
     def show(self, height: int = 420, beside: np.ndarray | None = None, beside_width: int = 400) -> Any:
-        """Display the viewer in a notebook (the live server's page, or the static scene
-        in an iframe) and return the IPython HTML object; outside IPython just return it.
+        """Display the viewer in a notebook (the live server's page, or, recorder and
+        inline, the scene and its animation as it is now, a self-contained page in an
+        iframe) and return the IPython HTML object; outside IPython just return it.
 
         beside: an RGB image (H, W, 3) uint8 (the onboard view, say) shown to the right
             of the 3D view, ``beside_width`` pixels wide.
@@ -571,7 +599,7 @@ class Viewer:
         return self.vis.url() if self.vis is not None else None
 
     def __repr__(self) -> str:
-        mode = "live" if self.live else "recorder"
+        mode = "live" if self.live else ("inline" if self.inline else "recorder")
         return f"Viewer({mode}, {len(self._paths)} objects, {len(self.commands())} commands)"
 
 
