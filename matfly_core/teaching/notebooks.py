@@ -95,11 +95,12 @@ class ExecutionResult:
 def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: bool = True,
                      timeout_s: float = 900.0, allow_errors: bool = True,
                      env: Mapping[str, str] | None = None,
-                     store_widget_state: bool = False) -> ExecutionResult:
+                     store_widget_state: bool = False, record_timing: bool = True) -> ExecutionResult:
     """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
     ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
-    ``stopped``. ``timeout_s`` is per cell."""
+    ``stopped``. ``timeout_s`` is per cell; ``record_timing`` keeps each cell's start and
+    end times in its metadata."""
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
     nb = nbformat.from_dict(nb)
@@ -108,6 +109,7 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
             cell.outputs, cell.execution_count = [], None
     client = NotebookClient(nb, timeout=int(timeout_s), kernel_name="python3",
                             allow_errors=allow_errors, store_widget_state=store_widget_state,
+                            record_timing=record_timing,
                             resources={"metadata": {"path": str(cwd)}})
     t0 = time.perf_counter()
     stopped = None
