@@ -8,7 +8,6 @@ import tempfile
 from contextlib import contextmanager
 from typing import Iterator
 
-import numpy as np
 import pytest
 
 #: flags that give headless Chromium software WebGL (SwiftShader) and no network services
