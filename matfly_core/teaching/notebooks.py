@@ -77,7 +77,7 @@ def kernel_env(test_mode: bool, extra: Mapping[str, str] | None = None) -> dict[
     env.pop(TEST_MODE_ENV, None)
     if test_mode:
         env[TEST_MODE_ENV] = "1"
-    env.setdefault("MPLBACKEND", "module://matplotlib_inline.backend_inline")
+    env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"   # plots as outputs, as in Jupyter
     if extra:
         env.update(extra)
     return env
@@ -101,26 +101,32 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
     ``stopped``. ``timeout_s`` is per cell; ``record_timing`` keeps each cell's start and
     end times in its metadata."""
+    import tempfile
+    from jupyter_client.manager import AsyncKernelManager
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
     nb = nbformat.from_dict(nb)
     for cell in nb.cells:
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
-    client = NotebookClient(nb, timeout=int(timeout_s), kernel_name="python3",
-                            allow_errors=allow_errors, store_widget_state=store_widget_state,
-                            record_timing=record_timing,
-                            resources={"metadata": {"path": str(cwd)}})
     t0 = time.perf_counter()
     stopped = None
-    try:
-        client.execute(env=kernel_env(test_mode, env))
-    except CellTimeoutError as exc:
-        stopped = f"a cell ran longer than {timeout_s:g} s: {str(exc).splitlines()[0]}"
-    except DeadKernelError as exc:
-        stopped = f"the kernel died: {exc}"
-    except CellExecutionError as exc:
-        if allow_errors:
-            raise
-        stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
+    with tempfile.TemporaryDirectory(prefix="matfly-kernel-") as sockets:
+        # the kernel's channels are Unix sockets of this run's own: no TCP port to share
+        # with other kernels starting on the machine at the same time
+        km = AsyncKernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "k"))
+        client = NotebookClient(nb, km=km, timeout=int(timeout_s), kernel_name="python3",
+                                allow_errors=allow_errors, store_widget_state=store_widget_state,
+                                record_timing=record_timing,
+                                resources={"metadata": {"path": str(cwd)}})
+        try:
+            client.execute(env=kernel_env(test_mode, env))
+        except CellTimeoutError as exc:
+            stopped = f"a cell ran longer than {timeout_s:g} s: {str(exc).splitlines()[0]}"
+        except DeadKernelError as exc:
+            stopped = f"the kernel died: {exc}"
+        except CellExecutionError as exc:
+            if allow_errors:
+                raise
+            stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
