@@ -83,6 +83,16 @@ def kernel_env(test_mode: bool, extra: Mapping[str, str] | None = None) -> dict[
     return env
 
 
+def _shut_down(km) -> None:
+    """Stop the kernel of ``km`` (nbclient leaves a kernel manager it was given running)."""
+    from jupyter_core.utils import run_sync
+    try:
+        if run_sync(km.is_alive)():
+            run_sync(km.shutdown_kernel)(now=True)
+    except Exception:  # the kernel is gone already
+        pass
+
+
 @dataclass
 class ExecutionResult:
     """A run of a notebook: the notebook with its outputs, how long it took (s), and what
@@ -129,4 +139,6 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
             if allow_errors:
                 raise
             stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
+        finally:
+            _shut_down(km)
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
