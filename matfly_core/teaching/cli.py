@@ -39,7 +39,7 @@ def register_cli(sub: argparse._SubParsersAction) -> None:
                    help="executed-notebook cache, keyed by notebook content (default: dist/.site-cache)")
     p.add_argument("--test-mode", action="store_true",
                    help="run the chapters in test mode (short runs; MATFLY_TEST_MODE=1) instead of full")
-    p.add_argument("--timeout", type=_positive, default=1800.0, help="seconds allowed per cell (default: 1800)")
+    p.add_argument("--timeout", type=_positive, default=900.0, help="seconds allowed per cell (default: 900)")
     p.set_defaults(func=_site)
 
 

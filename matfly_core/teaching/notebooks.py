@@ -16,7 +16,7 @@ from typing import Mapping
 import nbformat
 from nbformat import NotebookNode
 
-__all__ = ["read_notebook", "check_cells", "is_graded", "chapter_notebooks", "kernel_env",
+__all__ = ["read_notebook", "check_cells", "is_graded", "chapter_notebooks", "kernel_env", "execute_notebook_in_subprocess",
            "execute_notebook", "ExecutionResult", "validate_nbgrader_metadata"]
 
 TEST_MODE_ENV = "MATFLY_TEST_MODE"
@@ -142,3 +142,35 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
         finally:
             _shut_down(km)
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
+
+
+def execute_notebook_in_subprocess(nb: NotebookNode, cwd: str | os.PathLike, **kw) -> ExecutionResult:
+    """:func:`execute_notebook` in a Python process of its own (for a build that runs many
+    notebooks one after the other: nothing of one run's client stays for the next)."""
+    import json
+    import subprocess
+    import sys
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="matfly-run-") as tmp:
+        src, out = Path(tmp) / "in.ipynb", Path(tmp) / "out.ipynb"
+        nbformat.write(nb, src)
+        args = json.dumps({"cwd": str(cwd), **kw})
+        code = ("import json, sys; from matfly_core.teaching.notebooks import _run_file; "
+                "_run_file(sys.argv[1], sys.argv[2], json.loads(sys.argv[3]))")
+        proc = subprocess.run([sys.executable, "-c", code, str(src), str(out), args],
+                              capture_output=True, text=True)
+        if proc.returncode != 0 or not out.is_file():
+            tail = " ".join((proc.stderr or "").split())[-500:]
+            return ExecutionResult(nb, 0.0, f"the run's process failed (exit {proc.returncode}): {tail}")
+        done = nbformat.read(out, as_version=4)
+        meta = done.metadata.pop("matfly_run")
+        return ExecutionResult(done, float(meta["seconds"]), meta["stopped"])
+
+
+def _run_file(src: str, out: str, params: dict) -> None:
+    """Entry point of :func:`execute_notebook_in_subprocess`'s process."""
+    params = dict(params)
+    cwd = params.pop("cwd")
+    run = execute_notebook(nbformat.read(src, as_version=4), cwd, **params)
+    run.nb.metadata["matfly_run"] = {"seconds": run.seconds, "stopped": run.stopped}
+    nbformat.write(run.nb, out)

@@ -32,7 +32,7 @@ import nbformat
 from nbformat import NotebookNode
 
 from ..io import staged_dir
-from .notebooks import chapter_notebooks, execute_notebook, read_notebook
+from .notebooks import chapter_notebooks, execute_notebook_in_subprocess, read_notebook
 from .student import student_notebook
 
 __all__ = ["build_site", "SiteResult", "flatten_widgets", "localise_media", "mathjax_dir",
@@ -161,9 +161,9 @@ def _executed_chapter(src: Path, cache_dir: Path, test_mode: bool, timeout_s: fl
     except KeyError:
         pass
     log(f"running {src.name} ({'test' if test_mode else 'full'} mode)")
-    run = execute_notebook(nb, src.resolve().parent, test_mode=test_mode, timeout_s=timeout_s,
-                           allow_errors=False, store_widget_state=True, record_timing=False,
-                           env={"MATFLY_VIEWER": "inline"})
+    run = execute_notebook_in_subprocess(nb, src.resolve().parent, test_mode=test_mode, timeout_s=timeout_s,
+                                         allow_errors=False, store_widget_state=True, record_timing=False,
+                                         env={"MATFLY_VIEWER": "inline"})
     if run.stopped:
         raise ValueError(f"{src.name} did not run through, so the site is not built: {run.stopped}")
     done = run.nb
@@ -262,7 +262,7 @@ def _chapter_title(nb: NotebookNode, fallback: str) -> str:
 
 
 def build_site(book: str | os.PathLike, out: str | os.PathLike, *, cache: str | os.PathLike,
-               test_mode: bool = False, timeout_s: float = 1800.0,
+               test_mode: bool = False, timeout_s: float = 900.0,
                chapters: list[str] | None = None,
                log: Callable[[str], None] = lambda line: None) -> SiteResult:
     """Build the website of ``book`` into ``out`` (replaced whole, only when the build
