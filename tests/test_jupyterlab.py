@@ -62,6 +62,7 @@ def jupyterlab(root: Path, tmp: Path, extra_env: dict[str, str] | None = None) -
     env.update({"JUPYTERLAB_SETTINGS_DIR": str(settings), "JUPYTERLAB_WORKSPACES_DIR": str(tmp / "ws"),
                 "JUPYTER_RUNTIME_DIR": str(tmp / "runtime"), "JUPYTER_DATA_DIR": str(tmp / "data"), "MPLBACKEND": "module://matplotlib_inline.backend_inline"})
     env.update(extra_env or {})
+    env["MATFLY_LAB_RUN"] = token       # marks every process this server starts (kernels, MeshCat servers)
     log = open(tmp / "jupyterlab.log", "w")
     proc = subprocess.Popen(
         [sys.executable, "-m", "jupyter", "lab", "--no-browser", "--allow-root", "--ip=127.0.0.1",
@@ -92,9 +93,28 @@ def jupyterlab(root: Path, tmp: Path, extra_env: dict[str, str] | None = None) -
         except (OSError, subprocess.TimeoutExpired):
             pass
         if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGTERM)     # the server we started, and its kernels
+            os.killpg(proc.pid, signal.SIGTERM)     # the server we started
             proc.wait(timeout=20)
+        for pid in processes_marked(token):         # what its kernels left: MeshCat's servers
+            try:
+                os.kill(pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
         log.close()
+
+
+def processes_marked(token: str) -> list[int]:
+    """Processes whose environment carries ``MATFLY_LAB_RUN=token``."""
+    mark = f"MATFLY_LAB_RUN={token}".encode()
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and int(entry.name) != os.getpid():
+            try:
+                if mark in (entry / "environ").read_bytes().split(b"\0"):
+                    found.append(int(entry.name))
+            except OSError:
+                pass
+    return found
 
 
 #: the notebook in front has a connected kernel with nothing to do

@@ -121,7 +121,9 @@ def grade_notebook(path: str | os.PathLike, *, test_mode: bool = True,
         raise ValueError(f"{str(path)!r} has no graded cells (nbgrader 'autograder tests' cells with points); "
                          "nothing to grade")
     validate_nbgrader_metadata(nb, path.name)
-    run = execute_notebook(nb, path.resolve().parent, test_mode=test_mode, timeout_s=timeout_s)
+    # a grader has no browser to show a live 3D view to: the viewer records inline
+    run = execute_notebook(nb, path.resolve().parent, test_mode=test_mode, timeout_s=timeout_s,
+                           env={"MATFLY_VIEWER": os.environ.get("MATFLY_VIEWER") or "inline"})
     exercises = score_cells(run.nb)
     if run.stopped:
         for ex in exercises:

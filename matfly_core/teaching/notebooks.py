@@ -88,7 +88,7 @@ def _shut_down(km) -> None:
     from jupyter_core.utils import run_sync
     try:
         if run_sync(km.is_alive)():
-            run_sync(km.shutdown_kernel)(now=True)
+            run_sync(km.shutdown_kernel)(now=False)     # a clean exit: its atexit hooks run
     except Exception:  # the kernel is gone already
         pass
 
