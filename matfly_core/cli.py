@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "matfly_core.flight_cli",
     "matfly_core.sweep.cli",
     "matfly_core.benchmarks",
+    "matfly_core.teaching.cli",
 ]
 
 
