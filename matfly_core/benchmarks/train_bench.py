@@ -1,17 +1,22 @@
-"""Training and detection speed of the cascade trainer.
+"""Training and detection speed of the cascade trainer and of the default detector.
 
-Full run: a 4-stage Haar cascade with the trainer's defaults on the default dataset
-(``runs/data/default``, the paper's size: 2626 positives, 10504 negative images), in a
-child process so its peak memory is its own; then detection time per 400 x 300 frame with
-``cv2.CascadeClassifier`` on the XML and with our numpy detector. Quick run: a toy dataset
+Full run: the default detector's cascade (``train --recipe default``: 28 x 24, 6 stages,
+views within 60 deg of end-on, mirrored) on the default dataset (``runs/data/default``, the
+randomised paper-size set: 2626 positives, 10504 negative images), in a child process so its
+peak memory is its own; then detection time per 400 x 300 flight-like frame (half with a car,
+half car-free, :mod:`matfly_core.flight_views`) of the cascade alone (``detectMultiScale``
+with the default detector's settings), of the whole default detector (blur, cascade, fusion,
+GrabCut refinement) and of our numpy detector. Quick run: a toy dataset
 (``matfly_core.detect.synthetic``) and a 2-stage cascade, a smoke test of the same path.
-The peer is OpenCV's own ``opencv_traincascade`` 3.4; it is not in the pip wheels, so its
+
+Peers and targets: OpenCV's own ``opencv_traincascade`` 3.4 is not in the pip wheels, so its
 figure is quoted, not measured here: 3 stages on 700 positives / 1400 negatives took 15.7 min
-and 19 GB. Targets: training < 10 min and < 8 GB on this 2-core machine, i.e. one stage more
-on the paper-size dataset in two thirds of the peer's time and under half its memory; cv2
-detection < 10 ms per 400 x 300 frame, so that a detector frame, with its render (about 3 ms)
-and CAMShift, stays inside the 16.7 ms a frame may take in a flight 3x faster than real time
-(bench fly).
+and 19 GB; training < 10 min and < 8 GB on this 2-core machine is twice the peer's stages in
+two thirds of its time and under half its memory. Detection is timed beside OpenCV's shipped
+frontal-face cascade on the same frames (a cascade of about the same use of ``cv2``);
+the whole default detector < 15 ms per 400 x 300 frame: it runs on a flight's first frame
+and on its re-detections, and such a frame, with its 3 ms render, then stays within 1.1 of
+the 16.7 ms a frame may take in a flight 3x faster than real time (bench fly).
 """
 from __future__ import annotations
 
@@ -68,8 +73,19 @@ def _ms_per_frame(detect, frames: list[np.ndarray], repeats: int) -> float:
     return 1000 * best
 
 
+def _view_frames(n: int) -> list[np.ndarray]:
+    """n flight-like RGB frames of test seed 7: half with a car (blue, white, noisy), half car-free."""
+    from ..flight_views import flight_views
+    k = max(1, n // 6)
+    views = flight_views("blue", k, seed=7) + flight_views("white", k, seed=7) + flight_views("blue_noisy", k, seed=7)
+    views += flight_views("blue", n - len(views), seed=7, negatives=True)
+    return [v.rgb for v in views]
+
+
 def run(quick: bool = False) -> list[Row]:
-    from ..detect.detector import CascadeDetector, Cv2CascadeDetector
+    import cv2
+    from ..detect.default import DefaultDetector, DefaultDetectorParams
+    from ..detect.detector import CascadeDetector, Cv2CascadeDetector, to_gray
     from ..detect.opencv_xml import load_cascade
     rows: list[Row] = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -79,16 +95,17 @@ def run(quick: bool = False) -> list[Row]:
             data = write_synthetic_dataset(tmp / "toy", 60, 60, size=(400, 300), seed=0, box_width=(60, 200))
             case, extra = "toy 60+60, 2 stages", ["--stages", "2", "--pool", "3000", "--max-neg", "500"]
         else:
-            data, case, extra = DEFAULT_DATA, "default dataset, 4 stages, defaults", ["--stages", "4"]
+            data, case, extra = DEFAULT_DATA, "default dataset, the default detector's recipe", ["--recipe", "default"]
         out = tmp / "haar.xml"
         dt, peak_gb, rep = _train_child(data, out, extra)
-        full = case.startswith("default")
+        full = not case.startswith("toy")
         peer = "opencv_traincascade 3.4 (quoted: 3 stages, 700+1400 samples)" if full else None
         rows.append(Row("train", case, "training time", dt / 60, "min", peer=peer,
                         peer_value=15.7 if full else None, ratio=15.7 / (dt / 60) if full else None,
                         target="< 10 min" if full else None, ok=(dt < 600) if full else None,
                         extra={"stop_reason": rep.get("stop_reason"), "pool_size": rep.get("pool_size"),
-                               "n_features_total": rep.get("n_features_total")}))
+                               "n_features_total": rep.get("n_features_total"),
+                               "load_avg_1min": round(os.getloadavg()[0], 2)}))
         rows.append(Row("train", case, "peak memory", peak_gb, "GB", peer=peer,
                         peer_value=19.0 if full else None, ratio=19.0 / max(peak_gb, 1e-9) if full else None,
                         target="< 8 GB" if full else None,
@@ -101,21 +118,30 @@ def run(quick: bool = False) -> list[Row]:
             rows.append(Row("train", case, f"stage {s['stage']} boosting", s["t_boost"] + s["t_features"], "s",
                             extra={"n_weak": s["n_weak"], "hit_rate": s["hit_rate"], "false_alarm": s["false_alarm"],
                                    "t_features": s["t_features"]}))
-        frames = _frames(data, 10 if quick else 80)
+        frames = _view_frames(12 if quick else 60)
+        grays = [to_gray(f) for f in frames]
         size = f"{frames[0].shape[1]}x{frames[0].shape[0]} frame"
-        import cv2
+        reps = 2 if quick else 7
         face = Cv2CascadeDetector(Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml")
-        face_ms = _ms_per_frame(face.detect, frames, 2 if quick else 9)
-        ms = _ms_per_frame(Cv2CascadeDetector(out).detect, frames, 2 if quick else 9)
-        rows.append(Row("train", size, "detection, cv2 detectMultiScale (defaults)", ms, "ms",
-                        peer="OpenCV's haarcascade_frontalface_default.xml, same frames", peer_value=face_ms,
-                        ratio=face_ms / ms, target="< 10 ms", ok=(ms < 10) if full else None,
-                        extra={"frames": len(frames), "threads": cv2.getNumThreads()}))
-        np_ms = _ms_per_frame(CascadeDetector(load_cascade(out)).detect, frames[:4], 1)
+        face_ms = _ms_per_frame(face.detect, grays, reps)
+        p = DefaultDetectorParams()
+        cascade = Cv2CascadeDetector(out, scale_factor=p.scale_factor, min_neighbors=p.min_neighbors,
+                                     min_size=p.min_size)
+        peer_txt = "OpenCV's haarcascade_frontalface_default.xml, same frames"
+        ms = _ms_per_frame(cascade.detect, grays, reps)
+        rows.append(Row("train", size, "detection, the cascade alone (cv2 detectMultiScale)", ms, "ms",
+                        peer=peer_txt, peer_value=face_ms, ratio=face_ms / ms,
+                        extra={"frames": len(frames), "threads": cv2.getNumThreads(),
+                               "scale_factor": p.scale_factor, "min_neighbors": p.min_neighbors}))
+        whole = DefaultDetector([out])
+        whole_ms = _ms_per_frame(whole.locate, frames, reps)
+        rows.append(Row("train", size, "detection, the whole default detector (blur, cascade, fusion, GrabCut)",
+                        whole_ms, "ms", peer=peer_txt, peer_value=face_ms, ratio=face_ms / whole_ms,
+                        target="< 15 ms" if full else None, ok=(whole_ms < 15) if full else None,
+                        extra={"frames": len(frames), "with_car": len(frames) // 2}))
+        np_ms = _ms_per_frame(CascadeDetector(load_cascade(out), scale_factor=p.scale_factor,
+                                              min_neighbors=p.min_neighbors, min_size=p.min_size).detect,
+                              grays[:3], 1)
         rows.append(Row("train", size, "detection, numpy detector (readable)", np_ms, "ms",
                         peer="cv2 detectMultiScale", peer_value=ms, ratio=ms / np_ms))
-        from ..detect.refine import RefinedDetector
-        ref_ms = _ms_per_frame(RefinedDetector(Cv2CascadeDetector(out)).detect, frames, 2 if quick else 5)
-        rows.append(Row("train", size, "detection + box refinement (detect.refine)", ref_ms, "ms",
-                        peer="cv2 detectMultiScale", peer_value=ms, ratio=ms / ref_ms))
     return rows

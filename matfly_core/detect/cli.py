@@ -131,10 +131,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
     t0 = time.perf_counter()
-    obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
-                              args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
-                              args.fit, args.min_beta, boost=args.boost,
-                              first_stage_false_alarm=args.first_stage_false_alarm)
+    if args.recipe == "default":
+        from .default import train_default_cascade
+        obj, rep = train_default_cascade(root, {"seed": args.seed})
+        args.feature = "haar"
+    else:
+        keep = None
+        if args.max_offset is not None:
+            from .default import following_positives
+            keep = following_positives(root, args.max_offset)
+        obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
+                                  args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
+                                  args.fit, args.min_beta, pos_paths=keep, boost=args.boost,
+                                  first_stage_false_alarm=args.first_stage_false_alarm, mirror=args.mirror,
+                                  max_weak_count=args.max_weak)
     out = Path(args.out)
     rep["seconds"] = time.perf_counter() - t0
     save_detector(obj, args.feature, out, rep)
@@ -317,6 +327,14 @@ def register_cli(sub) -> None:
     p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
     p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
     p.add_argument("--out", required=True, help="output file (.xml)")
+    p.add_argument("--recipe", default=None, choices=["default"],
+                   help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
+                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
+                        "but --seed are then not used")
+    p.add_argument("--max-offset", type=float, default=None,
+                   help="train only on views within this many degrees of end-on (behind or in front; default: all)")
+    p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")
+    p.add_argument("--max-weak", type=int, default=100, help="stumps per stage at most (default 100)")
     _common(p)
     p.set_defaults(func=_cmd_train)
     q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")

@@ -105,7 +105,7 @@ class ExecutionResult:
 def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: bool = True,
                      timeout_s: float = 900.0, allow_errors: bool = True,
                      env: Mapping[str, str] | None = None,
-                     store_widget_state: bool = False, record_timing: bool = True) -> ExecutionResult:
+                     store_widget_state: bool = True, record_timing: bool = True) -> ExecutionResult:
     """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
     ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
