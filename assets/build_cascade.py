@@ -1,24 +1,22 @@
-"""Build the small car cascade shipped in ``matfly_core/data/cascades/`` (used by ``--vision
-cascade`` and ``make demo`` on a fresh clone, so no training happens on first use; it ships
-with the library and is found through :func:`matfly_core.resources.data_file`).
+"""Build the car cascades shipped in ``matfly_core/data/cascades/`` (used by ``--vision
+cascade`` and ``make demo`` on a fresh clone, so no training happens on first use; they ship
+with the library and are found through :func:`matfly_core.resources.data_file`).
 
-    .venv/bin/python assets/build_cascade.py [--data runs/data/default] [--out matfly_core/data/cascades/car_400x300.xml]
+    .venv/bin/python assets/build_cascade.py                      # both cascades
+    .venv/bin/python assets/build_cascade.py --variation paper    # one of them
 
-1. Training data: the dataset folder ``--data`` if it is complete (``meta.json``), else it
-   is acquired there with the default acquisition (``python -m matfly_core acquire``:
-   2626 hemisphere positives at 400 x 300, 10504 car-free negatives, seed 0; about 5
-   minutes on one core).
-2. Training (``matfly_core.detect`` trainer, seeded, so the same data give the same XML):
-   Haar, window 48 x 32, truth labels ("corrected"), boxes padded to the window's aspect;
-   only flight-like views, beta >= 60 degrees from the zenith (the drone flies 4 m above
-   the car at 15 m: beta ~ 77 degrees), all azimuths; 5 stages of hit rate 0.995 and
-   false-alarm rate 0.1, 8000 features drawn from the window's, 1500 positives and 3000
-   re-mined negatives per stage.
-3. Writes the OpenCV XML and ``<name>.report.json`` (per-stage figures, data fingerprint).
-
-The loop needs the detector only on the first frame and after the selector flags the
-tracker (CAMShift follows the car otherwise), so a few stages with a modest false-alarm
-rate suffice; a false box there is caught by the selector's checks on the next frames.
+1. Training data: for each variation a dataset folder (``runs/data/default`` for the
+   randomised set, ``runs/data/paper`` for the paper's; ``--data`` to choose), used when it is
+   complete (``meta.json``) and of that variation, else acquired there with the default
+   acquisition (``python -m matfly_core acquire [--variation paper]``: 2626 hemisphere
+   positives at 400 x 300, 10504 car-free negatives, seed 0; about 2 minutes on 2 cores).
+2. Training: the default detector's recipe (:data:`matfly_core.detect.default.TRAINING`:
+   Haar, 28 x 24, truth labels, views within 60 degrees of end-on, mirrored, 6 stages of hit
+   rate 0.995 and false-alarm rate 0.1), seeded, so the same data give the same XML.
+3. Writes the OpenCV XML and ``<name>.report.json`` (per-stage figures, data fingerprint):
+   ``car_following_400x300.xml`` (randomised set: the default detector's cascade) and
+   ``car_following_paper_400x300.xml`` (the paper's set, the same recipe: the reality-gap
+   comparison of chapter 04).
 """
 from __future__ import annotations
 
@@ -30,38 +28,45 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-SETTINGS = dict(feature="haar", stages=5, labels="truth", window=(48, 32), min_hit_rate=0.995,
-                max_false_alarm=0.1, seed=0, pool=8000, max_pos=1500, max_neg=3000, fit="pad",
-                min_beta=60.0)
+#: variation -> (default dataset folder, cascade file name in matfly_core/data/cascades)
+TARGETS = {"randomized": ("runs/data/default", "car_following_400x300.xml"),
+           "paper": ("runs/data/paper", "car_following_paper_400x300.xml")}
+
+
+def build(variation: str, data: Path, out: Path, workers: int | None = None) -> Path:
+    """Acquire (if needed) and train one shipped cascade; returns the XML path."""
+    from matfly_core.dataset import AcquireParams, acquire, load_meta
+    from matfly_core.detect.cli import save_detector
+    from matfly_core.detect.default import train_default_cascade
+    meta = load_meta(data) if (data / "meta.json").is_file() else None
+    if meta is None or meta["params"].get("variation") != variation:
+        print(f"[build_cascade] acquiring the {variation} dataset into {data} ...")
+        acquire(data, AcquireParams(variation=variation), workers=workers, force=meta is not None)
+        meta = load_meta(data)
+    t0 = time.perf_counter()
+    cascade, rep = train_default_cascade(data)
+    rep["seconds"] = time.perf_counter() - t0
+    rep["dataset"] = {"folder": str(data), "fingerprint": meta.get("fingerprint"), "params": meta.get("params")}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    save_detector(cascade, "haar", out, rep)
+    print(rep.get("summary", ""))
+    print(f"[build_cascade] written {out} ({rep['seconds']:.0f} s)")
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--data", default=str(ROOT / "runs" / "data" / "default"), help="dataset folder")
-    ap.add_argument("--out", default=str(ROOT / "matfly_core" / "data" / "cascades" / "car_400x300.xml"))
+    ap.add_argument("--variation", choices=list(TARGETS), default=None, help="build only this one (default: both)")
+    ap.add_argument("--data", default=None, help="dataset folder (with --variation)")
+    ap.add_argument("--out", default=None, help="XML to write (with --variation)")
     ap.add_argument("--workers", type=int, default=None, help="acquisition processes")
     args = ap.parse_args(argv)
-    from matfly_core.dataset import AcquireParams, acquire, load_meta
-    from matfly_core.detect.cli import save_detector, train_detector
-
-    data = Path(args.data)
-    if not (data / "meta.json").is_file():
-        print(f"[build_cascade] acquiring the default dataset into {data} ...")
-        acquire(data, AcquireParams(), workers=args.workers)
-    meta = load_meta(data)
-    t0 = time.perf_counter()
-    cascade, rep = train_detector(data, SETTINGS["feature"], SETTINGS["stages"], SETTINGS["labels"],
-                                  SETTINGS["window"], SETTINGS["min_hit_rate"], SETTINGS["max_false_alarm"],
-                                  SETTINGS["seed"], SETTINGS["pool"], SETTINGS["max_pos"], SETTINGS["max_neg"],
-                                  SETTINGS["fit"], SETTINGS["min_beta"])
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    rep["seconds"] = time.perf_counter() - t0
-    rep["settings"] = SETTINGS
-    rep["dataset"] = {"folder": str(data), "fingerprint": meta.get("fingerprint"), "params": meta.get("params")}
-    save_detector(cascade, "haar", out, rep)
-    print(rep.get("summary", ""))
-    print(f"[build_cascade] written {out} ({rep['seconds']:.0f} s)")
+    if (args.data or args.out) and args.variation is None:
+        ap.error("--data and --out need --variation")
+    cascades = ROOT / "matfly_core" / "data" / "cascades"
+    for variation in ([args.variation] if args.variation else list(TARGETS)):
+        folder, name = TARGETS[variation]
+        build(variation, Path(args.data or ROOT / folder), Path(args.out or cascades / name), args.workers)
     return 0
 
 

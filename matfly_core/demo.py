@@ -2,7 +2,8 @@
 
 The object-tracking example end to end: the blue ESP-on car drives the ISO double lane
 change while the drone, starting 4 m up and 15 m behind it, finds it with the shipped Haar
-cascade (``matfly_core/data/cascades/car_400x300.xml``), tracks it with CAMShift and follows it for
+detector (:func:`matfly_core.detect.default.default_detector`: the cascade
+``matfly_core/data/cascades/car_following_400x300.xml``, GrabCut-refined), tracks it with CAMShift and follows it for
 33 s (:func:`matfly_core.sim.write_flight`). Beside the flight it renders a preview of the
 world and the camera (:func:`run_demo`): the start view, its depth and object ids, a
 fly-around of the parked car, and a MeshCat scene.

@@ -3,8 +3,10 @@
 ``matfly_core/data/`` travels with the library (an editable install, ``pip install .`` and a
 wheel alike), so nothing depends on the folder a program runs from::
 
-    cascades/car_400x300.xml          the small Haar car cascade the flights use by default
-    cascades/car_400x300.report.json  how it was trained (per-stage figures, settings)
+    cascades/car_following_400x300.xml        the default detector's Haar cascade (randomised set)
+    cascades/car_following_paper_400x300.xml  the same recipe on the paper's set (the reality gap)
+    cascades/*.report.json                    how each was trained (per-stage figures, settings)
+    models/coupe.glb, microcar.glb            two cars made outside the book's body builder
     models/sedan.glb, quadrotor.glb, cone.glb   the procedural meshes as glTF
     params/scene.json                 the gate table, road figures, lane centres, car size
 
@@ -29,7 +31,7 @@ atexit.register(_extracted.close)
 
 def data_file(relative: str) -> Path:
     """The shipped file ``data/<relative>`` (a ``/``-separated path such as
-    ``"cascades/car_400x300.xml"``) as a path on disk.
+    ``"cascades/car_following_400x300.xml"``) as a path on disk.
 
     The path is returned whether or not the file exists (a cascade not built yet is
     reported by its user); ``relative`` must stay inside ``data/`` (ValueError otherwise).

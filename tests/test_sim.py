@@ -17,6 +17,7 @@ import pytest
 
 from matfly_core.blocks import Observation
 from matfly_core.reference import ReferenceGains
+from matfly_core.render_effects import Effects
 from matfly_core.sim import Blocks, FlightConfig, fly, write_flight
 from matfly_core.vision import DEFAULT_CASCADE, GroundTruthVision, load_cascade_detector
 
@@ -248,3 +249,45 @@ def test_writing_a_flight_leaves_the_plotting_backend_alone(tmp_path):
         assert (tmp_path / "f" / "trajectory.png").read_bytes()[:4] == b"\x89PNG"
     finally:
         matplotlib.use(before)
+
+
+# ----------------------------------------------------------------------------- any car
+@pytest.mark.parametrize("kw", [dict(car_color=(240, 240, 238)), dict(car_color=(22, 22, 24)),
+                                dict(car_color=(235, 200, 20)),
+                                dict(effects=Effects(noise_sigma=6, blur_sigma=1)),
+                                dict(car_model="coupe.glb")], ids=["white", "black", "yellow", "noisy", "coupe"])
+def test_cascade_vision_follows_any_car(kw):
+    """4 s of the object-tracking flight with the default detector and CAMShift: the box is
+    there in every frame and on the car (IoU >= 0.3 with the renderer's box)."""
+    s = fly(FlightConfig(vision="cascade", duration=4.0, **kw)).summary
+    assert s["status"] == "ok" and s["tracked_fraction"] >= 0.98 and s["iou_ok_fraction"] >= 0.9, s["selector"]
+
+
+def test_the_car_and_the_camera_are_what_the_config_says():
+    """The renderer's frame (the reference) shows the configured paint; the effects change
+    the image but not the ids; a model file replaces the sedan at the sedan's length."""
+    from matfly_core.sim import default_blocks
+    b = default_blocks(FlightConfig(car_color=(240, 240, 238), effects=Effects(noise_sigma=6), duration=1.0))
+    w = b.scenario.world_at(0.0)
+    assert (240, 240, 238) in {tuple(int(v) for v in c) for c in w.object("car").colors}
+    cam = b.mount.place(b.camera, np.array([[1, 0, 0, -15.0], [0, 1, 0, 0], [0, 0, 1, 4.0], [0, 0, 0, 1]]))
+    noisy, again = b.renderer.render(w, cam), b.renderer.render(w, cam)
+    assert not np.array_equal(noisy.rgb, again.rgb) and np.array_equal(noisy.ids, again.ids)   # fresh noise
+    m = default_blocks(FlightConfig(car_model="coupe.glb", duration=1.0)).scenario.world_at(0.0)
+    v = m.world_vertices("car")
+    assert abs(np.ptp(v[:, 0]) - 4.70) < 0.05
+
+
+def test_fly_car_and_effects_options(tmp_path, capsys):
+    from matfly_core.cli import main
+    out = tmp_path / "white"
+    assert main(["fly", "--car-color", "white", "--effects", "noise=6,blur=1", "--duration", "1",
+                 "--no-video", "--no-replay", "--quiet", "--out", str(out)]) == 0
+    cfg = json.loads((out / "summary.json").read_text())["config"]
+    assert cfg["car_color"] == [240, 240, 238] and cfg["effects"]["noise_sigma"] == 6.0
+    for bad, msg in ((["--car-color", "300,0,0"], "car colour"), (["--car-color", "mauve"], "car colour"),
+                     (["--car-model", str(tmp_path / "none.glb")], "does not exist"),
+                     (["--effects", "fog=1"], "effect"), (["--effects", "noise=x"], "not a number")):
+        assert main(["fly", *bad, "--duration", "1", "--out", str(tmp_path / "bad")]) == 2
+        assert msg in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists()
