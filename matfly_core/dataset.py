@@ -37,7 +37,7 @@ Two variations (``AcquireParams.variation``):
   renderer's ids, taken before the effects), and each frame's draw is written beside it
   (the condition columns of ``labels_truth.csv`` and ``negatives.csv``).
 - ``"paper"``: the paper's set, one blue sedan in the default world of ``seed``, clean
-  frames (the same bytes as before the randomised set existed).
+  frames.
 
 On disk (:func:`acquire`), a folder a person can browse::
 
@@ -91,7 +91,9 @@ DATASET_FORMAT = "matfly-dataset/2"
 #: the training sets :func:`acquire` can render (see the module docstring)
 VARIATIONS = ("randomized", "paper")
 CHUNK = 32                     # frames per chunk of work (and per resume record)
-PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 3, cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_NONE]
+#: PNG settings: zlib level 1 with the "sub" filter (a noisy randomised frame: 3.8 ms and 129 KB,
+#: against 5.5 ms and 141 KB with level 3 unfiltered; lossless either way)
+PNG_PARAMS = [cv2.IMWRITE_PNG_COMPRESSION, 1, cv2.IMWRITE_PNG_FILTER, cv2.IMWRITE_PNG_FILTER_SUB]
 _DATASET_ITEMS = ("positives", "negatives", "labels_truth.csv", "positives.info", "negatives.txt",
                   "negatives.csv", "meta.json")
 _LABEL_ITEMS = ("labels_auto.csv", "labels_auto_bth.csv", "labels_auto_otsu.csv",

@@ -34,6 +34,13 @@ def _check_number(name: str, value: float, lo: float, hi: float, lo_open: bool =
     return float(value)
 
 
+def _vignette(h: int, w: int, strength: float) -> np.ndarray:
+    """(h, w) float32 gain ``1 - strength r^2``, r the distance from the centre over the half-diagonal."""
+    y = (np.arange(h, dtype=np.float32) + 0.5 - h / 2) / (0.5 * np.hypot(w, h))
+    x = (np.arange(w, dtype=np.float32) + 0.5 - w / 2) / (0.5 * np.hypot(w, h))
+    return 1.0 - np.float32(strength) * (y[:, None] ** 2 + x[None, :] ** 2)
+
+
 def gaussian_kernel(sigma: float) -> np.ndarray:
     """Normalised 1-D Gaussian (float32) of standard deviation ``sigma`` px, radius ceil(3 sigma)."""
     radius = max(1, int(np.ceil(3.0 * sigma)))
@@ -101,19 +108,20 @@ class Effects:
             k = gaussian_kernel(self.blur_sigma)
             img = cv2.sepFilter2D(img, cv2.CV_32F, k, k, borderType=cv2.BORDER_REFLECT_101)
         if self.vignetting > 0:
-            h, w = img.shape[:2]
-            y = (np.arange(h, dtype=np.float32) + 0.5 - h / 2) / (0.5 * np.hypot(w, h))
-            x = (np.arange(w, dtype=np.float32) + 0.5 - w / 2) / (0.5 * np.hypot(w, h))
-            img *= (1.0 - self.vignetting * (y[:, None] ** 2 + x[None, :] ** 2))[..., None]
+            img *= _vignette(img.shape[0], img.shape[1], self.vignetting)[..., None]
         if self.exposure != 1.0 or self.gamma != 1.0:
-            np.clip(img * np.float32(self.exposure / 255.0), 0.0, 1.0, out=img)
+            img *= np.float32(self.exposure / 255.0)
+            np.clip(img, 0.0, 1.0, out=img)
             if self.gamma != 1.0:
-                np.power(img, np.float32(self.gamma), out=img)
+                cv2.pow(img, float(self.gamma), dst=img)
             img *= np.float32(255.0)
         if self.noise_sigma > 0:
-            rng = np.random.default_rng(self.seed)
-            img += rng.standard_normal(img.shape, dtype=np.float32) * np.float32(self.noise_sigma)
-        out = np.clip(np.rint(img), 0, 255).astype(np.uint8)
+            noise = np.random.default_rng(self.seed).standard_normal(img.shape, dtype=np.float32)
+            noise *= np.float32(self.noise_sigma)
+            img += noise
+        np.rint(img, out=img)
+        np.clip(img, 0, 255, out=img)
+        out = img.astype(np.uint8)
         if self.jpeg_quality > 0:
             ok, buf = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.jpeg_quality])
             if not ok:

@@ -519,3 +519,26 @@ def test_objects_beyond_far_plane_are_culled():
     w.add("box", trimesh.creation.box((10, 10, 10)), pose_from_xyz_euler(0, 0, 100))
     assert render(w, Camera(40, 30, far=50.0)).pixel_count(0) == 0
     assert render(w, Camera(40, 30, far=500.0)).pixel_count(0) > 0
+
+
+def test_each_effect_against_an_independent_formula():
+    """Blur: scipy.ndimage.gaussian_filter (truncate 3, mirrored edges); exposure and gamma:
+    255 (g x / 255) ** gamma by hand; noise: its standard deviation; JPEG: OpenCV's own
+    decoder round trip changes the image but keeps its mean."""
+    from scipy import ndimage
+    rng = np.random.default_rng(0)
+    img = rng.integers(20, 235, (40, 50, 3)).astype(np.uint8)
+    ref = np.stack([ndimage.gaussian_filter(img[..., c].astype(np.float64), 1.2, mode="mirror", truncate=3.0)
+                    for c in range(3)], axis=-1)
+    assert np.abs(Effects(blur_sigma=1.2).apply(img).astype(int) - np.rint(ref)).max() <= 1
+    tone = Effects(exposure=1.3, gamma=0.8).apply(img).astype(float)
+    assert np.abs(tone - np.rint(255 * np.clip(1.3 * img / 255.0, 0, 1) ** 0.8)).max() <= 1
+    flat = np.full((200, 200, 3), 128, np.uint8)
+    assert abs(Effects(noise_sigma=6, seed=1).apply(flat).astype(float).std() - 6.0) < 0.2
+    j = Effects(jpeg_quality=40).apply(img)
+    assert not np.array_equal(j, img) and abs(j.astype(float).mean() - img.astype(float).mean()) < 3
+    assert Effects.parse("noise=6, blur=1,jpeg=70,seed=3") == Effects(noise_sigma=6, blur_sigma=1, jpeg_quality=70, seed=3)
+    for bad, msg in (("fog=1", "KEY=VALUE"), ("noise=a", "not a number"), ("jpeg=2.5", "whole number"),
+                     ("jpeg=200", "jpeg_quality"), ("exposure=0", "exposure")):
+        with pytest.raises(ValueError, match=msg):
+            Effects.parse(bad)

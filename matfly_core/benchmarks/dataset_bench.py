@@ -1,9 +1,10 @@
 """Bench of chapter 02/03: frame acquisition (frames per second per worker count, the
 paper-size run) and auto-labelling (time, miss rate and IoU against the truth).
 
-``python -m matfly_core bench dataset`` renders the paper-size dataset once (2626 + 10504
-frames at 400 x 300, target < 3 min on 2 cores) and labels its 2626 positives (target
-< 30 s; BTH miss rate < 3 %, median IoU > 0.8). ``--quick`` does the same on a small
+``python -m matfly_core bench dataset`` renders the paper-size randomised dataset once (2626 +
+10504 frames at 400 x 300, each with its own paint, body, light, clutter and camera effects;
+target < 3 min on 2 cores) and labels its 2626 positives with the book's pipeline (target
+< 30 s; miss rate < 3 %, median IoU > 0.8, the other thresholds beside it). ``--quick`` does the same on a small
 dataset (10 x 5 poses). Why these targets: the dataset is made again whenever the world
 changes (its fingerprint changes), so acquiring and labelling it must take minutes, not an
 afternoon; the paper's auto-labelling missed 8.18 % of the frames (215 of 2626), the book's
@@ -49,23 +50,24 @@ def _acquire_rows(case: str, params: AcquireParams, workers: int, root: Path, ta
 def _label_rows(case: str, root: Path, n_expected: int, target_s: float | None) -> list[Row]:
     rows = []
     t0 = time.perf_counter()
-    label_dataset(root, LabelParams(method="bth"), progress=False)
+    book = LabelParams().method
+    label_dataset(root, LabelParams(), progress=False)
     dt = time.perf_counter() - t0
-    rows.append(Row("dataset", f"label {case} bth", "time", dt, "s",
+    rows.append(Row("dataset", f"label {case} {book}", "time", dt, "s",
                     target=None if target_s is None else f"< {target_s:.0f} s for {n_expected}",
                     ok=None if target_s is None else dt < target_s,
                     extra={"frames": n_expected, "ms_per_frame": round(1e3 * dt / max(n_expected, 1), 2)}))
     scores = score_labels(root, METHODS, progress=False)
     for m, s in scores["methods"].items():
-        is_bth = m == "bth"
+        is_book = m == book
         rows.append(Row("dataset", f"label {case} {m}", "miss rate", 100 * s["miss_rate"], "%",
                         peer="MAT-Fly paper", peer_value=8.18,
                         ratio=(8.18 / (100 * s["miss_rate"])) if s["miss_rate"] > 0 else None,
-                        target="< 3 %" if is_bth else None, ok=(100 * s["miss_rate"] < 3) if is_bth else None,
+                        target="< 3 %" if is_book else None, ok=(100 * s["miss_rate"] < 3) if is_book else None,
                         extra={"first_failed_index": s["first_failed_index"], "missed": s["missed"],
                                "wrong_iou_below_0.5": s["wrong"]}))
         rows.append(Row("dataset", f"label {case} {m}", "IoU median", s["iou_median"], "",
-                        target="> 0.8" if is_bth else None, ok=(s["iou_median"] > 0.8) if is_bth else None,
+                        target="> 0.8" if is_book else None, ok=(s["iou_median"] > 0.8) if is_book else None,
                         extra={"iou_mean": round(s["iou_mean"], 4), "iou_p5": round(s["iou_p5"], 4)}))
     return rows
 
@@ -81,7 +83,7 @@ def run(quick: bool = False) -> list[Row]:
         if quick:
             rows += _label_rows("10x5", root / f"10x5-w{cores}", small.n_positives, None)
         else:
-            full = AcquireParams()                                    # 2626 + 10504 frames
+            full = AcquireParams()                                    # 2626 + 10504 randomised frames
             rows += _acquire_rows("paper 101x26", full, cores, root, 180.0)
             rows += _label_rows("paper 101x26", root / f"paper 101x26-w{cores}", full.n_positives, 30.0)
     finally:
