@@ -36,7 +36,7 @@ TARGETS = {"randomized": ("runs/data/default", "car_following_400x300.xml"),
 def build(variation: str, data: Path, out: Path, workers: int | None = None) -> Path:
     """Acquire (if needed) and train one shipped cascade; returns the XML path."""
     from matfly_core.dataset import AcquireParams, acquire, load_meta
-    from matfly_core.detect.cli import save_detector
+    from matfly_core.detect.training import save_detector
     from matfly_core.detect.default import train_default_cascade
     meta = load_meta(data) if (data / "meta.json").is_file() else None
     if meta is None or meta["params"].get("variation") != variation:

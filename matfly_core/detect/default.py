@@ -158,7 +158,7 @@ def train_default_cascade(root: str | Path, settings: dict | None = None, pos_pa
     """Train the default detector's cascade on the dataset folder ``root`` with
     :data:`TRAINING` (``settings`` overrides some of it); ``pos_paths`` / ``neg_paths``
     restrict it to a split. Returns (Cascade, report dict)."""
-    from .cli import train_detector
+    from .training import train_detector
     t = dict(TRAINING, **(settings or {}))
     keep = following_positives(root, t["max_offset_deg"])
     if pos_paths is not None:
