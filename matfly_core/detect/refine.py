@@ -5,29 +5,30 @@ Two segmenters (``RefineParams.method``):
 - ``"grabcut"`` (the default): OpenCV's GrabCut (Rother, Kolmogorov and Blake, "GrabCut:
   interactive foreground extraction using iterated graph cuts", SIGGRAPH 2004) with the
   detector's box, grown by ``grow``, as its rectangle: colour mixtures of the car and of
-  its surroundings, then a minimum graph cut with a smoothness term, iterated. It needs
-  no colour of its own and the smoothness term ignores sensor noise, so it works for any
-  paint and through a noisy camera (flight-like views, the 28 x 24 rear cascade's boxes,
-  held-out seed 1: hits at IoU >= 0.5 with noise sigma 6 / blur 1 px 72 % raw, 77 % with
-  the labeller, 93 % with GrabCut; an unseen coupe 75 / 82 / 92 %). The crop is shrunk
-  to ``max_side`` px first (GrabCut's cost grows with its pixels) after a median of
-  ``median_px``; OpenCV's random generator is seeded before each call, so the same frame
-  gives the same box.
-- ``"labeller"``: the auto-labeller of chapter 03 on the crop (below).
+  its surroundings, then a minimum graph cut with a smoothness term. It needs no colour of
+  its own and the smoothness term ignores sensor noise, so it works for any paint and
+  through a noisy camera. Measured on flight-like views (seed 1, 100 a condition, the
+  default detector's fused boxes; hits at IoU >= 0.5): noise sigma 6 / blur 1 px 79 % raw,
+  73 % with the labeller, 99 % with GrabCut; silver car 85 / 96 / 99 %; black car
+  70 / 96 / 98 %; an unseen coupe 69 % raw, 97 % with GrabCut. The crop is shrunk to ``max_side`` px first
+  (GrabCut's cost grows with its pixels: at 96 px the silver car fell to 87 %) after a
+  median of ``median_px``; OpenCV's random generator is seeded before each call, so the
+  same frame gives the same box.
+- ``"labeller"``: the auto-labeller of chapter 03 on the crop, as follows.
 
-A cascade scans one window shape (40 x 24 by default, 1.67:1). A car seen end-on is
+A cascade scans one window shape (the trainer's 40 x 24 by default, 1.67:1). A car seen end-on is
 about 1:1, so the window that finds it is too wide and its IoU with the truth stays
 under 0.5: the misses of the Haar cascades on the held-out flight-like frames are such
 views (44 x 24 window: all 25 misses, IoU 0.36-0.49). The auto-labeller (:mod:`matfly_core.labelling`) finds the
 car's own pixels in a frame without knowing where it is; given a crop around the fused
 box it has far less to confuse it, and the box of the blob it picks is the car's own box.
 
-:func:`refine_box` grows the box by ``margin`` of its size on each side, runs
-:func:`~matfly_core.labelling.label_image` on that crop (the whole crop is its region of
+:func:`refine_box` grows the box by ``margin`` of its size on each side; with the labeller it
+runs :func:`~matfly_core.labelling.label_image` on that crop (the whole crop is its region of
 interest; the blob may fill most of it and sit off-centre) and keeps the blob's box when
 it overlaps the detector's box (IoU >= ``min_iou``); otherwise the detector's box stays.
 A box is only ever replaced, never added, so false boxes on negative frames are the
-detector's own. The settings were chosen on the training frames, not the held-out ones
+detector's own (both methods). The labeller's settings were chosen on the training frames, not the held-out ones
 (flight-like training positives of the default dataset, a 44 x 24 Haar cascade, 'strongest'
 fusion: 89.0 % of boxes at IoU >= 0.5 before, 98.8 % after; crop margin 0.15-0.5 and close
 0-0.15 tried).
