@@ -85,11 +85,18 @@ class LabelParams:
         0.919, bilateral 5 px (gray only) 12.8 % / 0.937: the median keeps the edges that
         the box is measured on, the opening rounds the car's corners off.
     denoise_px: the median's (or opening's, or bilateral filter's) window, odd, pixels (3).
-    channels: the channel images tried in turn until one yields a blob that passes the
-        criteria (:data:`CHANNELS`). Default ("gray", "value"): the paper's gray image
-        first; a red or blue paint of the asphalt's gray (0.299 R + 0.587 G + 0.114 B) is
-        invisible there but bright in the value channel max(R, G, B) (misses on the frames
-        above: red 7.9 -> 0.0 %, blue 6.4 -> 0.0 %, beige 5.6 -> 0.0 %, all 1.6 -> 0.2 %).
+    channels: the channel images the pipeline runs on (:data:`CHANNELS`); the channel whose
+        chosen blob is largest and fullest wins (:func:`label_image`). Default ("gray",
+        "value"): the paper's gray image and the value channel max(R, G, B), where a red or
+        blue paint of the asphalt's gray (0.299 R + 0.587 G + 0.114 B) is bright. Measured on
+        the frames above: gray alone missed red 7.9 %, blue 6.4 %, beige 5.6 %, all 1.6 %;
+        the value channel when the gray one finds nothing: 0.0 / 0.0 / 0.0 / 0.2 % missed but
+        red boxes of median IoU 0.74 (the gray image finds the glass and roof only, in top
+        views); the value channel's blob when it scores 1.5 times the gray one's (else the
+        paper's gray): 0.2 % missed, median IoU red 0.90, blue 0.94, all paints >= 0.90,
+        boxes with IoU < 0.5 17.5 -> 13.2 % (equal scores: 13.4 %, but the blue car through
+        noise sigma 6 lost 4 of 16 hemisphere views to a larger blob of the noisier value
+        channel).
     levels: how many times the threshold is applied recursively inside each class
         (1 = the paper's two classes; 3 = up to 8 gray bands). A class is split again only
         when its two halves differ by at least ``min_split`` gray levels. The "fixed" method
@@ -644,20 +651,38 @@ def channel_image(rgb: np.ndarray, channel: str = "gray") -> np.ndarray:
     return np.ascontiguousarray(np.asarray(rgb, dtype=np.uint8).max(axis=2))
 
 
+def _blob_score(res: "LabelResult") -> float:
+    """How much a channel's chosen blob looks like a whole car: its area, discounted when it
+    fills less than half of its box (a lane line glued to a roof, a diagonal road edge)."""
+    c = res.chosen
+    if c is None:
+        return -1.0
+    w, h = c["box"][2], c["box"][3]
+    return float(c["area"]) * min(1.0, 2.0 * c["area"] / max(1, w * h))
+
+
+#: a later channel replaces an earlier one only when its blob scores this many times higher
+CHANNEL_MARGIN = 1.5
+
+
 def label_image(rgb: np.ndarray, params: LabelParams = LabelParams()) -> LabelResult:
-    """Run the whole pipeline on one RGB (or gray) image, on each of ``params.channels`` in
-    turn until one finds the car (the result of the last one tried otherwise).
+    """Run the whole pipeline on one RGB (or gray) image, on each of ``params.channels``,
+    and keep the first channel's blob unless a later channel finds one where it found none
+    or one scoring :data:`CHANNEL_MARGIN` times higher (:func:`_blob_score`: a larger,
+    fuller blob). In the gray image a red car of the asphalt's gray shows only its glass
+    and roof; in the value channel the whole car.
 
     The arrays of the result (gray, mask, labels) cover the region of interest
     (``result.roi`` = x0, y0, x1, y1 in the image); boxes are in image pixels.
     """
-    res = None
-    for ch in params.channels:
+    best = None
+    for ch in (params.channels if np.ndim(rgb) == 3 else params.channels[:1]):
         res = _label_channel(channel_image(rgb, ch), params)
         res.channel = ch
-        if res.box is not None or np.ndim(rgb) == 2:
-            break
-    return res
+        if best is None or (_blob_score(best) < 0 <= _blob_score(res)) \
+                or (_blob_score(best) >= 0 and _blob_score(res) > CHANNEL_MARGIN * _blob_score(best)):
+            best = res
+    return best
 
 
 def _label_channel(full: np.ndarray, params: LabelParams) -> "LabelResult":
