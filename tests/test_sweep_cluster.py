@@ -207,7 +207,7 @@ def test_cli_cluster_a_killed_worker_reruns_only_its_flight(tmp_path):
 
 @pytest.mark.parametrize("args, words", [
     (["--grid", "sonar=1"], ["unknown grid key 'sonar'", "allowed"]),
-    (["--grid", "vision=sonar seed=0..2"], ["vision=sonar", "unknown vision mode 'sonar'"]),
+    (["--grid", "vision=sonar seed=0..2"], ["grid key 'vision'", "unknown vision mode 'sonar'"]),
     (["--grid", "seed=5..2"], ["empty range '5..2'"]),
     (["--grid", "seed=0", "--scheduler", "tcp://127.0.0.1:{port}", "--connect-timeout", "1"],
      ["cannot reach the Dask scheduler at tcp://127.0.0.1:"]),

@@ -119,7 +119,8 @@ def test_toml_spec_is_the_same_study(tmp_path):
 
 @pytest.mark.parametrize("text, words", [
     ("sonar=1", ["unknown grid key 'sonar'", "allowed:", "vision", "offset"]),
-    ("vision=sonar", ["vision=sonar", "unknown vision mode 'sonar'", "allowed"]),
+    ("vision=sonar", ["grid key 'vision'", "unknown vision mode 'sonar'", "allowed: ground_truth, cascade,",
+                      "module:Class"]),
     ("seed=5..2", ["grid key 'seed'", "empty range '5..2'"]),
     ("duration=3..1:0.5", ["grid key 'duration'", "empty range"]),
     ("seed=1.5", ["grid key 'seed'", "'1.5' is not an integer"]),

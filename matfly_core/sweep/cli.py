@@ -3,11 +3,13 @@
     python -m matfly_core sweep --grid "scenario=object_tracking,two_cars seed=0..9 \\
         vision=cascade,ground_truth gains=default,paper duration=33" --out runs/study
     python -m matfly_core sweep --spec study.toml --out runs/study --scheduler tcp://10.0.0.5:8786
+    python -m matfly_core sweep --grid "vision=ground_truth,mine:FlakyLink,mine:FlakyLink(every=2)" --out runs/mine
     python -m matfly_core sweep-report runs/study
 
-Bad input - a grid key or value, an output folder of another study, a scheduler that
-cannot be reached - exits 2 with one line ``error: ...`` and writes nothing. A sweep whose
-flights did not all finish exits 1 (run it again to fly the rest).
+Bad input - a grid key or value, a block of your own that does not import or lacks a method
+of its interface, an output folder of another study, a scheduler that cannot be reached -
+exits 2 with one line ``error: ...`` and writes nothing. A sweep whose flights did not all
+finish exits 1 (run it again to fly the rest).
 """
 from __future__ import annotations
 
@@ -15,7 +17,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .grid import Grid
+from .grid import Grid, check_resolvable
 from .report import write_report
 from .runner import run_sweep
 from .study import StudyFolder
@@ -37,6 +39,7 @@ def _sweep(args: argparse.Namespace) -> int:
         raise ValueError(f"--connect-timeout must be > 0 s, got {args.connect_timeout:g}")
     if args.dry_run:
         runs = grid.runs()
+        check_resolvable(runs)
         ids = {r.run_id for r in runs}
         done = {r["run_id"] for r in StudyFolder(args.out, grid).existing_rows(ids)}
         print(f"{len(runs)} runs ({grid.combinations()} combinations) of {grid.describe()}; "
@@ -71,7 +74,8 @@ def register_cli(sub) -> None:
                                    "the runs missing from the results.")
     p.add_argument("--grid", default=None,
                    help="the study: \"key=v1,v2 key2=a..b ...\" (keys: FlightConfig fields and scenario "
-                        "parameters; gains = reference_gains)")
+                        "parameters; gains = reference_gains; vision, reference, controller also take a block of "
+                        "your own as module:Class or module:Class(key=value,...))")
     p.add_argument("--spec", default=None, help="the study as a TOML file with a [grid] table")
     p.add_argument("--out", required=True, help="the study's folder (study.json, results.csv, results.parquet)")
     p.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a running Dask scheduler "

@@ -6,7 +6,10 @@ of the scenarios in the grid (``offset`` of two_cars, ``hill_height`` of speed_c
 read from ``scenarios.SCENARIOS``). A key that is both (``seed``, ``duration``) is the
 flight's, which hands it to the scenario. ``gains`` is another name of ``reference_gains``.
 A scenario parameter applies to the runs of the scenarios that have it; in the others its
-cell is empty, and combinations that then fly the same configuration are one run.
+cell is empty, and combinations that then fly the same configuration are one run. The block
+keys ``vision``, ``reference`` and ``controller`` also take a block of your own,
+``package.module:Class`` (:mod:`matfly_core.sweep.plugins`): the run carries the spec
+(:attr:`Run.blocks`), its configuration keeps the field's default.
 
 Each run starts from the book's configuration of its scenario
 (``FlightConfig.for_scenario``) with the grid's values on top, and is checked - the
@@ -24,10 +27,11 @@ import itertools
 import json
 import tomllib
 import typing
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
 
+from .plugins import BLOCK_KEYS, BlockSpec, check_plugins
 from .runid import run_id
 from .values import (KEY_PARSERS, UNSET, Derived, GridValueError, Label, Parser, Value,
                      parser_for_type, split_items)
@@ -42,8 +46,9 @@ NOT_KEYS = {"scenario_params": "give the scenario's parameters as keys of their 
 
 @dataclass(frozen=True)
 class KeySpec:
-    """A grid key: ``target`` "config" (a FlightConfig field) or "scenario" (a scenario
-    parameter, of the scenarios named in ``scenarios``), and its value parser."""
+    """A grid key: ``target`` "config" (a FlightConfig field), "scenario" (a scenario
+    parameter, of the scenarios named in ``scenarios``) or "block" (a block that is not a
+    FlightConfig field: reference, controller), and its value parser."""
 
     name: str
     target: str
@@ -53,12 +58,14 @@ class KeySpec:
 
 @dataclass(frozen=True)
 class Run:
-    """One flight of a study: its id, configuration, and the grid's label of each key
-    (None where a scenario parameter does not apply to this run's scenario)."""
+    """One flight of a study: its id, configuration, the grid's label of each key (None
+    where a scenario parameter does not apply to this run's scenario) and its plug-in
+    blocks (kind -> spec text, e.g. ``{"vision": "mine:NoisyVision"}``; empty: the book's)."""
 
     run_id: str
     config: Any
     labels: dict[str, Label]
+    blocks: dict[str, str] = field(default_factory=dict)
 
 
 def known_keys() -> dict[str, KeySpec]:
@@ -73,6 +80,9 @@ def known_keys() -> dict[str, KeySpec]:
             continue
         parse = KEY_PARSERS[f.name]() if f.name in KEY_PARSERS else parser_for_type(hints.get(f.name, Any))
         out[f.name] = KeySpec(f.name, "config", all_scenarios, parse)
+    for name in BLOCK_KEYS:
+        if name not in out:
+            out[name] = KeySpec(name, "block", all_scenarios, KEY_PARSERS[name]())
     for name, (cls, _build) in SCENARIOS.items():
         phints = typing.get_type_hints(cls)
         for f in fields(cls):
@@ -89,8 +99,10 @@ def known_keys() -> dict[str, KeySpec]:
 def _allowed_text(specs: dict[str, KeySpec]) -> str:
     cfg = [k for k, s in specs.items() if s.target == "config"]
     sc = [k for k, s in specs.items() if s.target == "scenario"]
+    blocks = [k for k, s in specs.items() if s.target == "block"]
     alias = ", ".join(f"{a} (= {b})" for a, b in ALIASES.items())
-    return f"FlightConfig fields {', '.join(cfg)}; scenario parameters {', '.join(sc)}; {alias}"
+    return (f"FlightConfig fields {', '.join(cfg)}; blocks {', '.join(blocks)}; scenario parameters "
+            f"{', '.join(sc)}; {alias}")
 
 
 def compress_labels(labels: list[Label]) -> str:
@@ -270,8 +282,14 @@ class Grid:
             derived: dict[str, Derived] = {}
             sp: dict[str, Any] = {}
             labels: dict[str, Label] = {}
+            blocks: dict[str, str] = {}
             for k, v in chosen.items():
-                if self._specs[k].target == "config":
+                if isinstance(v.value, BlockSpec):
+                    labels[k] = v.label
+                    blocks[v.value.kind] = v.value.text
+                elif self._specs[k].target == "block":
+                    labels[k] = v.label                 # the book's block
+                elif self._specs[k].target == "config":
                     labels[k] = v.label
                     if v.value is UNSET or k == "scenario":
                         continue
@@ -288,25 +306,27 @@ class Grid:
                 cfg = FlightConfig.for_scenario(scenario, scenario_params=sp, **config_kw)
                 if derived:
                     cfg = cfg.with_(**{k: d.make(cfg) for k, d in derived.items()})
-                rid = run_id(cfg)          # builds (checks) the scenario's parameters
+                rid = run_id(cfg, blocks)  # builds (checks) the scenario's parameters
             except (ValueError, TypeError) as exc:
                 point = " ".join(f"{k}={_text(lab)}" for k, lab in labels.items() if lab is not None)
                 raise ValueError(f"grid point {point}: {exc}") from None
             if rid in seen:
                 continue
             seen.add(rid)
-            runs.append(Run(rid, cfg, labels))
+            runs.append(Run(rid, cfg, labels, blocks))
         return runs
 
 
 def check_resolvable(runs: list[Run]) -> None:
-    """Check what a configuration names beyond its fields - the detector files of the
-    cascade runs - before anything flies (ValueError naming the bad one)."""
+    """Check what a run names beyond its fields - the detector files of the cascade runs,
+    the plug-in blocks (imported, built and checked here) - before anything flies
+    (ValueError naming the bad one)."""
     from ..sim import load_cascade_detector
+    check_plugins(runs)
     seen = set()
     for r in runs:
         c = r.config
-        if c.vision != "cascade":
+        if c.vision != "cascade" or "vision" in r.blocks:
             continue
         key = (c.detector, c.width, c.height)
         if key in seen:

@@ -1,13 +1,15 @@
 """A run's identity: a hash of its full resolved configuration.
 
 The run id is the SHA-256 (first 16 hex digits) of the canonical JSON of
-``FlightConfig.as_dict()`` together with the scenario's parameters as the flight builds them
-(every field of the scenario's params dataclass, defaults included, the seed and duration
-taken from the flight configuration as ``sim.default_blocks`` does). Canonical: keys sorted,
-no spaces, floats in Python's shortest round-trip form, tuples as lists, dataclasses as their
-fields plus their class name. So the same configuration has the same id in every process,
-on every machine and in every later run, and any change of any field - a new default
-included - gives a new id.
+``{"flight": FlightConfig.as_dict(), "scenario": ..., "blocks": ...}``: the configuration, the
+scenario's parameters as the flight builds them (every field of the scenario's params
+dataclass, defaults included, the seed and duration taken from the flight configuration as
+``sim.default_blocks`` does) and the spec texts of the run's plug-in blocks
+(:mod:`matfly_core.sweep.plugins`, e.g. ``{"vision": "mine:NoisyVision"}``; a run that flies
+the book's blocks has no "blocks" entry). Canonical: keys sorted, no spaces, floats in
+Python's shortest round-trip form, tuples as lists, dataclasses as their fields plus their
+class name. So the same configuration has the same id in every process, on every machine and
+in every later run, and any change of any field - a new default included - gives a new id.
 """
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ import hashlib
 import json
 import math
 from pathlib import PurePath
-from typing import Any
+from typing import Any, Mapping
 
 __all__ = ["run_id", "resolved_scenario_params", "canonical_json"]
 
@@ -71,7 +73,10 @@ def canonical_json(obj: Any) -> str:
     return json.dumps(_canonical(obj), sort_keys=True, separators=(",", ":"), ensure_ascii=True)
 
 
-def run_id(config: Any) -> str:
-    """The run id of a :class:`~matfly_core.sim.FlightConfig`: 16 hex digits."""
-    doc = {"flight": config.as_dict(), "scenario": resolved_scenario_params(config)}
+def run_id(config: Any, blocks: Mapping[str, str] | None = None) -> str:
+    """The run id of a :class:`~matfly_core.sim.FlightConfig` flown with the plug-in
+    ``blocks`` (kind -> spec text; None or empty: the book's blocks): 16 hex digits."""
+    doc: dict[str, Any] = {"flight": config.as_dict(), "scenario": resolved_scenario_params(config)}
+    if blocks:
+        doc["blocks"] = dict(blocks)
     return hashlib.sha256(canonical_json(doc).encode("ascii")).hexdigest()[:16]

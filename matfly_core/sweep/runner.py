@@ -6,14 +6,16 @@ flights side by side). With ``scheduler="tcp://HOST:PORT"`` they run on a cluste
 already running (``dask scheduler`` / ``dask worker`` by hand, dask-jobqueue on Slurm, the
 Dask Kubernetes operator: see the README); its workers need ``matfly_core`` installed.
 
-Order of events: the grid is expanded and checked; the output folder is checked (a folder
-of another study is refused); the cluster is reached (an unreachable scheduler is refused);
-only then is anything written. Runs already in the results are skipped. Each flight is
-submitted with ``retries`` (a task that fails for a reason outside the flight is run
-again) and its key is its run id, so a flight is never run twice at once; a worker that
-dies mid-flight has its task rerun on another worker by the scheduler. Finished rows are
-written in batches (every ``flush_s`` seconds and at the end, interruptions included).
-A progress bar counts finished flights; the Dask dashboard's address is printed.
+Order of events: the grid is expanded and checked, its plug-in blocks imported, built and
+checked on the client (:mod:`~matfly_core.sweep.plugins`); the output folder is checked (a
+folder of another study is refused); the cluster is reached (an unreachable scheduler is
+refused) and every worker imports the plug-ins' modules; only then is anything written.
+Runs already in the results are skipped. Each flight is submitted with ``retries`` (a task
+that fails for a reason outside the flight is run again) and its key is its run id, so a
+flight is never run twice at once; a worker that dies mid-flight has its task rerun on
+another worker by the scheduler. Finished rows are written in batches (every ``flush_s``
+seconds and at the end, interruptions included). A progress bar counts finished flights;
+the Dask dashboard's address is printed.
 """
 from __future__ import annotations
 
@@ -29,6 +31,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from .grid import Grid, check_resolvable
+from .plugins import import_errors
 from .study import StudyFolder
 from .worker import START_TOPIC, FlightTask, run_flight, setup_process
 
@@ -86,11 +89,14 @@ def dask_client(scheduler: str | None = None, n_workers: int | None = None, conn
             raise ValueError(f"the number of workers must be an integer >= 1, got {n_workers!r}")
         dash = None if dashboard_port is None else f"127.0.0.1:{int(dashboard_port)}"
         import dask
+        # without a dashboard the scheduler still serves its health routes over HTTP: on any
+        # free port of 127.0.0.1, not on the dashboard's 8787
+        quiet_http = {} if dash is not None else {"scheduler_kwargs": {"dashboard_address": "127.0.0.1:0"}}
         # the workers' sampling profiler walks the flight's stack every 10 ms: off (its
         # dashboard page stays empty; the task stream and the progress remain)
         with dask.config.set({"distributed.worker.profile.enabled": False}):
             cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                               dashboard_address=dash, silence_logs=logging.ERROR)
+                                               dashboard_address=dash, silence_logs=logging.ERROR, **quiet_http)
         client = distributed.Client(cluster)
     else:
         if n_workers is not None:
@@ -111,13 +117,19 @@ def dask_client(scheduler: str | None = None, n_workers: int | None = None, conn
             cluster.close()
 
 
-def _warm_up(client: Any) -> int:
-    """Set up every connected worker (imports, malloc, OpenCV threads); their number."""
+def _warm_up(client: Any, plugins: list[tuple[str, str]] = ()) -> int:
+    """Set up every connected worker (imports, malloc, OpenCV threads) and check that it
+    imports the plug-in blocks ``[(kind, spec text), ...]``; their number. ValueError when
+    a worker lacks matfly_core or a plug-in's module."""
     try:
         client.run(setup_process)
     except ModuleNotFoundError as exc:
         raise ValueError(f"the Dask workers cannot import {exc.name!r}: install matfly_core in the "
                          "workers' environment") from None
+    if plugins:
+        for address, errors in sorted(client.run(import_errors, list(plugins)).items()):
+            if errors:
+                raise ValueError(f"the Dask worker {address} cannot load a plug-in block: {errors[0]}")
     return len(client.scheduler_info(n_workers=-1).get("workers", {}))
 
 
@@ -167,7 +179,8 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
                              r.config.seed, repr(r.config.duration)))
     import distributed
     with dask_client(scheduler, n_workers, connect_timeout, dashboard_port) as client:
-        outcome.workers = _warm_up(client)
+        plugins = sorted({(k, t) for r in todo for k, t in r.blocks.items()})
+        outcome.workers = _warm_up(client, plugins)
         outcome.dashboard = client.dashboard_link if (scheduler or dashboard_port is not None) else None
         log(f"sweep: {len(runs)} runs, {outcome.skipped} already in the results, {len(todo)} to fly on "
             f"{outcome.workers} worker(s)" + (f"; dashboard {outcome.dashboard}" if outcome.dashboard else ""))
@@ -181,7 +194,8 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
             by_key: dict[str, Any] = {}
             futures = []
             for r in todo:
-                task = FlightTask(r.run_id, r.config, str(runs_dir / r.run_id) if keep_logs else None, token)
+                task = FlightTask(r.run_id, r.config, str(runs_dir / r.run_id) if keep_logs else None, token,
+                                  blocks=r.blocks)
                 fut = client.submit(run_flight, task, key=f"matfly-flight-{r.run_id}", retries=retries, pure=False)
                 by_key[fut.key] = r
                 futures.append(fut)

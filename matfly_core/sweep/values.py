@@ -17,6 +17,8 @@ Text syntax (one item)::
     [0.5, 0, -2.5]  a tuple (e.g. a two_cars offset in Matlab-VR axes, metres)
     {"kp_x": 0.4}   a dataclass's fields (JSON), e.g. reference gains
     paper           a dataclass's named set (a class method without arguments)
+    mine:MyVision   a plug-in block (keys vision, reference, controller: ``sweep.plugins``)
+    mine:MyVision(drop_every=3)   ... with keyword arguments (Python literals)
 """
 from __future__ import annotations
 
@@ -409,12 +411,38 @@ def _effects_parser() -> Parser:
     return parse
 
 
+def block_parser(kind: str) -> Parser:
+    """A block key's parser (``sweep.plugins``): a built-in name (the vision modes; the
+    book's block as ``default``) or a plug-in spec ``module:Factory(key=value,...)``, whose
+    value is its :class:`~matfly_core.sweep.plugins.BlockSpec` (imported and checked later,
+    before anything runs)."""
+    from .plugins import BlockSpec, built_in_names
+    names = built_in_names(kind)
+
+    def parse(raw: Any) -> list[Value]:
+        if not isinstance(raw, str):
+            raise GridValueError(f"{raw!r} is not a {kind} block (allowed: {', '.join(names)}, or a block "
+                                 "of your own as module:Class[(key=value,...)])")
+        text = _bare(raw)
+        if text in names:
+            return [Value(text, UNSET if text == "default" else text)]
+        try:
+            spec = BlockSpec.parse(kind, text)
+        except ValueError as exc:
+            raise GridValueError(str(exc)) from None
+        return [Value(spec.text, spec)]
+    return parse
+
+
 #: keys with a parser of their own (else the field's annotation decides): key -> factory.
-#: A block key (vision, reference generator, controller) that takes a user's class as
-#: "package.module:Class" gets its parser here.
+#: The block keys (vision, reference, controller: ``sweep.plugins``) take a user's block as
+#: "package.module:Class".
 KEY_PARSERS: dict[str, Callable[[], Parser]] = {
     "reference_gains": _reference_gains_parser,
     "flight_gains": _flight_gains_parser,
     "car_color": _car_color_parser,
     "effects": _effects_parser,
+    "vision": lambda: block_parser("vision"),
+    "reference": lambda: block_parser("reference"),
+    "controller": lambda: block_parser("controller"),
 }

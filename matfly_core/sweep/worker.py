@@ -6,22 +6,28 @@ values): in memory with ``sim.fly``, or with ``sim.write_flight`` into the task'
 with status "error" and the exception as its message; the worker goes on.
 
 Each worker process keeps the expensive blocks between flights (:class:`BlockCache`): the
-scenario (world meshes, car runs), the vision block (the cascade detector) and the renderer
-(it caches each world's arrays). A cached block is used again only for a configuration that
-agrees on every field the block is built from; a FlightConfig field this module does not
-know (a field added later) counts as one every block is built from, so a new field can make
-the cache miss, never fly a wrong block. Everything else (reference generator, controller,
-vehicle) is built fresh for every flight by ``sim.default_blocks``, which also builds the
-cached blocks on a miss: a sweep flies exactly what ``fly(config)`` flies.
+scenario (world meshes, car runs), the vision block (the cascade detector), the renderer (it
+caches each world's arrays) and the plug-in blocks (:mod:`matfly_core.sweep.plugins`). A
+cached block is used again only for a configuration that agrees on every field the block is
+built from (:data:`BLOCK_INPUTS`: a car colour builds a new scenario, not a new detector); a
+FlightConfig field this module does not know (a field added later) counts as one every block
+is built from, so a new field can make the cache miss, never fly a wrong block. A renderer
+with camera effects is handed out as a fresh ``EffectsRenderer`` around the cached one's
+rasteriser, so every flight's k-th frame gets the noise of seed ``effects.seed + k``, as in
+``fly``. Everything else (reference generator, controller, vehicle) is built fresh for every
+flight by ``sim.default_blocks``, which also builds the cached blocks on a miss: a sweep flies
+exactly what ``fly(config, Blocks(...))`` flies.
 """
 from __future__ import annotations
 
+import json
 import os
 import socket
 import time
 from collections import OrderedDict
-from dataclasses import dataclass, fields
-from typing import Any, Optional
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Mapping, Optional
 
 from .runid import canonical_json
 
@@ -34,9 +40,9 @@ METRICS = ("ended_at_s", "tracked_fraction", "iou_ok_fraction", "standoff_rms_m"
            "standoff_within_3m_fraction", "max_tilt_deg")
 #: FlightConfig fields each cached block is built from (read in ``sim.default_blocks``)
 BLOCK_INPUTS = {
-    "scenario": frozenset({"scenario", "scenario_params", "seed", "duration"}),
+    "scenario": frozenset({"scenario", "scenario_params", "seed", "duration", "car_color", "car_model"}),
     "vision": frozenset({"vision", "detector", "width", "height", "fusion"}),
-    "renderer": frozenset(),
+    "renderer": frozenset({"effects"}),
 }
 #: FlightConfig fields known to shape none of the cached blocks (the loop, the reference
 #: generator, the controller and the vehicle read them)
@@ -50,23 +56,60 @@ _KNOWN_FIELDS = LOOP_ONLY_FIELDS.union(*BLOCK_INPUTS.values())
 class FlightTask:
     """One flight of a sweep: ``run_id``, the :class:`~matfly_core.sim.FlightConfig`,
     ``log_dir`` (the run's folder for ``log.npz`` and ``summary.json``, or None: fly in
-    memory) and ``sweep`` (a token naming the sweep in the workers' start events)."""
+    memory), ``sweep`` (a token naming the sweep in the workers' start events) and
+    ``blocks`` (the plug-in blocks, kind -> spec text; empty: the book's)."""
 
     run_id: str
     config: Any
     log_dir: Optional[str] = None
     sweep: str = ""
+    blocks: Mapping[str, str] = field(default_factory=dict)
 
 
 class BlockCache:
-    """The blocks a worker keeps between flights, each in a small LRU (most recent last)."""
+    """The blocks a worker keeps between flights, each kind in a small LRU (most recent
+    last); ``hits`` and ``misses`` count, per kind, the flights that found or built one."""
 
-    SIZES = {"scenario": 6, "vision": 4, "renderer": 2}
+    SIZES = {"scenario": 6, "vision": 4, "renderer": 4, "plugins": 8}
 
     def __init__(self) -> None:
-        self._store: dict[str, OrderedDict] = {name: OrderedDict() for name in BLOCK_INPUTS}
-        self.hits = {name: 0 for name in BLOCK_INPUTS}
-        self.misses = {name: 0 for name in BLOCK_INPUTS}
+        self._store: dict[str, OrderedDict] = {name: OrderedDict() for name in self.SIZES}
+        self.hits = {name: 0 for name in self.SIZES}
+        self.misses = {name: 0 for name in self.SIZES}
+        self._factories: dict[tuple[str, str], tuple] = {}
+
+    def _get(self, store: str, key: str) -> Any:
+        d = self._store[store]
+        if key in d:
+            d.move_to_end(key)
+            self.hits[store] += 1
+            return d[key]
+        self.misses[store] += 1
+        return None
+
+    def _put(self, store: str, key: str, value: Any) -> None:
+        d = self._store[store]
+        d[key] = value
+        d.move_to_end(key)
+        while len(d) > self.SIZES[store]:
+            d.popitem(last=False)
+
+    def plugin(self, kind: str, text: str, config: Any) -> Any:
+        """The plug-in block ``text`` (a spec of :mod:`~matfly_core.sweep.plugins`) for a
+        flight of ``config``: one per spec, or per spec and configuration when its factory
+        takes ``config``; imported, built and checked on a miss (ValueError if it fails)."""
+        from .plugins import BlockSpec, takes_config
+        if (kind, text) not in self._factories:
+            spec = BlockSpec.parse(kind, text)
+            factory = spec.load()
+            self._factories[kind, text] = (spec, factory, takes_config(factory))
+        spec, factory, per_config = self._factories[kind, text]
+        key = canonical_json([kind, text] + ([config.as_dict()] if per_config else []))
+        block = self._get("plugins", key)
+        if block is None:
+            block = spec.build(config, factory)
+            self._put("plugins", key, block)
+        return block
 
     @staticmethod
     def key(block: str, config: Any) -> str:
@@ -77,27 +120,24 @@ class BlockCache:
         return canonical_json({f.name: d[f.name] for f in fields(config)
                                if f.name in inputs or f.name not in _KNOWN_FIELDS})
 
-    def blocks_for(self, config: Any) -> Any:
-        """The ``sim.Blocks`` of a flight of ``config``: cached scenario, vision and
-        renderer where they fit, the rest built fresh."""
+    def blocks_for(self, config: Any, plugins: Mapping[str, str] | None = None) -> Any:
+        """The ``sim.Blocks`` of a flight of ``config`` with the plug-in blocks ``plugins``
+        (kind -> spec text): cached scenario, vision, renderer and plug-ins where they fit,
+        the rest built fresh."""
+        from ..render_effects import EffectsRenderer
         from ..sim import Blocks, default_blocks
-        keys = {name: self.key(name, config) for name in BLOCK_INPUTS}
-        given = {}
+        plugins = dict(plugins or {})
+        given = {kind: self.plugin(kind, text, config) for kind, text in plugins.items()}
+        keys = {name: self.key(name, config) for name in BLOCK_INPUTS if name not in plugins}
         for name, k in keys.items():
-            store = self._store[name]
-            if k in store:
-                store.move_to_end(k)
-                given[name] = store[k]
-                self.hits[name] += 1
-            else:
-                self.misses[name] += 1
+            block = self._get(name, k)
+            if isinstance(block, EffectsRenderer):       # its frame count starts again at 0
+                block = EffectsRenderer(block.renderer, block.effects)
+            if block is not None:
+                given[name] = block
         blocks = default_blocks(config, Blocks(**given))
         for name, k in keys.items():
-            store = self._store[name]
-            store[k] = getattr(blocks, name)
-            store.move_to_end(k)
-            while len(store) > self.SIZES[name]:
-                store.popitem(last=False)
+            self._put(name, k, getattr(blocks, name))
         return blocks
 
 
@@ -160,6 +200,13 @@ def error_row(exc: BaseException) -> dict:
     return row
 
 
+def _note_blocks(path: Path, summary: dict, blocks: Mapping[str, str]) -> None:
+    from ..flight_outputs import json_default
+    from ..io import atomic_write_text
+    summary["blocks"] = dict(blocks)
+    atomic_write_text(path, json.dumps(summary, indent=2, default=json_default) + "\n")
+
+
 def cache() -> BlockCache:
     """This process's block cache."""
     global _CACHE
@@ -180,9 +227,11 @@ def run_flight(task: FlightTask) -> dict:
         w.log_event(START_TOPIC, {"run_id": task.run_id, "sweep": task.sweep, "worker": str(w.address)})
     from ..sim import fly, write_flight
     try:
-        blocks = cache().blocks_for(task.config)
+        blocks = cache().blocks_for(task.config, task.blocks)
         if task.log_dir is not None:
             res = write_flight(task.config, task.log_dir, blocks=blocks, video=False, replay=False, plot=False)
+            if task.blocks:                            # the summary names the plug-ins it flew
+                _note_blocks(Path(task.log_dir) / "summary.json", res.summary, task.blocks)
         else:
             res = fly(task.config, blocks)
         row = summary_row(res.summary)
