@@ -28,12 +28,15 @@ from pathlib import Path
 
 import numpy as np
 
+from .training import save_detector, train_detector
+
+
 def _cascade_defaults() -> tuple[tuple[int, int], float]:
     from .cascade import DEFAULT_MAX_FALSE_ALARM, DEFAULT_WINDOW
     return DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM
 
 
-__all__ = ["register_cli", "parse_window", "split_frames", "train_detector", "save_detector", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
+__all__ = ["register_cli", "parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
 
 #: Default detection window (W, H) px: :data:`.cascade.DEFAULT_WINDOW` (why: see there).
 DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM = _cascade_defaults()
@@ -82,47 +85,6 @@ def _neg_paths(root: Path) -> list[str]:
     return NegativeImages(root).paths
 
 
-def train_detector(root: Path, feature: str, stages: int, labels: str, window, min_hit_rate: float,
-                   max_false_alarm: float, seed: int, pool: int, max_pos: int, max_neg: int, fit: str,
-                   min_beta: float | None, pos_paths=None, neg_paths=None, boost: str = "GAB", log=print,
-                   first_stage_false_alarm: float | None = None, mirror: bool = False,
-                   max_weak_count: int = 100):
-    """Train one detector; returns (object, report dict). Cascades: a Cascade; HOG: cv2.HOGDescriptor."""
-    from .data import NegativeImages, load_positives
-    pos = load_positives(root, labels, window, fit, min_beta, pos_paths, mirror=mirror)
-    negs = NegativeImages(root, sorted(neg_paths) if neg_paths is not None else None)
-    log(f"[train] {feature}: {len(pos.samples)} positives ({pos.skipped}), {len(negs)} negative images, "
-        f"window {window[0]}x{window[1]}")
-    if feature == "hog":
-        from .hog import HogParams, hog_window, train_hog
-        if hog_window(window) != tuple(window):   # HOG's 8-px cell grid: the window grown to fit it
-            window = hog_window(window)
-            pos = load_positives(root, labels, window, fit, min_beta, pos_paths, mirror=mirror)
-            log(f"[train] hog: window grown to {window[0]}x{window[1]} (16 + a multiple of 8)")
-        hog, rep = train_hog(pos.samples, negs, HogParams(window=window, max_neg=max_neg, seed=seed), log=log)
-        return hog, rep
-    from .cascade import TrainParams, train_cascade
-    p = TrainParams(feature=feature, window=window, stages=stages, min_hit_rate=min_hit_rate,
-                    max_false_alarm=max_false_alarm, first_stage_false_alarm=first_stage_false_alarm,
-                    boost_type=boost, pool_size=pool, max_pos=max_pos,
-                    max_neg=max_neg, seed=seed, max_weak_count=max_weak_count)
-    c, rep = train_cascade(pos.samples, negs, p, log=log)
-    return c, {"summary": rep.summary(), "stop_reason": rep.stop_reason, "pool_size": rep.pool_size,
-               "n_features_total": rep.n_features_total, "stages": rep.stages, "params": rep.params}
-
-
-def save_detector(obj, feature: str, out: Path, report: dict) -> None:
-    """A trained detector (cascade XML or OpenCV HOG file) and its ``.report.json`` beside it."""
-    from ..io import atomic_write_text
-    if feature == "hog":
-        from .hog import save_hog
-        save_hog(obj, out)
-    else:
-        from .opencv_xml import save_cascade
-        save_cascade(obj, out)
-    atomic_write_text(Path(out).with_suffix(".report.json"), json.dumps(report, indent=1, default=str))
-
-
 def _cmd_train(args: argparse.Namespace) -> int:
     from ..io import check_writable
     check_writable(args.out, "detector file", replace=True)
@@ -131,10 +93,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
     t0 = time.perf_counter()
-    obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
-                              args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
-                              args.fit, args.min_beta, boost=args.boost,
-                              first_stage_false_alarm=args.first_stage_false_alarm)
+    if args.recipe == "default":
+        from .default import train_default_cascade
+        obj, rep = train_default_cascade(root, {"seed": args.seed})
+        args.feature = "haar"
+    else:
+        keep = None
+        if args.max_offset is not None:
+            from .default import following_positives
+            keep = following_positives(root, args.max_offset)
+        obj, rep = train_detector(root, args.feature, args.stages, args.labels, window, args.min_hit_rate,
+                                  args.max_false_alarm, args.seed, args.pool, args.max_pos, args.max_neg,
+                                  args.fit, args.min_beta, pos_paths=keep, boost=args.boost,
+                                  first_stage_false_alarm=args.first_stage_false_alarm, mirror=args.mirror,
+                                  max_weak_count=args.max_weak)
     out = Path(args.out)
     rep["seconds"] = time.perf_counter() - t0
     save_detector(obj, args.feature, out, rep)
@@ -317,6 +289,14 @@ def register_cli(sub) -> None:
     p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
     p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
     p.add_argument("--out", required=True, help="output file (.xml)")
+    p.add_argument("--recipe", default=None, choices=["default"],
+                   help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
+                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
+                        "but --seed are then not used")
+    p.add_argument("--max-offset", type=float, default=None,
+                   help="train only on views within this many degrees of end-on (behind or in front; default: all)")
+    p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")
+    p.add_argument("--max-weak", type=int, default=100, help="stumps per stage at most (default 100)")
     _common(p)
     p.set_defaults(func=_cmd_train)
     q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")
