@@ -83,14 +83,17 @@ def kernel_env(test_mode: bool, extra: Mapping[str, str] | None = None) -> dict[
     return env
 
 
-def _shut_down(km) -> None:
-    """Stop the kernel of ``km`` (nbclient leaves a kernel manager it was given running)."""
+def _shut_down(km, kc) -> None:
+    """Stop the kernel of ``km`` and the channels of its client ``kc`` (nbclient leaves
+    both running when it was given the kernel manager)."""
     from jupyter_core.utils import run_sync
     try:
         if run_sync(km.is_alive)():
             run_sync(km.shutdown_kernel)(now=False)     # a clean exit: its atexit hooks run
     except Exception:  # the kernel is gone already
         pass
+    if kc is not None:
+        kc.stop_channels()
 
 
 @dataclass
@@ -105,16 +108,16 @@ class ExecutionResult:
 def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: bool = True,
                      timeout_s: float = 900.0, allow_errors: bool = True,
                      env: Mapping[str, str] | None = None,
-                     store_widget_state: bool = False, record_timing: bool = True) -> ExecutionResult:
+                     store_widget_state: bool = True, record_timing: bool = True) -> ExecutionResult:
     """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
     ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
     ``stopped``. ``timeout_s`` is per cell; ``record_timing`` keeps each cell's start and
-    end times in its metadata."""
+    end times in its metadata. The kernel is spoken to through :mod:`.kernel_client`."""
     import tempfile
-    from jupyter_client.manager import AsyncKernelManager
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
+    from .kernel_client import kernel_manager
     nb = nbformat.from_dict(nb)
     for cell in nb.cells:
         if cell.cell_type == "code":
@@ -122,9 +125,7 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
     t0 = time.perf_counter()
     stopped = None
     with tempfile.TemporaryDirectory(prefix="matfly-kernel-") as sockets:
-        # the kernel's channels are Unix sockets of this run's own: no TCP port to share
-        # with other kernels starting on the machine at the same time
-        km = AsyncKernelManager(kernel_name="python3", transport="ipc", ip=os.path.join(sockets, "k"))
+        km = kernel_manager(sockets)
         client = NotebookClient(nb, km=km, timeout=int(timeout_s), kernel_name="python3",
                                 allow_errors=allow_errors, store_widget_state=store_widget_state,
                                 record_timing=record_timing,
@@ -140,7 +141,7 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
                 raise
             stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
         finally:
-            _shut_down(km)
+            _shut_down(km, client.kc)
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
 
 

@@ -1,0 +1,105 @@
+"""The notebook runner under grading and the website: its kernel channels never sit on a
+message that has arrived.
+
+The channel tests build the race that stalled runs of slider cells, deterministically: the
+client waits for a reply on its shell socket; the reply reaches the socket; before the
+event loop looks again, the client sends on the same socket (as nbclient's stand-in for an
+``Output`` widget does), and that send consumes the socket's edge-triggered wake-up. The
+independent witness is jupyter_client's own channel in the same scenario: it only gets the
+reply when its poll times out, so the scenario does lose the wake-up.
+"""
+from __future__ import annotations
+
+import asyncio
+import time
+import pytest
+import zmq
+import zmq.asyncio
+from jupyter_client.channels import AsyncZMQSocketChannel
+from jupyter_client.session import Session
+
+from matfly_core.teaching.kernel_client import RECHECK_S, NotebookKernelClient, WakeSafeChannel, kernel_manager
+
+WAIT_S = 3.0            # the client's own limit for the reply (s)
+
+
+async def _reply_wait(channel_class, send_while_waiting, address: str) -> tuple[str, float]:
+    """(type of the message the client got, seconds it took after the reply had arrived)."""
+    ctx = zmq.asyncio.Context()
+    kernel_side = ctx.socket(zmq.ROUTER)
+    kernel_side.bind(address)
+    kernel = zmq.Socket.shadow(kernel_side.underlying)            # the kernel, blocking
+    client_socket = ctx.socket(zmq.DEALER)
+    client_socket.connect(address)
+    session = Session(key=b"matfly")
+    channel = channel_class(client_socket, session)
+    try:
+        channel.send(session.msg("execute_request", {"code": "1"}))
+        ident = kernel.recv_multipart()[0]
+        waiting = asyncio.ensure_future(channel.get_msg(timeout=WAIT_S))
+        await asyncio.sleep(0.05)                                  # the wait is set up: nothing to read yet
+        kernel.send_multipart([ident] + session.serialize(session.msg("execute_reply", {"status": "ok"})))
+        time.sleep(0.01)                                           # past libzmq's command throttle (~1 ms)
+        send_while_waiting(channel, session)                       # no await: the loop has not looked yet
+        t0 = time.monotonic()
+        msg = await waiting
+        return msg["msg_type"], time.monotonic() - t0
+    finally:
+        kernel_side.close(linger=0)
+        client_socket.close(linger=0)
+        ctx.term()
+
+
+def _widget_update(channel, session) -> None:
+    """What nbclient's Output-widget stand-in sends: a comm_msg through the channel."""
+    channel.send(session.msg("comm_msg", {"comm_id": "output", "data": {"method": "update", "state": {}}}))
+
+
+def _raw_send(channel, session) -> None:
+    """A send on the socket that goes around the channel (jupyter_client's Session.send)."""
+    session.send(channel.socket, session.msg("comm_msg", {"comm_id": "output", "data": {}}))
+
+
+def test_the_scenario_loses_the_wake_up_with_jupyter_clients_own_channel():
+    kind, seconds = asyncio.run(_reply_wait(AsyncZMQSocketChannel, _widget_update, "inproc://stock"))
+    assert kind == "execute_reply"
+    assert seconds > WAIT_S - 0.5, f"the stock channel got the reply after {seconds:.2f} s: the race did not happen"
+
+
+def test_a_send_through_the_channel_while_it_waits_does_not_delay_the_reply():
+    kind, seconds = asyncio.run(_reply_wait(WakeSafeChannel, _widget_update, "inproc://send"))
+    assert kind == "execute_reply"
+    assert seconds < 0.5, f"the reply waited {seconds:.2f} s in the socket"        # well under RECHECK_S too
+
+
+def test_a_wake_up_lost_elsewhere_delays_a_message_by_one_recheck_at_most():
+    kind, seconds = asyncio.run(_reply_wait(WakeSafeChannel, _raw_send, "inproc://raw"))
+    assert kind == "execute_reply"
+    assert seconds < RECHECK_S + 0.5 < WAIT_S - 0.5, f"the reply waited {seconds:.2f} s in the socket"
+
+
+def test_get_msg_times_out_when_nothing_comes():
+    async def wait() -> float:
+        ctx = zmq.asyncio.Context()
+        sock = ctx.socket(zmq.DEALER)
+        sock.connect("inproc://nobody")
+        channel = WakeSafeChannel(sock, Session(key=b"matfly"))
+        t0 = time.monotonic()
+        try:
+            with pytest.raises(Exception) as err:
+                await channel.get_msg(timeout=1.5)
+            assert err.type.__name__ == "Empty"
+            with pytest.raises(Exception):
+                await channel.get_msg(timeout=0)                   # a look, no wait
+            return time.monotonic() - t0
+        finally:
+            sock.close(linger=0)
+            ctx.term()
+    assert 1.4 < asyncio.run(wait()) < 2.5
+
+
+def test_the_runners_kernels_speak_through_the_wake_safe_channels(tmp_path):
+    client = kernel_manager(str(tmp_path)).client()
+    assert isinstance(client, NotebookKernelClient)
+    for name in ("shell", "iopub", "stdin", "control"):
+        assert issubclass(getattr(client, f"{name}_channel_class"), WakeSafeChannel), name
