@@ -112,8 +112,9 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
     """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
     ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
-    ``stopped``. ``timeout_s`` is per cell; ``record_timing`` keeps each cell's start and
-    end times in its metadata. The kernel is spoken to through :mod:`.kernel_client`."""
+    ``stopped``. ``timeout_s`` is per cell; ``store_widget_state`` keeps the widgets' state
+    in the notebook's metadata, ``record_timing`` each cell's start and end times in its
+    metadata. The kernel is spoken to through :mod:`.kernel_client`."""
     import tempfile
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
@@ -126,8 +127,10 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
     stopped = None
     with tempfile.TemporaryDirectory(prefix="matfly-kernel-") as sockets:
         km = kernel_manager(sockets)
+        # nbclient's stand-in for an Output widget (a slider cell's plot goes there) writes into
+        # the widget state it keeps, so it keeps it always; the notebook gets it when asked
         client = NotebookClient(nb, km=km, timeout=int(timeout_s), kernel_name="python3",
-                                allow_errors=allow_errors, store_widget_state=store_widget_state,
+                                allow_errors=allow_errors, store_widget_state=True,
                                 record_timing=record_timing,
                                 resources={"metadata": {"path": str(cwd)}})
         try:
@@ -142,6 +145,8 @@ def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: boo
             stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
         finally:
             _shut_down(km, client.kc)
+    if not store_widget_state:
+        nb.metadata.pop("widgets", None)
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
 
 
