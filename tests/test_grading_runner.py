@@ -1,5 +1,6 @@
 """The notebook runner under grading and the website: its kernel channels never sit on a
-message that has arrived.
+message that has arrived, and a cell that runs too long stops the run at once with the
+notebook and the cell named.
 
 The channel tests build the race that stalled runs of slider cells, deterministically: the
 client waits for a reply on its shell socket; the reply reaches the socket; before the
@@ -12,6 +13,9 @@ from __future__ import annotations
 
 import asyncio
 import time
+from pathlib import Path
+
+import nbformat
 import pytest
 import zmq
 import zmq.asyncio
@@ -19,6 +23,7 @@ from jupyter_client.channels import AsyncZMQSocketChannel
 from jupyter_client.session import Session
 
 from matfly_core.teaching.kernel_client import RECHECK_S, NotebookKernelClient, WakeSafeChannel, kernel_manager
+from matfly_core.teaching.notebooks import execute_notebook
 
 WAIT_S = 3.0            # the client's own limit for the reply (s)
 
@@ -103,3 +108,24 @@ def test_the_runners_kernels_speak_through_the_wake_safe_channels(tmp_path):
     assert isinstance(client, NotebookKernelClient)
     for name in ("shell", "iopub", "stdin", "control"):
         assert issubclass(getattr(client, f"{name}_channel_class"), WakeSafeChannel), name
+
+
+def test_a_cell_over_the_limit_stops_the_run_naming_the_notebook_and_the_cell(tmp_path):
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# waits"), nbformat.v4.new_code_cell("x = 1"),
+                nbformat.v4.new_code_cell("import time\ntime.sleep(60)  # longer than the limit"),
+                nbformat.v4.new_code_cell("y = 2")]
+    t0 = time.monotonic()
+    run = execute_notebook(nb, tmp_path, timeout_s=3, name="07_waits.ipynb")
+    elapsed = time.monotonic() - t0
+    assert run.stopped is not None
+    cell = nb.cells[2]
+    assert run.stopped.startswith(f"07_waits.ipynb: cell 2 (id {cell.id}: 'import time')"), run.stopped
+    assert "still running after 3 s, the limit per cell in test mode" in run.stopped
+    assert run.nb.cells[3].execution_count is None                 # nothing ran after it
+    assert elapsed < 30, f"the run took {elapsed:.0f} s to stop"
+
+
+def test_a_bad_limit_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="positive number of seconds, got 0"):
+        execute_notebook(nbformat.v4.new_notebook(), Path(tmp_path), timeout_s=0)

@@ -19,6 +19,11 @@ def _positive(text: str) -> float:
     return value
 
 
+def _limits() -> str:
+    from .notebooks import CELL_TIMEOUT_S
+    return ", ".join(f"{v:g} in {k} mode" for k, v in CELL_TIMEOUT_S.items())
+
+
 def register_cli(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("student", help="the student edition of the book: solutions and hidden tests removed")
     p.add_argument("--book", default="book", help="folder of the chapter notebooks (default: book)")
@@ -29,7 +34,8 @@ def register_cli(sub: argparse._SubParsersAction) -> None:
     p.add_argument("notebook", help="the notebook to grade (a chapter, or a student's copy of it)")
     p.add_argument("--full", action="store_true", help="run the full-length experiments (default: test mode, MATFLY_TEST_MODE=1)")
     p.add_argument("--out", default=None, help="where to write the JSON report (default: <name>.grade.json beside the notebook)")
-    p.add_argument("--timeout", type=_positive, default=900.0, help="seconds allowed per cell (default: 900)")
+    p.add_argument("--timeout", type=_positive, default=None,
+                   help=f"seconds allowed per cell (default: {_limits()})")
     p.set_defaults(func=_grade)
 
     p = sub.add_parser("site", help="the executed book as a static website (Sphinx, myst-nb)")
@@ -39,7 +45,8 @@ def register_cli(sub: argparse._SubParsersAction) -> None:
                    help="executed-notebook cache, keyed by notebook content (default: dist/.site-cache)")
     p.add_argument("--test-mode", action="store_true",
                    help="run the chapters in test mode (short runs; MATFLY_TEST_MODE=1) instead of full")
-    p.add_argument("--timeout", type=_positive, default=900.0, help="seconds allowed per cell (default: 900)")
+    p.add_argument("--timeout", type=_positive, default=None,
+                   help=f"seconds allowed per cell; a longer cell stops the build, naming it (default: {_limits()})")
     p.set_defaults(func=_site)
 
 

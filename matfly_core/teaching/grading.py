@@ -111,10 +111,10 @@ def score_cells(nb: NotebookNode) -> list[Exercise]:
 
 
 def grade_notebook(path: str | os.PathLike, *, test_mode: bool = True,
-                   timeout_s: float = 900.0) -> GradeReport:
-    """Run the notebook at ``path`` (in its own folder, test mode unless told otherwise)
-    and grade every check cell. ValueError for a missing notebook or one without check
-    cells."""
+                   timeout_s: float | None = None) -> GradeReport:
+    """Run the notebook at ``path`` (in its own folder, test mode unless told otherwise;
+    ``timeout_s`` per cell, None: the mode's default) and grade every check cell.
+    ValueError for a missing notebook or one without check cells."""
     path = Path(path)
     nb = read_notebook(path)
     if not check_cells(nb):
@@ -122,7 +122,7 @@ def grade_notebook(path: str | os.PathLike, *, test_mode: bool = True,
                          "nothing to grade")
     validate_nbgrader_metadata(nb, path.name)
     # a grader has no browser to show a live 3D view to: the viewer records inline
-    run = execute_notebook(nb, path.resolve().parent, test_mode=test_mode, timeout_s=timeout_s,
+    run = execute_notebook(nb, path.resolve().parent, test_mode=test_mode, timeout_s=timeout_s, name=path.name,
                            env={"MATFLY_VIEWER": os.environ.get("MATFLY_VIEWER") or "inline"})
     exercises = score_cells(run.nb)
     if run.stopped:
@@ -169,7 +169,7 @@ def write_report(report: GradeReport, path: str | os.PathLike) -> Path:
 
 
 def grade_path(notebook: str | os.PathLike, out: str | os.PathLike | None = None, *,
-               test_mode: bool = True, timeout_s: float = 900.0) -> tuple[GradeReport, Path]:
+               test_mode: bool = True, timeout_s: float | None = None) -> tuple[GradeReport, Path]:
     """Grade ``notebook`` and write its report to ``out`` (default: beside it); the
     output place is checked before the notebook runs."""
     out_path = Path(out) if out is not None else default_report_path(notebook)

@@ -7,6 +7,7 @@ cell* ("autograder tests": ``grade`` true, ``points``, ``locked``), each with a 
 """
 from __future__ import annotations
 
+import math
 import os
 import time
 from dataclasses import dataclass
@@ -17,7 +18,8 @@ import nbformat
 from nbformat import NotebookNode
 
 __all__ = ["read_notebook", "check_cells", "is_graded", "chapter_notebooks", "kernel_env", "execute_notebook_in_subprocess",
-           "execute_notebook", "ExecutionResult", "validate_nbgrader_metadata"]
+           "execute_notebook", "ExecutionResult", "validate_nbgrader_metadata", "cell_timeout_s", "CELL_TIMEOUT_S",
+           "describe_cell"]
 
 TEST_MODE_ENV = "MATFLY_TEST_MODE"
 
@@ -83,17 +85,36 @@ def kernel_env(test_mode: bool, extra: Mapping[str, str] | None = None) -> dict[
     return env
 
 
-def _shut_down(km, kc) -> None:
-    """Stop the kernel of ``km`` and the channels of its client ``kc`` (nbclient leaves
-    both running when it was given the kernel manager)."""
+def _shut_down(km, kc, now: bool = False) -> None:
+    """Stop the kernel of ``km`` (``now``: kill it, for a kernel stuck in a cell) and the
+    channels of its client ``kc`` (nbclient leaves both running when it was given the
+    kernel manager)."""
     from jupyter_core.utils import run_sync
     try:
         if run_sync(km.is_alive)():
-            run_sync(km.shutdown_kernel)(now=False)     # a clean exit: its atexit hooks run
+            run_sync(km.shutdown_kernel)(now=now)       # not now: a clean exit, its atexit hooks run
     except Exception:  # the kernel is gone already
         pass
     if kc is not None:
         kc.stop_channels()
+
+
+#: the longest a cell may run (s) unless told otherwise: test mode runs a chapter's cells in
+#: seconds (the longest measured: under 20 s on 2 loaded cores), full mode in minutes at most
+CELL_TIMEOUT_S = {"test": 300.0, "full": 1200.0}
+
+
+def cell_timeout_s(test_mode: bool) -> float:
+    """The default per-cell limit (s) in test or full mode (:data:`CELL_TIMEOUT_S`)."""
+    return CELL_TIMEOUT_S["test" if test_mode else "full"]
+
+
+def describe_cell(nb: NotebookNode, index: int) -> str:
+    """``cell 17 (id 34b0ce42: 'haar_dets = None')``: a cell as a reader finds it again."""
+    cell = nb.cells[index]
+    first = next((line.strip() for line in cell.source.splitlines() if line.strip()), "")
+    first = first if len(first) <= 60 else first[:57] + "..."
+    return f"cell {index} (id {cell.get('id', '?')}: {first!r})"
 
 
 @dataclass
@@ -106,45 +127,61 @@ class ExecutionResult:
 
 
 def execute_notebook(nb: NotebookNode, cwd: str | os.PathLike, *, test_mode: bool = True,
-                     timeout_s: float = 900.0, allow_errors: bool = True,
-                     env: Mapping[str, str] | None = None,
-                     store_widget_state: bool = True, record_timing: bool = True) -> ExecutionResult:
+                     timeout_s: float | None = None, allow_errors: bool = True,
+                     env: Mapping[str, str] | None = None, name: str = "the notebook",
+                     store_widget_state: bool = False, record_timing: bool = True) -> ExecutionResult:
     """Run every cell of ``nb`` (a copy) top to bottom in a fresh Python kernel started in
     ``cwd``. With ``allow_errors`` a failing cell does not stop the run (a grader needs
     every check cell's verdict); a timeout or a dead kernel does, and is reported in
-    ``stopped``. ``timeout_s`` is per cell; ``store_widget_state`` keeps the widgets' state
-    in the notebook's metadata, ``record_timing`` each cell's start and end times in its
-    metadata. The kernel is spoken to through :mod:`.kernel_client`."""
+    ``stopped``, naming the notebook (``name``) and the cell. ``timeout_s`` is per cell
+    (None: :func:`cell_timeout_s` of the mode); ``store_widget_state`` keeps the widgets'
+    state in the notebook's metadata, ``record_timing`` each cell's start and end times in
+    its metadata. The kernel is spoken to through :mod:`.kernel_client`."""
     import tempfile
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError, CellTimeoutError, DeadKernelError
     from .kernel_client import kernel_manager
+    if timeout_s is None:
+        timeout_s = cell_timeout_s(test_mode)
+    if not timeout_s > 0:
+        raise ValueError(f"timeout_s must be a positive number of seconds, got {timeout_s!r}")
     nb = nbformat.from_dict(nb)
     for cell in nb.cells:
         if cell.cell_type == "code":
             cell.outputs, cell.execution_count = [], None
+    running: dict[str, int] = {}
+
+    def on_cell_execute(cell, cell_index):
+        running["index"] = cell_index
+
     t0 = time.perf_counter()
     stopped = None
     with tempfile.TemporaryDirectory(prefix="matfly-kernel-") as sockets:
         km = kernel_manager(sockets)
         # nbclient's stand-in for an Output widget (a slider cell's plot goes there) writes into
         # the widget state it keeps, so it keeps it always; the notebook gets it when asked
-        client = NotebookClient(nb, km=km, timeout=int(timeout_s), kernel_name="python3",
+        client = NotebookClient(nb, km=km, timeout=math.ceil(timeout_s), kernel_name="python3",
                                 allow_errors=allow_errors, store_widget_state=True,
-                                record_timing=record_timing,
+                                record_timing=record_timing, on_cell_execute=on_cell_execute,
                                 resources={"metadata": {"path": str(cwd)}})
+
+        def where() -> str:
+            return describe_cell(nb, running["index"]) if "index" in running else "before the first cell"
+
         try:
             client.execute(env=kernel_env(test_mode, env))
-        except CellTimeoutError as exc:
-            stopped = f"a cell ran longer than {timeout_s:g} s: {str(exc).splitlines()[0]}"
+        except CellTimeoutError:
+            stopped = (f"{name}: {where()} was still running after {timeout_s:g} s, the limit per cell "
+                       f"in {'test' if test_mode else 'full'} mode")
         except DeadKernelError as exc:
-            stopped = f"the kernel died: {exc}"
+            stopped = f"{name}: the kernel died in {where()}: {exc}"
         except CellExecutionError as exc:
             if allow_errors:
                 raise
-            stopped = "a cell failed: " + " ".join(str(exc).split())[-400:]
+            error = f"{exc.ename}: {exc.evalue}" if getattr(exc, "ename", None) else " ".join(str(exc).split())[-400:]
+            stopped = f"{name}: {where()} failed: {error}"
         finally:
-            _shut_down(km, client.kc)
+            _shut_down(km, client.kc, now=stopped is not None)
     if not store_widget_state:
         nb.metadata.pop("widgets", None)
     return ExecutionResult(nb, time.perf_counter() - t0, stopped)
@@ -167,7 +204,8 @@ def execute_notebook_in_subprocess(nb: NotebookNode, cwd: str | os.PathLike, **k
                               capture_output=True, text=True)
         if proc.returncode != 0 or not out.is_file():
             tail = " ".join((proc.stderr or "").split())[-500:]
-            return ExecutionResult(nb, 0.0, f"the run's process failed (exit {proc.returncode}): {tail}")
+            return ExecutionResult(nb, 0.0, f"{kw.get('name', 'the notebook')}: the run's process failed "
+                                            f"(exit {proc.returncode}): {tail}")
         done = nbformat.read(out, as_version=4)
         meta = done.metadata.pop("matfly_run")
         return ExecutionResult(done, float(meta["seconds"]), meta["stopped"])
