@@ -148,7 +148,7 @@ def _download_cell(name: str, graded: bool) -> NotebookNode:
         '<p class="matfly-downloads">Download: ' + " · ".join(links) + "</p>")
 
 
-def _executed_chapter(src: Path, cache_dir: Path, test_mode: bool, timeout_s: float,
+def _executed_chapter(src: Path, cache_dir: Path, test_mode: bool, timeout_s: float | None,
                       log: Callable[[str], None]) -> tuple[NotebookNode, bool, float]:
     """The chapter executed (from the cache when its code is unchanged), widgets
     flattened: (notebook, from_cache, seconds)."""
@@ -163,7 +163,7 @@ def _executed_chapter(src: Path, cache_dir: Path, test_mode: bool, timeout_s: fl
     log(f"running {src.name} ({'test' if test_mode else 'full'} mode)")
     run = execute_notebook_in_subprocess(nb, src.resolve().parent, test_mode=test_mode, timeout_s=timeout_s,
                                          allow_errors=False, store_widget_state=True, record_timing=False,
-                                         env={"MATFLY_VIEWER": "inline"})
+                                         name=src.name, env={"MATFLY_VIEWER": "inline"})
     if run.stopped:
         raise ValueError(f"{src.name} did not run through, so the site is not built: {run.stopped}")
     done = run.nb
@@ -262,13 +262,14 @@ def _chapter_title(nb: NotebookNode, fallback: str) -> str:
 
 
 def build_site(book: str | os.PathLike, out: str | os.PathLike, *, cache: str | os.PathLike,
-               test_mode: bool = False, timeout_s: float = 900.0,
+               test_mode: bool = False, timeout_s: float | None = None,
                chapters: list[str] | None = None,
                log: Callable[[str], None] = lambda line: None) -> SiteResult:
     """Build the website of ``book`` into ``out`` (replaced whole, only when the build
     succeeds). ``cache`` keeps the executed notebooks (a sub-folder per mode);
     ``chapters`` limits the build to chapters whose file names start with one of the
-    given prefixes (e.g. ["00", "06"])."""
+    given prefixes (e.g. ["00", "06"]). ``timeout_s`` is the limit per cell (None: the
+    mode's, :data:`.notebooks.CELL_TIMEOUT_S`)."""
     book, out, cache = Path(book), Path(out), Path(cache)
     sources = chapter_notebooks(book)
     if chapters:
