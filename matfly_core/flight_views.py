@@ -16,8 +16,8 @@ view is kept when at least ``min_visible`` of the car is visible and its box sta
 the :class:`ViewCondition`'s paint and body (or a model file) and the camera's effects.
 Car-free views (``negatives=True``) are the same poses with the car hidden.
 
-:data:`CONDITIONS` names the conditions the book reports: each colour of the issue-era
-table (blue, red, yellow, white, black, silver), the blue car through a noisy camera
+:data:`CONDITIONS` names the conditions the book reports: six paints that span the market
+and the road's own gray (blue, red, yellow, white, black, silver), the blue car through a noisy camera
 (noise sigma 6, blur 1 px), and cars of bodies the training never had (two model files).
 """
 from __future__ import annotations
