@@ -23,6 +23,7 @@ from matfly_core.reference import ReferenceGains
 from matfly_core.scenarios import SCENARIOS
 from matfly_core.sim import FlightConfig
 from matfly_core.sweep import Grid, known_keys, run_id
+from matfly_core.vision import DEFAULT_CASCADE
 
 
 def test_every_flightconfig_field_and_scenario_parameter_is_a_key():
@@ -147,7 +148,9 @@ def test_run_id_is_the_hash_of_the_whole_configuration():
     cfg = FlightConfig.for_scenario("two_cars", vision="cascade", seed=4, duration=5.0,
                                     scenario_params={"offset": "side"})
     params = SCENARIOS["two_cars"][0](seed=4, duration=5.0, offset="side")
-    doc = {"flight": cfg.as_dict(), "scenario": {**dataclasses.asdict(params), "__class__": "TwoCarsParams"}}
+    shipped = hashlib.sha256(DEFAULT_CASCADE.read_bytes()).hexdigest()
+    doc = {"flight": cfg.as_dict(), "scenario": {**dataclasses.asdict(params), "__class__": "TwoCarsParams"},
+           "detector_sha256": shipped}
     expected = hashlib.sha256(json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()).hexdigest()[:16]
     assert run_id(cfg) == expected
     # every change of the configuration changes it
@@ -155,6 +158,21 @@ def test_run_id_is_the_hash_of_the_whole_configuration():
               cfg.with_(reference_gains=ReferenceGains.paper()), cfg.with_(scenario_params={"offset": "ahead"}),
               cfg.with_(flight_gains=cfg.flight_gains.with_(max_tilt_deg=16.0))]
     assert len({run_id(c) for c in others} | {run_id(cfg)}) == len(others) + 1
+
+
+def test_run_id_knows_the_cascade_files_content(tmp_path):
+    # a cascade retrained in place (same path, other bytes) is another run: a resumed study never mixes them
+    xml = tmp_path / "mine.xml"
+    xml.write_bytes(DEFAULT_CASCADE.read_bytes())
+    cfg = FlightConfig.for_scenario("object_tracking", vision="cascade", detector=str(xml))
+    before = run_id(cfg)
+    assert before == run_id(cfg.with_(detector=str(xml)))
+    xml.write_bytes(DEFAULT_CASCADE.read_bytes().replace(b"</opencv_storage>", b"<!-- retrained -->\n</opencv_storage>"))
+    assert run_id(cfg) != before
+    # the true boxes load no cascade, so their id neither reads nor needs the file
+    assert run_id(cfg.with_(vision="ground_truth", detector=str(tmp_path / "missing.xml")))
+    with pytest.raises(ValueError, match="not found"):
+        run_id(cfg.with_(detector=str(tmp_path / "missing.xml")))
 
 
 def test_run_id_is_the_same_in_another_interpreter():

@@ -6,7 +6,9 @@ scenario's parameters as the flight builds them (every field of the scenario's p
 dataclass, defaults included, the seed and duration taken from the flight configuration as
 ``sim.default_blocks`` does) and the spec texts of the run's plug-in blocks
 (:mod:`matfly_core.sweep.plugins`, e.g. ``{"vision": "mine:NoisyVision"}``; a run that flies
-the book's blocks has no "blocks" entry). Canonical: keys sorted, no spaces, floats in
+the book's blocks has no "blocks" entry) and, for ``vision="cascade"``, the SHA-256 of the
+cascade file it loads (``detector``, or the shipped default: a retrained or updated cascade
+is a new run, so a study resumed after it never mixes the two). Canonical: keys sorted, no spaces, floats in
 Python's shortest round-trip form, tuples as lists, dataclasses as their fields plus their
 class name. So the same configuration has the same id in every process, on every machine and
 in every later run, and any change of any field - a new default included - gives a new id.
@@ -14,13 +16,15 @@ in every later run, and any change of any field - a new default included - gives
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
-from pathlib import PurePath
+import os
+from pathlib import Path, PurePath
 from typing import Any, Mapping
 
-__all__ = ["run_id", "resolved_scenario_params", "canonical_json"]
+__all__ = ["run_id", "resolved_scenario_params", "canonical_json", "cascade_sha256"]
 
 
 def resolved_scenario_params(config: Any) -> Any:
@@ -73,10 +77,28 @@ def canonical_json(obj: Any) -> str:
     return json.dumps(_canonical(obj), sort_keys=True, separators=(",", ":"), ensure_ascii=True)
 
 
+@functools.lru_cache(maxsize=64)
+def _file_sha256(path: str, mtime_ns: int, size: int) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def cascade_sha256(detector: str | os.PathLike | None) -> str:
+    """SHA-256 (hex) of the cascade XML ``detector`` (None: the shipped default,
+    :data:`matfly_core.vision.DEFAULT_CASCADE`). ValueError when the file is missing."""
+    from ..vision import DEFAULT_CASCADE
+    path = Path(detector) if detector is not None else DEFAULT_CASCADE
+    if not path.is_file():
+        raise ValueError(f"cascade file {str(path)!r} not found (detector= must name an OpenCV cascade XML)")
+    st = path.stat()
+    return _file_sha256(str(path.resolve()), st.st_mtime_ns, st.st_size)
+
+
 def run_id(config: Any, blocks: Mapping[str, str] | None = None) -> str:
     """The run id of a :class:`~matfly_core.sim.FlightConfig` flown with the plug-in
     ``blocks`` (kind -> spec text; None or empty: the book's blocks): 16 hex digits."""
     doc: dict[str, Any] = {"flight": config.as_dict(), "scenario": resolved_scenario_params(config)}
+    if config.vision == "cascade" and not (blocks or {}).get("vision"):
+        doc["detector_sha256"] = cascade_sha256(config.detector)
     if blocks:
         doc["blocks"] = dict(blocks)
     return hashlib.sha256(canonical_json(doc).encode("ascii")).hexdigest()[:16]
