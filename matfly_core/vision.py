@@ -69,15 +69,27 @@ class _TimedDetector:
 
 
 def flight_tracker() -> Any:
-    """The flights' tracker: CAMShift (:class:`~matfly_core.track.CamShiftTracker`) on frames
-    median-filtered over 5 x 5 px. Sensor noise scatters single pixels' hue and saturation,
-    the back-projection turns speckled and the window's size jumps, so the selector keeps
-    re-detecting. Measured on the 33 s object_tracking flight (stand-off RMS after 3 s,
-    detector runs): blue car clean 0.88 m / 1 without the median, 0.93 m / 1 with it; blue
-    car with noise sigma 6 and blur 1 px 5.38 m / 77 and 0.85 m / 2; white car 3.07 m / 5 and
-    2.24 m / 11; two_cars 7.75 m / 7 and 4.26 m / 10."""
-    from .track import CamShiftTracker
-    return CamShiftTracker(smooth_px=5)
+    """The flights' tracker: CAMShift (:class:`~matfly_core.track.CamShiftTracker`) with
+    32 hue bins, on frames median-filtered over 5 x 5 px.
+
+    The median: sensor noise scatters single pixels' hue and saturation, the back-projection
+    turns speckled and the window's size jumps, so the selector keeps re-detecting. Measured
+    on the 33 s object_tracking flight (stand-off RMS after 3 s, detector runs): blue car
+    clean 0.88 m / 1 without the median, 0.93 m / 1 with it; blue car with noise sigma 6 and
+    blur 1 px 5.38 m / 77 and 0.85 m / 2.
+
+    32 hue bins (11.25 degrees each) instead of the demo's 16: a red car (H 0 of 180) and the
+    lane change's orange cones (H 11) share bin 0 of 16, so past the gates the window takes
+    cones in, jumps and merges. Chosen on the default seeds (red car: stand-off RMS 8.54 m
+    with 16 bins, 1.13 m with 32; two_cars seeds 0-5: 4.7-15.9 m and seed 0 lost at 32.95 s,
+    against 1.1-1.7 m, all ending on the followed car) and checked on seeds it was not chosen
+    on: two_cars seeds 6-9 11.2-18.7 m (seed 8 lost) against 1.1-3.0 m; a red car at seeds 7
+    and 8 11.1 / 8.5 m against 1.1 / 1.1 m; two_cars with the second car beside lost at 31.9 s
+    against 1.13 m. What it costs: a white and a silver car at seed 8 hold the stand-off worse
+    (3.75 and 2.47 m with 16 bins, 10.4 and 12.2 m with 32; "ok" either way): in the
+    brightness-and-hue model the finer hue bins of a few saturated pixels count more."""
+    from .track import CamShiftTracker, HueHistogramParams
+    return CamShiftTracker(histogram=HueHistogramParams(bins=32), smooth_px=5)
 
 
 class SelectorVision:
