@@ -20,7 +20,7 @@ import pytest
 import zmq
 import zmq.asyncio
 from jupyter_client.channels import AsyncZMQSocketChannel
-from jupyter_client.session import Session
+from jupyter_client import session as jc_messages
 
 from matfly_core.teaching.kernel_client import RECHECK_S, NotebookKernelClient, WakeSafeChannel, kernel_manager
 from matfly_core.teaching.notebooks import execute_notebook
@@ -36,16 +36,16 @@ async def _reply_wait(channel_class, send_while_waiting, address: str) -> tuple[
     kernel = zmq.Socket.shadow(kernel_side.underlying)            # the kernel, blocking
     client_socket = ctx.socket(zmq.DEALER)
     client_socket.connect(address)
-    session = Session(key=b"matfly")
-    channel = channel_class(client_socket, session)
+    packer = jc_messages.Session(key=b"matfly")
+    channel = channel_class(client_socket, packer)
     try:
-        channel.send(session.msg("execute_request", {"code": "1"}))
+        channel.send(packer.msg("execute_request", {"code": "1"}))
         ident = kernel.recv_multipart()[0]
         waiting = asyncio.ensure_future(channel.get_msg(timeout=WAIT_S))
         await asyncio.sleep(0.05)                                  # the wait is set up: nothing to read yet
-        kernel.send_multipart([ident] + session.serialize(session.msg("execute_reply", {"status": "ok"})))
+        kernel.send_multipart([ident] + packer.serialize(packer.msg("execute_reply", {"status": "ok"})))
         time.sleep(0.01)                                           # past libzmq's command throttle (~1 ms)
-        send_while_waiting(channel, session)                       # no await: the loop has not looked yet
+        send_while_waiting(channel, packer)                        # no await: the loop has not looked yet
         t0 = time.monotonic()
         msg = await waiting
         return msg["msg_type"], time.monotonic() - t0
@@ -55,14 +55,14 @@ async def _reply_wait(channel_class, send_while_waiting, address: str) -> tuple[
         ctx.term()
 
 
-def _widget_update(channel, session) -> None:
+def _widget_update(channel, packer) -> None:
     """What nbclient's Output-widget stand-in sends: a comm_msg through the channel."""
-    channel.send(session.msg("comm_msg", {"comm_id": "output", "data": {"method": "update", "state": {}}}))
+    channel.send(packer.msg("comm_msg", {"comm_id": "output", "data": {"method": "update", "state": {}}}))
 
 
-def _raw_send(channel, session) -> None:
-    """A send on the socket that goes around the channel (jupyter_client's Session.send)."""
-    session.send(channel.socket, session.msg("comm_msg", {"comm_id": "output", "data": {}}))
+def _raw_send(channel, packer) -> None:
+    """A send on the socket that goes around the channel (the packer sends on the socket itself)."""
+    packer.send(channel.socket, packer.msg("comm_msg", {"comm_id": "output", "data": {}}))
 
 
 def test_the_scenario_loses_the_wake_up_with_jupyter_clients_own_channel():
@@ -88,7 +88,7 @@ def test_get_msg_times_out_when_nothing_comes():
         ctx = zmq.asyncio.Context()
         sock = ctx.socket(zmq.DEALER)
         sock.connect("inproc://nobody")
-        channel = WakeSafeChannel(sock, Session(key=b"matfly"))
+        channel = WakeSafeChannel(sock, jc_messages.Session(key=b"matfly"))
         t0 = time.monotonic()
         try:
             with pytest.raises(Exception) as err:

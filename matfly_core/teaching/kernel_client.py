@@ -4,8 +4,8 @@ asyncio client with channels that never miss a message already waiting.
 Why: libzmq signals a socket's readiness on an edge-triggered file descriptor, and every
 send or receive on the socket may consume that edge; whoever does one must then re-read
 ``ZMQ_EVENTS``. ``zmq.asyncio`` does so for the operations that go through it. But
-``jupyter_client.Session.send`` sends on an asyncio socket through a plain (blocking) shadow
-of it, outside that bookkeeping - and nbclient sends on the shell channel while it waits
+jupyter_client's message packer (the object that serialises, signs and sends each message)
+sends on an asyncio socket through a plain (blocking) shadow of it, outside that bookkeeping - and nbclient sends on the shell channel while it waits
 for a cell's reply on the same channel: its stand-in for an ipywidgets ``Output`` widget
 returns every output a slider cell draws into it (``comm_msg`` "update"). When the cell's
 ``execute_reply`` reaches the socket during one of those sends, the edge is gone, the wait
@@ -43,8 +43,8 @@ _log = logging.getLogger(__name__)
 
 
 class _AsyncSocketStream:
-    """What ``Session.send`` writes to: hands the frames to the asyncio socket, so the send
-    goes through pyzmq's event bookkeeping instead of around it."""
+    """What the message packer writes to: hands the frames to the asyncio socket, so the
+    send goes through pyzmq's event bookkeeping instead of around it."""
 
     def __init__(self, socket) -> None:
         self.socket = socket
@@ -61,12 +61,18 @@ def _report_failed_send(future) -> None:
 
 class WakeSafeChannel(AsyncZMQSocketChannel):
     """An asyncio kernel channel whose sends go through the asyncio socket and whose waits
-    re-read the socket's events at least every :data:`RECHECK_S` seconds."""
+    re-read the socket's events at least every :data:`RECHECK_S` seconds. Built as
+    jupyter_client builds its channels: ``(socket, packer, loop)``, the packer being the
+    client's message serialiser and signer."""
+
+    def __init__(self, socket: t.Any, packer: t.Any, loop: t.Any = None) -> None:
+        super().__init__(socket, packer, loop)
+        self._packer = packer
 
     def send(self, msg: dict[str, t.Any]) -> None:
         """Send ``msg`` (a message dict) to the kernel."""
         assert self.socket is not None
-        self.session.send(_AsyncSocketStream(self.socket), msg)
+        self._packer.send(_AsyncSocketStream(self.socket), msg)
 
     async def get_msg(self, timeout: float | None = None) -> dict[str, t.Any]:  # type:ignore[override]
         """The next message; ``queue.Empty`` when none arrives within ``timeout`` seconds
