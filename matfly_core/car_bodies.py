@@ -35,7 +35,7 @@ from .scene import (_BLACK, _GLASS, _HEAD, _PLATE, _RIM, _TAIL, _TYRE, _Parts, _
                     _pick, _prism, _stack, make_sedan)
 
 __all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "body_size", "paint_body", "find_car_model",
-           "load_car_model", "CAR_COLORS", "parse_car_color"]
+           "load_car_model", "CAR_COLORS", "parse_car_color", "check_car_color"]
 
 #: the book's named car colours, RGB 0-255 (the scenarios' blue, red and yellow; a white,
 #: black and silver paint): the test conditions, ``fly --car-color``, sweeps
@@ -60,6 +60,17 @@ def parse_car_color(text: str) -> tuple[int, int, int]:
         raise ValueError(f"car colour {text!r} must be R,G,B (each a whole number in 0..255) or one of "
                          f"{', '.join(CAR_COLORS)}")
     return rgb
+
+
+def check_car_color(color: object, name: str = "car_color") -> tuple[int, int, int]:
+    """``color`` as a car's body colour (r, g, b), each a whole number in 0..255 (a tuple,
+    list or array of 3); ValueError naming ``name`` and the value otherwise."""
+    ok = isinstance(color, (tuple, list, np.ndarray)) and len(color) == 3 and all(
+        not isinstance(v, (bool, np.bool_)) and isinstance(v, (int, float, np.integer, np.floating))
+        and np.isfinite(v) and 0 <= v <= 255 and float(v) == round(float(v)) for v in color)
+    if not ok:
+        raise ValueError(f"{name} must be 3 whole RGB values in 0..255, got {color!r}")
+    return tuple(int(v) for v in color)
 
 
 @dataclass(frozen=True)

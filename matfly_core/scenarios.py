@@ -69,11 +69,8 @@ def _check_common(p: Any) -> None:
     if not (math.isfinite(p.duration) and 0 < p.duration <= 120):
         raise ValueError(f"duration must be in (0, 120] s, got {p.duration!r}")
     if p.car_color is not None:
-        c = np.asarray(p.car_color, dtype=float).reshape(-1) if np.ndim(p.car_color) else np.zeros(0)
-        if c.shape != (3,) or not np.all(np.isfinite(c)) or np.any(c < 0) or np.any(c > 255) \
-                or np.any(c != np.round(c)):
-            raise ValueError(f"car_color must be 3 whole RGB values in 0..255, got {p.car_color!r}")
-        object.__setattr__(p, "car_color", tuple(int(v) for v in c))
+        from .car_bodies import check_car_color
+        object.__setattr__(p, "car_color", check_car_color(p.car_color))
     if p.car_model is not None:
         from pathlib import Path
         if not isinstance(p.car_model, (str, Path)) or not str(p.car_model):

@@ -178,13 +178,8 @@ class FlightConfig:
         if not isinstance(self.scenario_params, dict):
             raise ValueError("scenario_params must be a dict of the scenario's parameters")
         if self.car_color is not None:
-            c = self.car_color
-            ok = isinstance(c, (tuple, list, np.ndarray)) and len(c) == 3 and all(
-                not isinstance(v, bool) and isinstance(v, (int, float, np.integer, np.floating)) and math.isfinite(v)
-                and 0 <= v <= 255 and float(v) == round(float(v)) for v in c)
-            if not ok:
-                raise ValueError(f"car_color must be 3 whole RGB values in 0..255, got {c!r}")
-            object.__setattr__(self, "car_color", tuple(int(v) for v in c))
+            from .car_bodies import check_car_color
+            object.__setattr__(self, "car_color", check_car_color(self.car_color))
         if self.car_model is not None:
             from .car_bodies import find_car_model
             find_car_model(self.car_model)            # ValueError now, before anything flies
