@@ -33,6 +33,8 @@ from browser_tools import chromium, chromium_path, picture_std
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 ROOT = Path(__file__).resolve().parents[1]
 RUN_TIMEOUT_S = 600
+#: idle kernel with cells not run for this long (s): run-all stopped at a failing cell
+STALLED_S = 15.0
 
 
 def free_port() -> int:
@@ -125,6 +127,12 @@ PROMPTS_JS = """() => Array.from(document.querySelectorAll('.jp-Notebook .jp-Cod
                      .map(e => e.textContent.trim())"""
 
 
+def error_outputs_in_page(page) -> list[str]:
+    """The error outputs the page shows (their first line)."""
+    texts = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.stderr']").all_inner_texts()
+    return [t.strip().splitlines()[0] for t in texts if "Error" in t][:3]
+
+
 def run_all_cells(page, base_token: str, name: str) -> float:
     """Open ``name`` in JupyterLab, run every cell, wait for the last one, save; seconds."""
     base, token = base_token.split("|")
@@ -133,13 +141,22 @@ def run_all_cells(page, base_token: str, name: str) -> float:
     page.wait_for_selector(".jp-NotebookPanel .jp-CodeCell", timeout=120000)
     page.wait_for_function(KERNEL_IDLE_JS, timeout=120000)
     t0 = time.monotonic()
-    page.evaluate("async () => { await window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
+    # not awaited: the command's promise does not settle when a cell fails and the rest is skipped
+    page.evaluate("() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }")
     deadline = time.monotonic() + RUN_TIMEOUT_S
+    idle_since = None
     while True:
         prompts = page.evaluate(PROMPTS_JS)
         done = prompts and all(p.startswith("[") and p[1:-2].isdigit() for p in prompts)
-        if done and page.evaluate(KERNEL_IDLE_JS):
+        idle = page.evaluate(KERNEL_IDLE_JS)
+        if done and idle:
             break
+        # a failing cell stops run-all: the kernel stays idle with cells never run
+        idle_since = (idle_since or time.monotonic()) if idle and "[*]:" not in prompts else None
+        if idle_since is not None and time.monotonic() - idle_since > STALLED_S:
+            skipped = [i for i, p in enumerate(prompts) if not p[1:-2].isdigit()]
+            raise AssertionError(f"{name}: run-all stopped with cells {skipped} not run: "
+                                 f"{error_outputs_in_page(page)}")
         assert time.monotonic() < deadline, f"{name}: cells still running after {RUN_TIMEOUT_S} s: {prompts}"
         page.wait_for_timeout(500)
     seconds = time.monotonic() - t0
