@@ -8,9 +8,10 @@ there), and the loop calls nothing else. :func:`check_block` says what an object
 =============  =================================================  =======================================
 block          interface                                          the book's block
 =============  =================================================  =======================================
-scenario       ``world_at(t)``, ``car_pose(name, t)``, ``cars``,   :class:`matfly_core.scenarios.Scenario`
+scenario       ``reset()``, ``world_at(t)``, ``car_pose(name, t)``, :class:`matfly_core.scenarios.Scenario`
+               ``ground_height(x, y)``, ``cars``,
                ``followed_car``, ``duration``
-renderer       ``render(world, camera) -> frame``                 :class:`matfly_core.render.Renderer`
+renderer       ``reset()``, ``render(world, camera) -> frame``    :class:`matfly_core.render.Renderer`
 vision         ``reset()``, ``observe(frame, target_id)``         :class:`matfly_core.vision.SelectorVision`,
                ``-> Observation``                                 :class:`matfly_core.vision.GroundTruthVision`
   detector     ``detect(rgb) -> [(x, y, w, h), ...]``             ``detect.detector.Cv2CascadeDetector``
@@ -19,10 +20,16 @@ vision         ``reset()``, ``observe(frame, target_id)``         :class:`matfly
 reference      ``reset()``, ``step(state, box)``                  :class:`matfly_core.reference.ReferenceGenerator`
                ``-> ReferenceOutput``
 controller     ``reset()``, ``update(state, reference, dt)``      :class:`matfly_core.control.FlightController`
-               ``-> rotor speeds``
-vehicle        ``step(state, rotor_speeds, dt) -> state``         :class:`matfly_core.drone.Quadrotor`,
-                                                                  :class:`matfly_core.drone.DragQuadrotor`
+               ``-> rotor speeds``, ``last``
+vehicle        ``reset()``, ``step(state, rotor_speeds, dt)``     :class:`matfly_core.drone.Quadrotor`,
+               ``-> state``                                       :class:`matfly_core.drone.DragQuadrotor`
 =============  =================================================  =======================================
+
+The loop resets every one of its six blocks before a flight (a block without memory has an
+empty ``reset``); the detector and the tracker are the vision's parts, which its ``reset``
+looks after (a tracker starts afresh at every ``init``, a detector keeps nothing between
+images). The loop's stepping (controller and vehicle at their rates, how a run ends) is
+:mod:`matfly_core.stepping`.
 
 Units and conventions: SI (metres, seconds, radians, rad/s); images in pixels, a box is
 ``(x, y, w, h)`` px (OpenCV style, ``x, y`` the top-left corner); the drone's state is the 12
@@ -31,23 +38,18 @@ loop passes it as a plain ``list`` of floats and reads results by index, so a bl
 a list, a tuple or an array. Rates: scenario, renderer, vision and reference generator once per
 frame (20 Hz), the controller at 200 Hz, the vehicle at 1 kHz (``FlightConfig``).
 
-The detector and the tracker are the vision's parts (the selector of
-:class:`~matfly_core.vision.SelectorVision` runs them); the data the blocks pass are
-:class:`Observation` (here), :class:`~matfly_core.control.Reference`,
-:class:`~matfly_core.reference.ReferenceOutput` and :class:`~matfly_core.track.TrackResult`,
-all importable from this module.
+The data the blocks pass (:class:`Observation`, :class:`Reference`, :class:`ReferenceOutput`,
+:class:`TrackResult`, :class:`ControlOutput`, the :data:`Box`) live in
+:mod:`matfly_core.block_data` and are importable from this module; neither needs OpenCV.
 """
 from __future__ import annotations
 
 import inspect
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Collection, Optional, Protocol, Sequence, Union, runtime_checkable
 
 import numpy as np
 
-from .control import ControlOutput, Reference
-from .reference import ReferenceOutput
-from .track import TrackResult
+from .block_data import Box, ControlOutput, Observation, Reference, ReferenceOutput, RotatedRect, TrackResult
 
 if TYPE_CHECKING:                       # annotations only
     from .camera import Camera
@@ -57,30 +59,11 @@ if TYPE_CHECKING:                       # annotations only
 __all__ = [
     "ScenarioBlock", "RendererBlock", "DetectorBlock", "TrackerBlock", "VisionBlock",
     "ReferenceBlock", "ControllerBlock", "VehicleBlock", "BLOCK_KINDS", "check_block",
-    "Observation", "Reference", "ReferenceOutput", "TrackResult", "ControlOutput",
+    "Observation", "Reference", "ReferenceOutput", "TrackResult", "ControlOutput", "Box", "RotatedRect",
 ]
 
 
 # ----------------------------------------------------------------------------- data
-@dataclass
-class Observation:
-    """What the vision block saw in one frame.
-
-    box: the followed car's box (x, y, w, h) px, or None (not seen); source: "truth" |
-    "detector" | "tracker" | "none"; reason: one line for people; flags: the selector's
-    criteria that fired; detection: the fused detector box on detector frames (px);
-    t_detect, t_track: time spent detecting and tracking this frame [s] (the log's timings).
-    """
-
-    box: Optional[tuple]
-    source: str
-    reason: str = ""
-    flags: frozenset = frozenset()
-    detection: Optional[tuple] = None
-    t_detect: float = 0.0
-    t_track: float = 0.0
-
-
 # ----------------------------------------------------------------------------- blocks
 @runtime_checkable
 class ScenarioBlock(Protocol):
@@ -88,13 +71,20 @@ class ScenarioBlock(Protocol):
 
     cars: the car names (each one an object of the world, e.g. a dict keyed by name);
     followed_car: the name of the car the drone follows; duration: the run's length [s].
-    Optional: ``road`` (a :class:`matfly_core.car.Path` with ``project(x, y, hint)``, ``s``
-    and ``z``): the ground height under the drone for the ground-hit check (0 without it).
     """
 
     cars: Collection[str]
     followed_car: str
     duration: float
+
+    def reset(self) -> None:
+        """Before a new flight (e.g. start a search along the road again)."""
+        ...
+
+    def ground_height(self, x: float, y: float) -> float:
+        """The ground's height [m] under the plan position (x, y) [m] (a flight that goes
+        below it ends "unstable": a ground hit). A flat world returns 0."""
+        ...
 
     def world_at(self, t: float) -> "World":
         """The world with every car at its pose at time ``t`` [s] (it may be the same
@@ -109,6 +99,10 @@ class ScenarioBlock(Protocol):
 @runtime_checkable
 class RendererBlock(Protocol):
     """The onboard camera's image of the world."""
+
+    def reset(self) -> None:
+        """Before a new flight (e.g. a camera's noise starts again at its first frame)."""
+        ...
 
     def render(self, world: "World", camera: "Camera") -> "Frame":
         """The frame ``camera`` (intrinsics in px, pose in the world, m) sees of ``world``:
@@ -176,10 +170,11 @@ class ReferenceBlock(Protocol):
 class ControllerBlock(Protocol):
     """The flight controller: reference -> rotor speeds.
 
-    Optional attributes the loop uses when present: ``last`` (a
-    :class:`~matfly_core.control.ControlOutput`: ``phi_ref``, ``theta_ref`` [rad] and
-    ``saturated`` are logged) and ``params`` (the :class:`~matfly_core.drone.QuadParams`
-    the default vehicle is built from)."""
+    last: the :class:`ControlOutput` of the latest update (its ``phi_ref``, ``theta_ref``
+    [rad] and ``saturated`` are logged), or None for a controller that has none (the log
+    then holds 0 and False)."""
+
+    last: Optional[ControlOutput]
 
     def reset(self) -> None:
         """Clear the integrators before a new flight."""
@@ -194,6 +189,10 @@ class ControllerBlock(Protocol):
 @runtime_checkable
 class VehicleBlock(Protocol):
     """The flying machine: rotor speeds -> motion."""
+
+    def reset(self) -> None:
+        """Before a new flight (e.g. the motors back at their starting speed)."""
+        ...
 
     def step(self, state: Sequence[float], rotor_speeds: Sequence[float], dt: float) -> Sequence[float]:
         """The 12-float state after ``dt`` [s] with the 4 ``rotor_speeds`` [rad/s] held."""

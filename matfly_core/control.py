@@ -31,7 +31,8 @@ from typing import Protocol, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .drone import QuadParams, Quadrotor, check_dt, check_state
+from .block_data import ControlOutput, Reference
+from .drone import QuadParams, Quadrotor, _ModelVehicle, check_dt, check_state
 from .frames import euler_zyx_to_matrix
 
 __all__ = [
@@ -181,46 +182,6 @@ class FlightGains:
 
 
 # ------------------------------------------------------------------------- reference
-@dataclass(slots=True)
-class Reference:
-    """What the drone should do: position [m], yaw [rad], and optional feed-forward
-    velocities [m/s], accelerations [m/s^2] and yaw rate [rad/s] (world frame).
-
-    (A plain slots dataclass, not frozen: one is made per control step, and a frozen
-    one costs about twice as much to build. Treat it as a value.)"""
-
-    x: float
-    y: float
-    z: float
-    yaw: float = 0.0
-    vx: float = 0.0
-    vy: float = 0.0
-    vz: float = 0.0
-    ax: float = 0.0
-    ay: float = 0.0
-    az: float = 0.0
-    yaw_rate: float = 0.0
-
-    def __post_init__(self) -> None:
-        try:
-            total = (self.x + self.y + self.z + self.yaw + self.vx + self.vy + self.vz
-                     + self.ax + self.ay + self.az + self.yaw_rate)
-            ok = math.isfinite(total)
-        except TypeError:
-            ok = False
-        if not ok:                       # rare path: say which one
-            for name in self.__slots__:
-                v = getattr(self, name)
-                if not isinstance(v, (int, float)) or not math.isfinite(v):
-                    raise ValueError(f"Reference.{name} must be a finite number, got {v!r}")
-
-    @classmethod
-    def hold(cls, state: ArrayLike) -> "Reference":
-        """Hold the position and heading of a 12-state."""
-        s = check_state(state)
-        return cls(float(s[0]), float(s[1]), float(s[2]), float(s[8]))
-
-
 # ---------------------------------------------------------------------- position laws
 class IntegralBacksteppingAxis:
     """Integral backstepping on one horizontal axis (Bouabdallah 2007; paper Sec. V-B).
@@ -269,20 +230,6 @@ def backstepping_as_pid(c_a: float, c_b: float, lam: float) -> PIDGains:
 
 
 # -------------------------------------------------------------------- the controller
-@dataclass(slots=True)
-class ControlOutput:
-    """One controller update: thrust [N], torques [N m], the attitude references [rad]
-    the position law asked for, and whether the mixer clipped a rotor."""
-
-    u_T: float
-    u_phi: float
-    u_theta: float
-    u_psi: float
-    phi_ref: float
-    theta_ref: float
-    saturated: bool
-
-
 class FlightController:
     """Position + attitude controller: ``update(state, reference, dt) -> rotor speeds``
     (the loop's controller block, :class:`matfly_core.blocks.ControllerBlock`).
@@ -400,8 +347,9 @@ class FlightLog:
 
     t (N,) [s]; state (N, 12); rotor_speeds (N, 4) commanded [rad/s]; reference (N, 4)
     (x, y, z, yaw); attitude_ref (N, 2) (phi_ref, theta_ref) [rad]; thrust (N,) [N];
-    saturated (N,) bool; status "ok" | "nan" | "tilt" | "crash"; t_event: when a
-    non-ok status happened [s] (None if ok); message: one line for people.
+    saturated (N,) bool; status: a :class:`~matfly_core.stepping.RunStatus` ("ok" |
+    "unstable"); t_event: when an unstable run ended [s] (None if ok); message: one line
+    for people (what ended it).
     """
 
     t: np.ndarray
@@ -466,19 +414,21 @@ def settling_time(t: ArrayLike, signal: ArrayLike, target: float, start: float,
 def simulate(controller: FlightController, reference: Reference | ReferenceSource,
              duration: float, state0: ArrayLike | None = None, quad: Quadrotor | None = None,
              dt: float = 1e-3, control_dt: float = 5e-3, model: str = "full") -> FlightLog:
-    """Fly ``controller`` for ``duration`` [s]: dynamics RK4 every ``dt`` (1 kHz), the
-    controller every ``control_dt`` (200 Hz, a whole multiple of dt), the rotor command
-    held in between (with the motor lag of ``quad.params.motor_tau`` if any).
+    """Fly ``controller`` for ``duration`` [s] through the stepping core
+    (:class:`matfly_core.stepping.Stepper`, the same as the flight's loop): dynamics RK4
+    every ``dt`` (1 kHz), the controller every ``control_dt`` (200 Hz, a whole multiple of
+    dt), the rotor command held in between (the motors lagging by ``quad.params.motor_tau``).
 
     reference: a fixed :class:`Reference` or a function t -> Reference.
     state0: initial 12-state (default: hover 4 m above the origin).
     quad: the simulated drone (default: one with the controller's parameters; pass
     another to study model errors).
-    The flight stops at the first non-finite state ("nan"), a tilt past 90 degrees
-    ("tilt") or a ground hit with downward speed ("crash"); ``status`` and ``t_event``
-    say which and when, and the log ends with the last good state.
+    The flight stops "unstable" (:class:`~matfly_core.stepping.RunStatus`) at the first
+    non-finite state, a tilt past 90 degrees or a ground hit (z < 0); ``message`` and
+    ``t_event`` say which and when, and the log ends with the last finite state.
     """
     import time
+    from .stepping import RunStatus, Stepper
     h = check_dt(dt)
     hc = check_dt(control_dt, "control_dt")
     duration = check_dt(duration, "duration")
@@ -486,66 +436,36 @@ def simulate(controller: FlightController, reference: Reference | ReferenceSourc
     if n_sub < 1 or abs(n_sub * h - hc) > 1e-9 * max(1.0, hc):
         raise ValueError(f"control_dt ({control_dt!r} s) must be a whole multiple of dt ({dt!r} s)")
     quad = quad if quad is not None else Quadrotor(controller.params)
-    f = quad._model_fn(model)
-    if model == "full":
-        rk4 = quad._rk4_full
-    else:
-        rk4 = lambda s, inputs, h: quad._rk4(s, inputs, h, f)  # noqa: E731
+    vehicle = quad if model == "full" else _ModelVehicle(quad, model)
+    stepper = Stepper(controller, vehicle, h, hc, max_tilt_deg=90.0)
+    stepper.reset()
     s = check_state(state0 if state0 is not None else [0, 0, 4.0] + [0.0] * 9).tolist()
     ref_fn = reference if callable(reference) else (lambda t, r=reference: r)
     n_ctrl = int(round(duration / hc))
-    lag = quad.params.motor_tau > 0.0
-    omega = [quad.hover_speed()] * 4
     T, S, W, REF, ATT, U, SAT = [], [], [], [], [], [], []
-    status, t_event, message = "ok", None, ""
-    isfinite, cos = math.isfinite, math.cos
+    end = None
     wall0 = time.perf_counter()
     for k in range(n_ctrl):
         t = k * hc
         ref = ref_fn(t)
-        cmd = controller._update(s, ref, hc)
-        last = controller.last
-        T.append(t); S.append(s); W.append(cmd); REF.append((ref.x, ref.y, ref.z, ref.yaw))
+        run = stepper.advance(s, ref, t, 1, ground_z=0.0)
+        sample, s, end = run.samples[0], run.state, run.end
+        last = sample.output
+        T.append(t); S.append(sample.state); W.append(sample.command); REF.append((ref.x, ref.y, ref.z, ref.yaw))
         ATT.append((last.phi_ref, last.theta_ref)); U.append(last.u_T); SAT.append(last.saturated)
-        inputs = None if lag else quad._inputs(*cmd)
-        s_good = s                                  # finite (checked at the last step)
-        for j in range(n_sub):
-            if lag:
-                omega = quad.motor_step(omega, cmd, h)
-                inputs = quad._inputs(*omega)
-            try:
-                s_new = rk4(s, inputs, h)
-            except (ZeroDivisionError, OverflowError):
-                s_new = [math.nan] * 12
-            # cheap checks every dynamics step (a NaN angle fails the "> 0" test too),
-            # the full finiteness check once per control step
-            if (s_new[2] < 0.0 or not cos(s_new[6]) * cos(s_new[7]) > 0.0
-                    or (j == n_sub - 1 and not isfinite(sum(s_new)))):
-                if not isfinite(sum(s_new)):
-                    status, message = "nan", "state stopped being finite (the model diverged)"
-                elif cos(s_new[6]) * cos(s_new[7]) <= 0.0:
-                    status, message = "tilt", "tilt passed 90 degrees (the drone flipped)"
-                elif s_new[5] < 0.0:
-                    status, message = "crash", f"hit the ground at {-s_new[5]:.2f} m/s"
-            if status != "ok":
-                t_new = t + (j + 1) * h
-                t_event = t_new
-                message = f"{message} at t = {t_new:.3f} s"
-                s = s_new if status != "nan" else s_good   # the log ends on a finite state
-                break
-            s = s_new
-        if status != "ok":
-            T.append(t_event); S.append(s); W.append(cmd); REF.append(REF[-1]); ATT.append(ATT[-1])
+        if end is not None:
+            T.append(end.t); S.append(s); W.append(sample.command); REF.append(REF[-1]); ATT.append(ATT[-1])
             U.append(U[-1]); SAT.append(SAT[-1])
             break
     else:
-        T.append(n_ctrl * hc); S.append(s); W.append(W[-1] if W else omega)
+        T.append(n_ctrl * hc); S.append(s); W.append(W[-1] if W else quad.hover_rotor_speeds().tolist())
         ref = ref_fn(n_ctrl * hc)
         REF.append((ref.x, ref.y, ref.z, ref.yaw)); ATT.append(ATT[-1] if ATT else (0.0, 0.0))
         U.append(U[-1] if U else 0.0); SAT.append(SAT[-1] if SAT else False)
+    status, t_event = (RunStatus.OK, None) if end is None else (end.status, end.t)
     return FlightLog(np.array(T), np.array(S), np.array(W), np.array(REF), np.array(ATT),
                      np.array(U), np.array(SAT, dtype=bool), status, t_event,
-                     message or "flight completed", time.perf_counter() - wall0)
+                     "flight completed" if end is None else end.message, time.perf_counter() - wall0)
 
 
 # ----------------------------------------------------------- ground-truth stand-off

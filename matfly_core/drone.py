@@ -222,6 +222,12 @@ class Quadrotor:
         # the last rotor speeds given to step() and their inputs: the loop holds a command
         # for 5 dynamics steps
         self._held: tuple[list, tuple] = ([], ())
+        self.reset()
+
+    def reset(self) -> None:
+        """Spin the motors at the hover speed (the rotor speeds they start from when
+        ``params.motor_tau`` > 0; without motor lag there is nothing to reset)."""
+        self.rotor_speeds = [self.params.hover_speed] * 4
 
     # ------------------------------------------------------------------ mixer
     def mix(self, rotor_speeds: ArrayLike) -> tuple[float, float, float, float]:
@@ -427,19 +433,30 @@ class Quadrotor:
         if type(state) is list and len(state) == 12:
             if not (type(dt) is float and 0.0 < dt < _INF):
                 dt = check_dt(dt)
-            held = self._held
-            if type(rotor_speeds) is not list or rotor_speeds != held[0]:
-                held = self._hold(rotor_speeds)
+            if self.params.motor_tau > 0.0:
+                inputs = self._inputs(*self._motors(rotor_speeds, dt))
+            else:
+                held = self._held
+                if type(rotor_speeds) is not list or rotor_speeds != held[0]:
+                    held = self._hold(rotor_speeds)
+                inputs = held[1]
             if model == "full":
-                return self._rk4_full(state, held[1], dt)
-            return self._rk4(state, held[1], dt, self._model_fn(model))
+                return self._rk4_full(state, inputs, dt)
+            return self._rk4(state, inputs, dt, self._model_fn(model))
         h = check_dt(dt)
         s = check_state(state).tolist()
         w = check_rotor_speeds(rotor_speeds).tolist()
-        inputs = self._inputs(*w)
+        inputs = self._inputs(*(self._motors(w, h) if self.params.motor_tau > 0.0 else w))
         if model == "full":
             return np.array(self._rk4_full(s, inputs, h))
         return np.array(self._rk4(s, inputs, h, self._model_fn(model)))
+
+    def _motors(self, command: Sequence[float], dt: float) -> list[float]:
+        """The motors' speeds after ``dt`` [s] of lag towards ``command`` (kept for the next step)."""
+        if len(command) != 4:
+            check_rotor_speeds(command)                    # raises, naming the rotors
+        self.rotor_speeds = self.motor_step(self.rotor_speeds, command, dt)
+        return self.rotor_speeds
 
     def _hold(self, rotor_speeds: Sequence[float]) -> tuple[list, tuple]:
         """Keep ``rotor_speeds`` (4 floats) and their mixer inputs for the next steps."""
@@ -467,31 +484,44 @@ class Quadrotor:
 
     def simulate_open_loop(self, state0: ArrayLike, rotor_speeds, duration: float,
                            dt: float = 1e-3, model: str = "full") -> tuple[np.ndarray, np.ndarray]:
-        """Fly with given rotor speeds: a (4,) array held, or a function t -> (4,).
+        """Fly with given rotor speeds: a (4,) array held, or a function t -> (4,), one
+        vehicle step of ``dt`` [s] each (through :class:`matfly_core.stepping.Stepper`, the
+        motors lagging by ``params.motor_tau``).
 
         Returns (t (N,), states (N, 12)). Stops early (arrays end there) if the state
         stops being finite or the pitch reaches +-90 degrees.
         """
+        from .stepping import RotorSchedule, Stepper
         h = check_dt(dt)
         duration = check_dt(duration, "duration")
         s = check_state(state0).tolist()
-        f = self._model_fn(model)
-        fn = rotor_speeds if callable(rotor_speeds) else None
-        held = None if fn else self._inputs(*check_rotor_speeds(rotor_speeds).tolist())
+        vehicle = self if model == "full" else _ModelVehicle(self, model)
+        stepper = Stepper(RotorSchedule(rotor_speeds, check_rotor_speeds), vehicle, h, h, max_tilt_deg=None)
+        stepper.reset()
         n = int(round(duration / h))
         ts, out = [0.0], [s]
         for i in range(n):
-            t = i * h
-            inputs = held if fn is None else self._inputs(*check_rotor_speeds(fn(t)).tolist())
-            try:
-                s = self._rk4_full(s, inputs, h) if model == "full" else self._rk4(s, inputs, h, f)
-            except (ZeroDivisionError, OverflowError):
+            run = stepper.advance(s, None, i * h, 1)
+            if run.end is not None:
                 break
-            if not math.isfinite(sum(s)) or math.cos(s[7]) <= 1e-9:
-                break
+            s = run.state
             ts.append((i + 1) * h)
             out.append(s)
         return np.array(ts), np.array(out)
+
+
+class _ModelVehicle:
+    """A quad-rotor as a vehicle block that steps one of its models ("full" | "small_angle")."""
+
+    def __init__(self, quad: Quadrotor, model: str) -> None:
+        quad._model_fn(model)                              # ValueError for an unknown model
+        self.quad, self.model, self.params = quad, model, quad.params
+
+    def reset(self) -> None:
+        self.quad.reset()
+
+    def step(self, state, rotor_speeds, dt):
+        return self.quad.step(state, rotor_speeds, dt, model=self.model)
 
 
 class DragQuadrotor:
@@ -507,6 +537,10 @@ class DragQuadrotor:
             raise ValueError(f"cda must be >= 0 m^2 and rho > 0 kg/m^3, got {cda!r}, {rho!r}")
         self.quad, self.params = quad, quad.params
         self.k = 0.5 * rho * cda / quad.params.m
+
+    def reset(self) -> None:
+        """Reset the wrapped quad-rotor (its motors)."""
+        self.quad.reset()
 
     def step(self, state: ArrayLike, rotor_speeds: ArrayLike, dt: float) -> np.ndarray | list[float]:
         """State after ``dt`` [s]: one :meth:`Quadrotor.step`, then the drag on the velocity

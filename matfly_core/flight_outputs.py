@@ -3,7 +3,8 @@ overlay, the trajectory plot and the MeshCat replay.
 
 A flight folder (:func:`write_files`, called by :func:`matfly_core.sim.write_flight`)::
 
-    log.npz         the time series (:func:`log_arrays`; one row per 20 Hz frame, *_fine at 200 Hz)
+    log.npz         the time series (:class:`~matfly_core.flight_log.FlightLog`; one row per
+                    20 Hz frame, *_fine at 200 Hz)
     summary.json    the figures of the flight (:func:`summarise`)
     onboard.mp4     the onboard frames with the boxes drawn (:class:`VideoSink`, :func:`draw_overlay`)
     trajectory.png  car and drone seen from above, stand-off and heights (:func:`plot_trajectory`)
@@ -20,25 +21,22 @@ from typing import Any, Optional
 import numpy as np
 
 from .blocks import Observation
+from .boxes import iou as box_iou
 from .drone import body_pose
-from .track import iou as box_iou
+from .flight_log import FlightLog, FrameRecord
 
-__all__ = ["BLOCK_NAMES", "FlightResult", "log_arrays", "summarise", "json_default", "draw_overlay",
+__all__ = ["FlightResult", "summarise", "json_default", "draw_overlay",
            "VideoSink", "plot_trajectory", "save_replay", "write_files"]
-
-#: per-frame timing columns of the log, seconds ("truth": the ground-truth bookkeeping of the
-#: log - every car's true box and the followed car's visible share - not part of the loop)
-BLOCK_NAMES = ("scene", "render", "detect", "track", "reference", "control", "dynamics", "truth")
-
 
 @dataclass
 class FlightResult:
-    """A flight: ``log`` (name -> array, one row per vision frame unless named *_fine),
+    """A flight: ``log`` (the :class:`~matfly_core.flight_log.FlightLog`, one row per vision
+    frame unless named *_fine),
     ``summary`` (the figures of summary.json), the ``config`` (``sim.FlightConfig``) and the
     ``blocks`` (``sim.Blocks``) flown."""
 
     config: Any
-    log: dict
+    log: FlightLog
     summary: dict
     blocks: Any
     frames: list = field(default_factory=list)
@@ -49,22 +47,6 @@ class FlightResult:
 
 
 # ----------------------------------------------------------------------------- log, summary
-def log_arrays(rows: dict, car_names: list) -> dict:
-    """The loop's per-frame lists as arrays: text columns (source, reason, flags) as str,
-    lost/saturated as bool, the rest float; plus ``car_names`` and ``timing_names``."""
-    out = {}
-    for key, v in rows.items():
-        if key in ("source", "reason", "flags"):
-            out[key] = np.asarray(v, dtype=str)
-        elif key == "lost" or key == "saturated":
-            out[key] = np.asarray(v, dtype=bool)
-        else:
-            out[key] = np.asarray(v, dtype=float)
-    out["car_names"] = np.asarray(car_names, dtype=str)
-    out["timing_names"] = np.asarray(BLOCK_NAMES, dtype=str)
-    return out
-
-
 def _stat(a: np.ndarray) -> dict:
     a = a[np.isfinite(a)]
     if a.size == 0:
@@ -72,9 +54,9 @@ def _stat(a: np.ndarray) -> dict:
     return {"mean": float(a.mean()), "median": float(np.median(a)), "min": float(a.min())}
 
 
-def summarise(config: Any, log: dict, status: str, message: str, ended_at: float,
+def summarise(config: Any, log: FlightLog, status: str, message: str, ended_at: float,
               wall: float, followed: str, car_names: list) -> dict:
-    """The figures of a flight (summary.json) from its ``log`` (:func:`log_arrays`) and
+    """The figures of a flight (summary.json) from its ``log`` and
     ``config`` (``sim.FlightConfig``): status, tracking (IoU with the true box, which car
     the box sat on), stand-off after 3 s [m], tilt [deg], selector counts, block timings [s]."""
     t = log["t"]
@@ -89,7 +71,6 @@ def summarise(config: Any, log: dict, status: str, message: str, ended_at: float
     err = dist[after] - config.standoff
     src = log["source"]
     n = len(t)
-    tm = log["timings"]
     # which car the estimated box sits on (best IoU with each car's true box)
     on_car = []
     for k in range(n):
@@ -131,8 +112,9 @@ def summarise(config: Any, log: dict, status: str, message: str, ended_at: float
         "redetections": redetect[:50],
         "on_car_fraction": {c: float(np.mean(np.asarray(on_car) == c)) for c in car_names + ["none"]},
         "ended_on_car": ended_on,
-        "timings_s": {name: float(tm[:, i].sum()) for i, name in enumerate(BLOCK_NAMES)},
-        "timings_ms_per_frame": {name: float(1000 * tm[:, i].mean()) for i, name in enumerate(BLOCK_NAMES)},
+        "timings_s": {str(name): float(log.timing(str(name)).sum()) for name in log.timing_names},
+        "timings_ms_per_frame": {str(name): float(1000 * log.timing(str(name)).mean())
+                                 for name in log.timing_names},
         "config": config.as_dict(),
     }
 
@@ -174,7 +156,8 @@ def draw_overlay(rgb: np.ndarray, obs: Observation, truth: Optional[tuple], t: f
 
 class VideoSink:
     """Writes overlay frames to an H.264 (yuv420p) MP4 as they come: the loop's
-    ``on_frame(k, frame, obs, truth_box, ref_out)``; ``fps`` [1/s] is the vision rate.
+    a sink of the loop (called with each :class:`~matfly_core.flight_log.FrameRecord`);
+    ``fps`` [1/s] is the vision rate.
     ``elapsed``: the time spent drawing and encoding [s]."""
 
     def __init__(self, path: Path, fps: float) -> None:
@@ -184,9 +167,10 @@ class VideoSink:
                                          macro_block_size=2, quality=7, ffmpeg_log_level="error")
         self.elapsed = 0.0
 
-    def __call__(self, k: int, frame: Any, obs: Observation, truth: Optional[tuple], rout: Any) -> None:
+    def __call__(self, record: FrameRecord) -> None:
         t0 = time.perf_counter()
-        self.writer.append_data(draw_overlay(frame.rgb, obs, truth, k * self.dt))
+        self.writer.append_data(draw_overlay(record.frame.rgb, record.observation, record.truth,
+                                             record.k * self.dt))
         self.elapsed += time.perf_counter() - t0
 
     def close(self) -> None:

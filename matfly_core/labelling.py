@@ -36,6 +36,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
+from .boxes import iou
 from .io import atomic_write_text, check_writable, read_image
 from .workers import worker_pool
 
@@ -716,19 +717,6 @@ def _label_channel(full: np.ndarray, params: LabelParams) -> "LabelResult":
     return LabelResult(box=box, centroid=centroid, threshold=t0, thresholds=ts, hist=hist,
                        gray=gray, mask=m8.astype(bool), labels=labels, blobs=rows, chosen=chosen,
                        roi=(x0, y0, x1, y1))
-
-
-def iou(a, b) -> float:
-    """Intersection over union of two boxes (x, y, w, h); 0 when either is None."""
-    if a is None or b is None:
-        return 0.0
-    ax, ay, aw, ah = (float(v) for v in a)
-    bx, by, bw, bh = (float(v) for v in b)
-    iw = max(0.0, min(ax + aw, bx + bw) - max(ax, bx))
-    ih = max(0.0, min(ay + ah, by + bh) - max(ay, by))
-    inter = iw * ih
-    union = aw * ah + bw * bh - inter
-    return inter / union if union > 0 else 0.0
 
 
 # ============================================================================ datasets

@@ -60,8 +60,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from .block_data import Reference, ReferenceOutput
 from .camera import Camera, CameraMount
-from .control import Reference
 from .frames import euler_zyx_to_matrix
 
 __all__ = ["ReferenceGains", "ReferenceGenerator", "ReferenceOutput", "F_PAPER_PX", "PAPER_AREA_REF"]
@@ -202,31 +202,6 @@ class ReferenceGains:
         if bad:
             raise ValueError(f"unknown reference gain(s) {sorted(bad)}")
         return replace(self, **changes)
-
-
-@dataclass
-class ReferenceOutput:
-    """One reference-generator step.
-
-    reference: what the flight controller tracks; lost: no box this frame;
-    lost_for: seconds since the last box; e_u, e_v: distance vector in px of the image
-    (raw, NaN when lost); e_u_virtual, e_v_virtual: in px of the 800 x 600 level camera;
-    range_m: estimated slant range; target: filtered target estimate (x, y, z) [m];
-    target_velocity: (vx, vy) [m/s]; theta_r [rad]; area: box area [px^2].
-    """
-
-    reference: Reference
-    lost: bool
-    lost_for: float
-    e_u: float = math.nan
-    e_v: float = math.nan
-    e_u_virtual: float = math.nan
-    e_v_virtual: float = math.nan
-    range_m: float = math.nan
-    target: tuple = (math.nan, math.nan, math.nan)
-    target_velocity: tuple = (0.0, 0.0)
-    theta_r: float = 0.0
-    area: float = math.nan
 
 
 class ReferenceGenerator:

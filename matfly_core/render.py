@@ -541,6 +541,9 @@ class Renderer:
         return cached[2], cached[3]
 
     # --------------------------------------------------------------- render
+    def reset(self) -> None:
+        """Nothing to forget between flights (the caches follow the world they were made for)."""
+
     def render(self, world: World, camera: Camera, effects: Effects | None = None) -> Frame:
         """Render ``world`` seen by ``camera``; see the module docstring for the steps."""
         if not isinstance(world, World):

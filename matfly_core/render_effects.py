@@ -159,12 +159,18 @@ class Effects:
 class EffectsRenderer:
     """A renderer block seen through a camera's :class:`Effects`: every frame of the wrapped
     renderer gets the effects, with fresh noise per frame (seed ``effects.seed + k`` for
-    the k-th frame since construction), the RGB image only (depth and ids stay exact)."""
+    the k-th frame since construction or the last ``reset()``), the RGB image only (depth
+    and ids stay exact)."""
 
     def __init__(self, renderer, effects: Effects) -> None:
         if not isinstance(effects, Effects):
             raise ValueError(f"effects must be an Effects, got {type(effects).__name__}")
         self.renderer, self.effects, self.frames = renderer, effects, 0
+
+    def reset(self) -> None:
+        """Start the frame count (the noise seeds) again at 0, and reset the wrapped renderer."""
+        self.frames = 0
+        self.renderer.reset()
 
     def render(self, world, camera):
         frame = self.renderer.render(world, camera)

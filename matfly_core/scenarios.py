@@ -215,6 +215,19 @@ class Scenario:
     followed_car: str
     road: Path | None = None
     extra: dict = field(default_factory=dict)
+    _road_hint: int = field(default=0, init=False, repr=False, compare=False)
+
+    def reset(self) -> None:
+        """Before a new flight: the ground-height search starts again at the road's start."""
+        self._road_hint = 0
+
+    def ground_height(self, x: float, y: float) -> float:
+        """The ground's height [m] under the plan position (x, y) [m]: the road's height at
+        the nearest point of its centre line (0 on the flat lane-change road)."""
+        if self.road is None:
+            return 0.0
+        s_c, _, self._road_hint = self.road.project(x, y, self._road_hint)
+        return float(np.interp(s_c, self.road.s, self.road.z))
 
     def car_pose(self, name: str, t: float) -> np.ndarray:
         """World-from-car pose (4x4) of car ``name`` at time t (s)."""

@@ -27,28 +27,29 @@ from __future__ import annotations
 import math
 import os
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Callable, Iterator, Optional, Sequence
 
 import numpy as np
 
 from .blocks import (ControllerBlock, ReferenceBlock, RendererBlock, ScenarioBlock, VehicleBlock,
                      VisionBlock, check_block)
 from .camera import Camera, CameraMount
-from .control import FlightController, FlightGains, Reference
+from .control import FlightController, FlightGains
 from .drone import DragQuadrotor, Quadrotor, body_pose
-from .flight_outputs import BLOCK_NAMES, FlightResult, VideoSink, log_arrays, summarise, write_files
+from .flight_log import BLOCK_NAMES, FrameRecord, LogBuilder
+from .flight_outputs import FlightResult, VideoSink, summarise, write_files
 from .io import staged_dir
-from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
+from .reference import ReferenceGains, ReferenceGenerator
 from .render_effects import Effects, EffectsRenderer
-from .track import iou as box_iou
+from .stepping import RunEnd, RunStatus, Stepper, whole_steps
 from .vision import VISION_MODES, GroundTruthVision, SelectorVision, load_cascade_detector
-# names that lived here before the blocks had their own modules stay importable from sim
-from .vision import DEFAULT_CASCADE, Observation  # noqa: F401
 
 __all__ = ["FlightConfig", "Blocks", "default_blocks", "fly", "write_flight", "FlightResult",
-           "default_reference_gains", "loop_flight_gains", "SPEED_CHANGE_CDA"]
+           "default_reference_gains", "loop_flight_gains", "start_state", "frame_end", "finish",
+           "SPEED_CHANGE_CDA"]
 
 #: drag area of the 0.65 kg airframe in the speed_change configuration [m^2] (a small quad
 #: seen edge-on: about 0.02 m^2 of frontal area, C_d ~ 0.3)
@@ -155,11 +156,8 @@ class FlightConfig:
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < (0 if name == "seed" else 16):
                 raise ValueError(f"FlightConfig.{name} must be an integer "
                                  f"{'>= 0' if name == 'seed' else '>= 16 px'}, got {v!r}")
-        n_sub = self.control_dt / self.dt
-        n_ctrl = self.vision_dt / self.control_dt
-        for what, n in (("control_dt / dt", n_sub), ("vision_dt / control_dt", n_ctrl)):
-            if abs(n - round(n)) > 1e-9 or round(n) < 1:
-                raise ValueError(f"{what} must be a whole number >= 1, got {n!r}")
+        whole_steps(self.control_dt, self.dt, "control_dt / dt")
+        whole_steps(self.vision_dt, self.control_dt, "vision_dt / control_dt")
         if self.reference_gains is None:
             object.__setattr__(self, "reference_gains", default_reference_gains(self.vision))
         if not isinstance(self.reference_gains, ReferenceGains):
@@ -249,9 +247,10 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
     """Fill every None block of ``blocks`` with the default for ``config``; a given block
     that lacks a method of its interface raises ValueError (:func:`~matfly_core.blocks.check_block`).
 
-    The default vehicle is the quad-rotor the controller believes in (its ``params``, if it
-    has them), wrapped in :class:`~matfly_core.drone.DragQuadrotor` when
-    ``config.air_drag_cda`` > 0."""
+    The default controller and vehicle fly the default airframe
+    (:class:`~matfly_core.drone.QuadParams`), the vehicle wrapped in
+    :class:`~matfly_core.drone.DragQuadrotor` when ``config.air_drag_cda`` > 0; give both
+    for another airframe."""
     from .render import Renderer
     from .scenarios import get_scenario
     b = replace(blocks) if blocks is not None else Blocks()
@@ -287,180 +286,142 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
     if b.controller is None:
         b.controller = FlightController(gains=config.flight_gains)
     if b.vehicle is None:
-        b.vehicle = Quadrotor(getattr(b.controller, "params", None))
+        b.vehicle = Quadrotor()
         if config.air_drag_cda > 0:
             b.vehicle = DragQuadrotor(b.vehicle, config.air_drag_cda)
     return b
 
 
 # ----------------------------------------------------------------------------- the loop
-def _ground_z(scenario: Any, x: float, y: float, hint: list) -> float:
-    road = getattr(scenario, "road", None)
-    if road is None or not hasattr(road, "project"):
-        return 0.0
-    s_c, _, hint[0] = road.project(x, y, hint[0])
-    return float(np.interp(s_c, road.s, road.z))
-
-
 def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
-        on_frame: Any = None, progress: bool = False) -> FlightResult:
-    """Fly ``config`` with ``blocks`` (defaults filled in); ``on_frame(k, frame, obs,
-    truth_box, ref_out)`` is called after every vision frame (e.g. to record video; its time
-    is not counted in the blocks' timings). Returns the :class:`FlightResult`."""
+        sinks: Sequence[Callable[[FrameRecord], Any]] = (), progress: bool = False) -> FlightResult:
+    """Fly ``config`` with ``blocks`` (defaults filled in): the paper's loop, frame by frame.
+
+    ``sinks``: callables given each frame's :class:`~matfly_core.flight_log.FrameRecord`
+    (the image, the boxes, the state, the reference) as it is made, e.g. the onboard video
+    (their time is not counted in the blocks' timings). Returns the :class:`FlightResult`."""
     if not isinstance(config, FlightConfig):
         raise ValueError(f"config must be a FlightConfig, got {type(config).__name__}")
     b = default_blocks(config, blocks)
-    sc, renderer, vision, refgen = b.scenario, b.renderer, b.vision, b.reference
-    ctrl, vehicle, camera, mount = b.controller, b.vehicle, b.camera, b.mount
-    duration = float(config.duration if config.duration is not None else sc.duration)
-    followed = sc.followed_car
-    car_names = list(sc.cars)
-    world = sc.world_at(0.0)
-    ids = world.object_ids
-    target_id = ids[followed]
-    car_ids = [ids[n] for n in car_names]
-    h, hc, hv = config.dt, config.control_dt, config.vision_dt
-    n_sub = int(round(hc / h))
-    n_ctrl = int(round(hv / hc))
-    n_frames = int(math.floor(duration / hv + 1e-9))
-    cos_lim = math.cos(math.radians(config.unstable_tilt_deg))
-    lost_frames_max = int(math.floor(config.lost_timeout_s / hv + 1e-9))
-
-    # start: start_height above the car's ground, standoff behind it along -X, level
-    P0 = sc.car_pose(followed, 0.0)
-    s = [P0[0, 3] - config.standoff, P0[1, 3], P0[2, 3] + config.start_height] + [0.0] * 9
-    vision.reset()
-    refgen.reset()
-    ctrl.reset()
-    update, step = ctrl.update, vehicle.step
-    hint = [0]
-
-    L: dict[str, list] = {k: [] for k in (
-        "t", "drone_state", "car_position", "car_yaw", "cars_position", "reference", "box_estimate",
-        "box_truth", "boxes_truth", "detection", "iou", "source", "reason", "flags", "e_u", "e_v",
-        "range_m", "target_estimate", "lost", "timings", "visible_fraction", "attitude_ref",
-        "saturated")}
-    t_fine, s_fine = [], []
-    status, message, ended_at = "ok", "flight completed", None
-    no_box = 0
-    nan4 = (math.nan,) * 4
+    clock = _Clock.of(config, b.scenario)
+    cars = _Cars.of(b.scenario)
+    stepper = Stepper(b.controller, b.vehicle, config.dt, config.control_dt, config.unstable_tilt_deg)
+    for slot in _SLOTS:
+        getattr(b, slot).reset()
+    state = start_state(config, b.scenario)
+    log, no_box, end = LogBuilder(cars.names, cars.followed), 0, None
     wall0 = time.perf_counter()
-    for k in range(n_frames + 1):
-        t = k * hv
-        tm = [0.0] * len(BLOCK_NAMES)
-        t0 = time.perf_counter()
-        world = sc.world_at(t)
-        T_wb = body_pose(s)
-        cam = mount.place(camera, T_wb)
-        t1 = time.perf_counter()
-        frame = renderer.render(world, cam)
-        t2 = time.perf_counter()
-        tm[0], tm[1] = t1 - t0, t2 - t1
-        t_truth = time.perf_counter()
-        truth_all = [frame.bbox(i) for i in car_ids]
-        truth = truth_all[car_names.index(followed)]
-        visible = frame.visible_fraction(target_id) if truth is not None else 0.0
-        tm[7] = time.perf_counter() - t_truth
-        obs = vision.observe(frame, target_id)
-        tm[2], tm[3] = obs.t_detect, obs.t_track
-        t3 = time.perf_counter()
-        rout: ReferenceOutput = refgen.step(s, obs.box)
-        ref: Reference = rout.reference
-        tm[4] = time.perf_counter() - t3
-        # ---- log this frame (the state the frame was taken in)
-        carP = [sc.car_pose(n, t) for n in car_names]
-        Pf = carP[car_names.index(followed)]
-        L["t"].append(t)
-        L["drone_state"].append(list(s))
-        L["car_position"].append(Pf[:3, 3].copy())
-        L["car_yaw"].append(math.atan2(Pf[1, 0], Pf[0, 0]))
-        L["cars_position"].append([P[:3, 3].copy() for P in carP])
-        L["reference"].append((ref.x, ref.y, ref.z, ref.yaw, ref.vx, ref.vy))
-        L["box_estimate"].append(nan4 if obs.box is None else tuple(float(v) for v in obs.box))
-        L["box_truth"].append(nan4 if truth is None else tuple(float(v) for v in truth))
-        L["boxes_truth"].append([nan4 if bt is None else tuple(float(v) for v in bt) for bt in truth_all])
-        L["detection"].append(nan4 if obs.detection is None else tuple(float(v) for v in obs.detection))
-        L["iou"].append(box_iou(obs.box, truth) if (obs.box is not None and truth is not None) else
-                        (math.nan if truth is None else 0.0))
-        L["source"].append(obs.source)
-        L["reason"].append(obs.reason)
-        L["flags"].append(",".join(sorted(obs.flags)))
-        L["e_u"].append(rout.e_u)
-        L["e_v"].append(rout.e_v)
-        L["range_m"].append(rout.range_m)
-        L["target_estimate"].append(rout.target)
-        L["lost"].append(rout.lost)
-        L["visible_fraction"].append(visible)
-        if on_frame is not None:
-            on_frame(k, frame, obs, truth, rout)
+    for k in range(clock.n_frames + 1):
+        t = k * clock.dt_frame
+        tm = dict.fromkeys(BLOCK_NAMES, 0.0)
+        with _timed(tm, "scene"):
+            world, camera = b.scenario.world_at(t), b.mount.place(b.camera, body_pose(state))
+        with _timed(tm, "render"):
+            frame = b.renderer.render(world, camera)
+        with _timed(tm, "truth"):
+            truth_boxes, visible = cars.truth(frame)
+        obs = b.vision.observe(frame, cars.target_id)
+        tm["detect"], tm["track"] = obs.t_detect, obs.t_track
+        with _timed(tm, "reference"):
+            rout = b.reference.step(state, obs.box)
+        record = FrameRecord(k, t, frame, obs, truth_boxes, truth_boxes[cars.i_followed], visible, state, rout,
+                             [b.scenario.car_pose(n, t) for n in cars.names])
+        log.add_frame(record)
+        for sink in sinks:
+            sink(record)
         no_box = no_box + 1 if obs.box is None else 0
-        if no_box > lost_frames_max:
-            status, ended_at = "lost_target", t
-            message = f"no target box for {no_box * hv:.2f} s (> {config.lost_timeout_s:g} s) at t = {t:.2f} s"
-        if k == n_frames or status != "ok":
-            L["timings"].append(tm)
-            L["attitude_ref"].append(L["attitude_ref"][-1] if L["attitude_ref"] else (0.0, 0.0))
-            L["saturated"].append(False)
+        end = frame_end(config, clock, k, t, no_box)
+        if end is not None:
+            log.add_control(tm, [])
             break
-        # ---- flight controller and dynamics until the next frame
-        t_ctrl = t_dyn = 0.0
-        sat = False
-        gz = _ground_z(sc, s[0], s[1], hint)
-        for c in range(n_ctrl):
-            ta = time.perf_counter()
-            cmd = update(s, ref, hc)
-            tb = time.perf_counter()
-            sat = sat or bool(getattr(getattr(ctrl, "last", None), "saturated", False))
-            t_fine.append(t + c * hc)
-            s_fine.append(s)
-            for j in range(n_sub):
-                try:
-                    s_new = step(s, cmd, h)
-                except (ZeroDivisionError, OverflowError, ValueError):
-                    s_new = [math.nan] * 12
-                if (not math.cos(s_new[6]) * math.cos(s_new[7]) > cos_lim or s_new[2] < gz
-                        or (j == n_sub - 1 and not math.isfinite(sum(s_new)))):
-                    te = t + c * hc + (j + 1) * h
-                    if not math.isfinite(sum(s_new)):
-                        why = "the state stopped being finite (diverged)"
-                    elif s_new[2] < gz:
-                        why = f"hit the ground at {-s_new[5]:.1f} m/s"
-                    else:
-                        tilt = math.degrees(math.acos(max(-1.0, min(1.0, math.cos(s_new[6]) * math.cos(s_new[7])))))
-                        why = f"tilt {tilt:.0f} deg passed the {config.unstable_tilt_deg:g} deg limit"
-                    status, ended_at = "unstable", te
-                    message = f"{why} at t = {te:.3f} s"
-                    if math.isfinite(sum(s_new)):
-                        s = s_new
-                    break
-                s = s_new
-            t_dyn += time.perf_counter() - tb
-            t_ctrl += tb - ta
-            if status != "ok":
-                break
-        tm[5], tm[6] = t_ctrl, t_dyn
-        L["timings"].append(tm)
-        last = getattr(ctrl, "last", None)
-        L["attitude_ref"].append((last.phi_ref, last.theta_ref) if last is not None else (0.0, 0.0))
-        L["saturated"].append(sat)
+        run = stepper.advance(state, rout.reference, t, clock.n_control,
+                              b.scenario.ground_height(state[0], state[1]))
+        tm["control"], tm["dynamics"] = run.control_s, run.vehicle_s
+        log.add_control(tm, run.samples)
+        state, end = run.state, run.end
         if progress and k % 100 == 0:
             print(f"[fly] t = {t:5.1f} s  source {obs.source:8s}  box {obs.box}")
-        if status != "ok":
-            # one last row with the final state so the log ends where the flight did
-            L["t"].append(ended_at)
-            L["drone_state"].append(list(s))
-            for key in L:
-                if key not in ("t", "drone_state") and len(L[key]) < len(L["t"]):
-                    L[key].append(L[key][-1])
+        if end is not None:
+            log.add_end(end.t, state)
             break
-    wall = time.perf_counter() - wall0
-    if ended_at is None:
-        ended_at = L["t"][-1]
-    log = log_arrays(L, car_names)
-    log["t_fine"] = np.asarray(t_fine, float)
-    log["drone_state_fine"] = np.asarray(s_fine, float).reshape(-1, 12)
-    summary = summarise(config, log, status, message, float(ended_at), wall, followed, car_names)
-    return FlightResult(config, log, summary, b)
+    return finish(config, b, log, end, time.perf_counter() - wall0)
+
+
+@dataclass(frozen=True)
+class _Clock:
+    """The loop's rates: frame step [s], frames, control steps per frame, frames without a
+    box that end the flight."""
+
+    dt_frame: float
+    n_frames: int
+    n_control: int
+    lost_frames_max: int
+
+    @classmethod
+    def of(cls, config: FlightConfig, scenario: ScenarioBlock) -> "_Clock":
+        duration = float(config.duration if config.duration is not None else scenario.duration)
+        hv = config.vision_dt
+        return cls(hv, int(math.floor(duration / hv + 1e-9)),
+                   whole_steps(hv, config.control_dt, "vision_dt / control_dt"),
+                   int(math.floor(config.lost_timeout_s / hv + 1e-9)))
+
+
+@dataclass(frozen=True)
+class _Cars:
+    """The scenario's cars: names, the followed one (its index and object id), every id."""
+
+    names: list
+    followed: str
+    i_followed: int
+    target_id: int
+    ids: list
+
+    @classmethod
+    def of(cls, scenario: ScenarioBlock) -> "_Cars":
+        names, ids = list(scenario.cars), scenario.world_at(0.0).object_ids
+        followed = scenario.followed_car
+        return cls(names, followed, names.index(followed), ids[followed], [ids[n] for n in names])
+
+    def truth(self, frame: Any) -> tuple[list, float]:
+        """Every car's true box in ``frame`` and the followed car's visible share."""
+        boxes = [frame.bbox(i) for i in self.ids]
+        visible = frame.visible_fraction(self.target_id) if boxes[self.i_followed] is not None else 0.0
+        return boxes, visible
+
+
+@contextmanager
+def _timed(timings: dict, name: str) -> Iterator[None]:
+    """Add the time the block takes [s] to ``timings[name]``."""
+    t0 = time.perf_counter()
+    yield
+    timings[name] += time.perf_counter() - t0
+
+
+def start_state(config: FlightConfig, scenario: ScenarioBlock) -> list:
+    """The drone's 12 floats at t = 0: ``start_height`` above the followed car's ground,
+    ``standoff`` behind it along -X, level, at rest."""
+    P0 = scenario.car_pose(scenario.followed_car, 0.0)
+    return [P0[0, 3] - config.standoff, P0[1, 3], P0[2, 3] + config.start_height] + [0.0] * 9
+
+
+def frame_end(config: FlightConfig, clock: _Clock, k: int, t: float, no_box: int) -> Optional[RunEnd]:
+    """How the flight ends at frame ``k`` (time ``t`` [s], ``no_box`` frames in a row
+    without a box), if it does here: "lost_target" after ``lost_timeout_s`` without a box,
+    "ok" at the last frame. (An "unstable" end comes from the stepper, between frames.)"""
+    if no_box > clock.lost_frames_max:
+        return RunEnd(RunStatus.LOST_TARGET, t, f"no target box for {no_box * clock.dt_frame:.2f} s "
+                      f"(> {config.lost_timeout_s:g} s) at t = {t:.2f} s")
+    if k == clock.n_frames:
+        return RunEnd(RunStatus.OK, t, "flight completed")
+    return None
+
+
+def finish(config: FlightConfig, blocks: Blocks, log: LogBuilder, end: RunEnd, wall_s: float) -> FlightResult:
+    """The flight's result from its rows and its ``end``: the log, the summary."""
+    flight_log = log.build()
+    summary = summarise(config, flight_log, str(end.status), end.message, float(end.t), wall_s,
+                        blocks.scenario.followed_car, log.car_names)
+    return FlightResult(config, flight_log, summary, blocks)
 
 
 def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | None = None,
@@ -476,7 +437,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     with staged_dir(out) as tmp:
         sink = VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
         try:
-            res = fly(config, b, on_frame=sink, progress=progress)
+            res = fly(config, b, sinks=[sink] if sink else [], progress=progress)
         finally:
             if sink is not None:
                 sink.close()

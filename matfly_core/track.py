@@ -47,6 +47,9 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .block_data import Box, RotatedRect, TrackResult
+from .boxes import iou
+
 __all__ = [
     "Box", "RotatedRect",
     "HueHistogramParams", "CamShiftParams", "SelectorCriteria",
@@ -59,10 +62,6 @@ __all__ = [
     "largest_box", "Selection", "TargetSelector",
 ]
 
-Box = tuple[int, int, int, int]
-"""An axis-aligned box ``(x, y, w, h)`` in pixels (OpenCV ``Rect``)."""
-RotatedRect = tuple[tuple[float, float], tuple[float, float], float]
-"""OpenCV ``RotatedRect``: ``((cx, cy), (w, h), angle_deg)``."""
 
 
 # ----------------------------------------------------------------------------------------
@@ -236,18 +235,6 @@ def box_center(box: ArrayLike) -> tuple[float, float]:
     """Centre ``(u, v) = (x + w/2, y + h/2)`` of a box, pixels."""
     x, y, w, h = (float(v) for v in np.asarray(box, dtype=float).reshape(4))
     return (x + w / 2.0, y + h / 2.0)
-
-
-def iou(box_a: ArrayLike, box_b: ArrayLike) -> float:
-    """Intersection over union of two boxes ``(x, y, w, h)`` (0 when either is empty)."""
-    ax, ay, aw, ah = (float(v) for v in np.asarray(box_a, dtype=float).reshape(4))
-    bx, by, bw, bh = (float(v) for v in np.asarray(box_b, dtype=float).reshape(4))
-    if aw <= 0 or ah <= 0 or bw <= 0 or bh <= 0:
-        return 0.0
-    iw = max(0.0, min(ax + aw, bx + bw) - max(ax, bx))
-    ih = max(0.0, min(ay + ah, by + bh) - max(ay, by))
-    inter = iw * ih
-    return inter / (aw * ah + bw * bh - inter)
 
 
 def _image_size(image_size) -> tuple[int, int]:
@@ -649,27 +636,6 @@ def bradski_window_side(m00: float, max_value: float = 255.0) -> float:
 # ----------------------------------------------------------------------------------------
 # The tracker object the loop uses
 # ----------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class TrackResult:
-    """One CAMShift step.
-
-    box: the new search window ``(x, y, w, h)``, pixels: the tracker's box estimate, the
-        axis-aligned extent of +-2 sigma of the colour blob + 2 px (15 % wider than a
-        uniformly coloured rectangle; on the rendered car seen from 15 m behind over the
-        double lane change: 1.46 +- 0.13 times the tight box's area, its centre 4 px
-        lower, since the mask keeps the painted body and drops glass and tyres).
-    rotated_rect: ``((cx, cy), (w, h), angle_deg)`` as ``cv2.CamShift`` returns it.
-    mass: back-projection mass in ``box``, ``sum(P) / 255`` (pixels at full probability).
-    flags: quality flags: ``"no_mass"`` (nothing target-coloured near the window: the
-        rotated rect is empty), ``"touches_border"`` (the window reaches the image edge).
-    """
-
-    box: Box
-    rotated_rect: RotatedRect
-    mass: float
-    flags: frozenset = field(default_factory=frozenset)
-
-
 class CamShiftTracker:
     """Hue-histogram CAMShift tracker: ``init(image, box)`` then ``update(image)`` per frame.
 

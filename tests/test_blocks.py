@@ -56,7 +56,7 @@ def test_check_block_names_what_is_missing():
         def world_at(self, t):
             return None
 
-    with pytest.raises(ValueError, match=r"lacks car_pose\(name, t\), cars, followed_car"):
+    with pytest.raises(ValueError, match=r"lacks reset\(\), ground_height\(x, y\), car_pose\(name, t\), cars, followed_car"):
         B.check_block(Half(), "scenario")
     with pytest.raises(ValueError, match=r"lacks reset\(\), observe\(frame, target_id\)"):
         B.check_block(Half(), "vision")          # observe is there but not callable
@@ -67,7 +67,7 @@ def test_check_block_names_what_is_missing():
 
 
 def test_a_bad_block_is_refused_before_flying():
-    with pytest.raises(ValueError, match="vehicle block object lacks step"):
+    with pytest.raises(ValueError, match=r"vehicle block object lacks reset\(\), step"):
         fly(FlightConfig(duration=1.0, **SMALL), Blocks(vehicle=object()))
 
 
@@ -119,7 +119,7 @@ def test_plain_float_update_equals_the_checked_numpy_update():
 
 class _Only:
     """A block stripped down to its interface: the methods and attributes of ``proto``, and
-    nothing else of ``obj`` (no ``last``, ``params``, ``road``, ...)."""
+    nothing else of ``obj`` (no ``params``, ``road``, ...; attributes copied as they are now)."""
 
     def __init__(self, obj, proto):
         for name, value in vars(proto).items():
@@ -138,7 +138,7 @@ def test_the_loop_uses_only_the_interfaces():
     res = fly(cfg, stripped)
     assert res.summary["status"] == ref.summary["status"] == "ok"
     for key in ref.log:
-        if key in ("timings", "attitude_ref", "saturated"):     # wall clock; the optional `last`
+        if key in ("timings", "attitude_ref", "saturated"):     # wall clock; `last` copied while None
             continue
         x, y = ref.log[key], res.log[key]
         same = np.array_equal(x, y, equal_nan=True) if x.dtype.kind == "f" else np.array_equal(x, y)
@@ -158,10 +158,17 @@ class CappedController:
     def update(self, state, reference, dt):
         return [min(w, self.cap) for w in self.inner.update(state, reference, dt)]
 
+    @property
+    def last(self):
+        return self.inner.last
+
 
 class RecordingVehicle:
     def __init__(self):
         self.quad, self.max_seen = Quadrotor(), 0.0
+
+    def reset(self):
+        self.quad.reset()
 
     def step(self, state, rotor_speeds, dt):
         self.max_seen = max(self.max_seen, max(rotor_speeds))

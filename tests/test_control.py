@@ -17,6 +17,7 @@ from matfly_core.control import (AttitudeGains, BacksteppingGains, FlightControl
                                  FlightGains, IntegralBacksteppingAxis, PIDAxis, PIDGains,
                                  Reference, StandoffReference, backstepping_as_pid,
                                  settling_time, simulate, synthetic_car_path)
+from matfly_core.stepping import RunStatus
 from matfly_core.drone import QuadParams, Quadrotor, hover_state
 
 P = QuadParams()
@@ -142,16 +143,17 @@ def test_diverging_flights_end_with_a_status():
     # too heavy to lift: falls and hits the ground
     log = simulate(FlightController(P), Reference(0, 0, 4.0), 10.0, state0=hover_state(z=4.0),
                    quad=Quadrotor(P.with_(m=5.0)))
-    assert log.status == "crash" and 0.5 < log.t_event < 2.0
+    assert log.status == RunStatus.UNSTABLE == "unstable" and 0.5 < log.t_event < 2.0
+    assert log.message.startswith("hit the ground")
     assert np.all(np.isfinite(log.state)) and log.t[-1] == pytest.approx(log.t_event)
     # attitude loop far too stiff for the real (100x lighter in roll) drone: it flips
     s0 = hover_state(z=20.0)
     s0[6] = 0.05
     log = simulate(FlightController(P), Reference(0, 0, 20.0), 10.0, state0=s0,
                    quad=Quadrotor(P.with_(Ixx=7.5e-5, Iyy=7.5e-5)), control_dt=1e-2)
-    assert log.status in ("tilt", "nan", "crash") and log.t_event < 10.0
+    assert log.status == RunStatus.UNSTABLE and log.t_event < 10.0
     assert np.all(np.isfinite(log.state)), "the log must end with the last good state"
-    assert log.status in log.message or "t =" in log.message
+    assert log.message.endswith(f"at t = {log.t_event:.3f} s")
 
 
 def test_bad_simulate_inputs():

@@ -21,7 +21,7 @@ from __future__ import annotations
 import time
 
 from . import Row
-from ..flight_outputs import BLOCK_NAMES
+from ..flight_log import BLOCK_NAMES
 from ..sim import FlightConfig, default_blocks, fly
 from ..vision import DEFAULT_CASCADE
 

@@ -19,20 +19,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..boxes import iou
 from .detector import fuse_boxes
 
 __all__ = ["iou", "FrameResult", "Detections", "run_detector", "evaluate", "average_precision"]
-
-
-def iou(a, b) -> float:
-    """Intersection over union of two (x, y, w, h) boxes."""
-    ax0, ay0, aw, ah = a
-    bx0, by0, bw, bh = b
-    iw = max(0.0, min(ax0 + aw, bx0 + bw) - max(ax0, bx0))
-    ih = max(0.0, min(ay0 + ah, by0 + bh) - max(ay0, by0))
-    inter = iw * ih
-    union = aw * ah + bw * bh - inter
-    return float(inter / union) if union > 0 else 0.0
 
 
 def average_precision(scores: list[float], is_tp: list[bool], n_truth: int) -> float:

@@ -11,10 +11,9 @@ caches each world's arrays) and the plug-in blocks (:mod:`matfly_core.sweep.plug
 cached block is used again only for a configuration that agrees on every field the block is
 built from (:data:`BLOCK_INPUTS`: a car colour builds a new scenario, not a new detector); a
 FlightConfig field this module does not know (a field added later) counts as one every block
-is built from, so a new field can make the cache miss, never fly a wrong block. A renderer
-with camera effects is handed out as a fresh ``EffectsRenderer`` around the cached one's
-rasteriser, so every flight's k-th frame gets the noise of seed ``effects.seed + k``, as in
-``fly``. Everything else (reference generator, controller, vehicle) is built fresh for every
+is built from, so a new field can make the cache miss, never fly a wrong block. ``fly``
+resets every block before it flies (a renderer with camera effects starts its frame count
+again, so every flight's k-th frame gets the noise of seed ``effects.seed + k``). Everything else (reference generator, controller, vehicle) is built fresh for every
 flight by ``sim.default_blocks``, which also builds the cached blocks on a miss: a sweep flies
 exactly what ``fly(config, Blocks(...))`` flies.
 """
@@ -124,15 +123,12 @@ class BlockCache:
         """The ``sim.Blocks`` of a flight of ``config`` with the plug-in blocks ``plugins``
         (kind -> spec text): cached scenario, vision, renderer and plug-ins where they fit,
         the rest built fresh."""
-        from ..render_effects import EffectsRenderer
         from ..sim import Blocks, default_blocks
         plugins = dict(plugins or {})
         given = {kind: self.plugin(kind, text, config) for kind, text in plugins.items()}
         keys = {name: self.key(name, config) for name in BLOCK_INPUTS if name not in plugins}
         for name, k in keys.items():
-            block = self._get(name, k)
-            if isinstance(block, EffectsRenderer):       # its frame count starts again at 0
-                block = EffectsRenderer(block.renderer, block.effects)
+            block = self._get(name, k)                   # fly() resets every block
             if block is not None:
                 given[name] = block
         blocks = default_blocks(config, Blocks(**given))
