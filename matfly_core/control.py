@@ -245,7 +245,6 @@ class FlightController:
         self.gains = gains if gains is not None else FlightGains.default()
         if not isinstance(self.gains, FlightGains):
             raise ValueError(f"gains must be FlightGains, got {type(self.gains).__name__}")
-        self.quad = Quadrotor(self.params)
         pos, lim = self.gains.position, self.gains.integral_limit
         if isinstance(pos, BacksteppingGains):
             self.law_x = IntegralBacksteppingAxis(pos.c1, pos.c2, pos.lambda1, lim)

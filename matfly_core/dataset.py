@@ -297,15 +297,6 @@ def _scene_targets(world, car_name: str) -> dict[str, tuple[np.ndarray, np.ndarr
     return out
 
 
-def _scene_box(world, car_name: str) -> tuple[np.ndarray, np.ndarray]:
-    """xy bounds of everything except ground and the car (where negatives are taken)."""
-    t = _scene_targets(world, car_name)
-    if not t:
-        return np.array([-50.0, -50.0]), np.array([50.0, 50.0])
-    allp = np.concatenate([tri.reshape(-1, 3) for tri, _ in t.values()])
-    return allp[:, :2].min(axis=0), allp[:, :2].max(axis=0)
-
-
 class _NegativeSampler:
     """Draws negative cameras; the k-th negative's draws depend only on (seed, k)."""
 

@@ -17,21 +17,14 @@ quality 50-95 (video links and frame grabbers).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
 
+from .checks import check_number
+
 __all__ = ["Effects", "EffectsRenderer", "gaussian_kernel"]
-
-
-def _check_number(name: str, value: float, lo: float, hi: float, lo_open: bool = False) -> float:
-    bad = (isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating))
-           or not np.isfinite(value) or value > hi or value < lo or (lo_open and value == lo))
-    if bad:
-        allowed = f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
-        raise ValueError(f"Effects {name} must be a finite number in {allowed}, got {value!r}")
-    return float(value)
 
 
 def _vignette(h: int, w: int, strength: float) -> np.ndarray:
@@ -65,8 +58,7 @@ class Effects:
     jpeg_quality: 0 (off) or the JPEG quality 1-100 the frame is compressed with last
         (block artefacts, ringing, chroma loss).
     seed: seed of the noise; the same seed gives the same bytes (and the same noise
-        pattern in every frame: for fresh noise per frame use e.g.
-        ``dataclasses.replace(effects, seed=effects.seed + frame_index)``).
+        pattern in every frame: for fresh noise per frame use :meth:`for_frame`).
     """
 
     noise_sigma: float = 0.0
@@ -78,17 +70,22 @@ class Effects:
     jpeg_quality: int = 0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "noise_sigma", _check_number("noise_sigma", self.noise_sigma, 0.0, 255.0))
-        object.__setattr__(self, "blur_sigma", _check_number("blur_sigma", self.blur_sigma, 0.0, 50.0))
-        object.__setattr__(self, "vignetting", _check_number("vignetting", self.vignetting, 0.0, 1.0))
-        object.__setattr__(self, "exposure", _check_number("exposure", self.exposure, 0.0, 16.0, lo_open=True))
-        object.__setattr__(self, "gamma", _check_number("gamma", self.gamma, 0.0, 10.0, lo_open=True))
+        object.__setattr__(self, "noise_sigma", check_number("Effects noise_sigma", self.noise_sigma, 0.0, 255.0))
+        object.__setattr__(self, "blur_sigma", check_number("Effects blur_sigma", self.blur_sigma, 0.0, 50.0))
+        object.__setattr__(self, "vignetting", check_number("Effects vignetting", self.vignetting, 0.0, 1.0))
+        object.__setattr__(self, "exposure", check_number("Effects exposure", self.exposure, 0.0, 16.0, lo_open=True))
+        object.__setattr__(self, "gamma", check_number("Effects gamma", self.gamma, 0.0, 10.0, lo_open=True))
         q = self.jpeg_quality
         if isinstance(q, bool) or not isinstance(q, (int, np.integer)) or not 0 <= q <= 100:
             raise ValueError(f"Effects jpeg_quality must be 0 (off) or an integer in 1..100, got {q!r}")
         object.__setattr__(self, "jpeg_quality", int(q))
         if isinstance(self.seed, bool) or not isinstance(self.seed, (int, np.integer)) or self.seed < 0:
             raise ValueError(f"Effects seed must be a non-negative integer, got {self.seed!r}")
+
+    def for_frame(self, k: int) -> "Effects":
+        """These effects with the noise of the ``k``-th frame of a sequence (seed
+        ``seed + k``): fresh noise every frame, the same bytes for the same sequence."""
+        return replace(self, seed=int(self.seed) + int(k))
 
     @property
     def active(self) -> bool:
@@ -175,7 +172,6 @@ class EffectsRenderer:
     def render(self, world, camera):
         frame = self.renderer.render(world, camera)
         if self.effects.active:
-            from dataclasses import replace
-            frame.rgb = replace(self.effects, seed=self.effects.seed + self.frames).apply(frame.rgb)
+            frame.rgb = self.effects.for_frame(self.frames).apply(frame.rgb)
         self.frames += 1
         return frame

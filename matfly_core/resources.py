@@ -20,10 +20,12 @@ import contextlib
 from importlib import resources
 from pathlib import Path, PurePosixPath
 
-__all__ = ["data_file", "DATA_PACKAGE"]
+__all__ = ["data_file", "DATA_PACKAGE", "DEFAULT_CASCADE_FILE"]
 
 #: the package whose ``data/`` folder holds the shipped files
 DATA_PACKAGE = "matfly_core"
+#: the default detector's cascade, inside ``data/`` (the flights' ``vision="cascade"``)
+DEFAULT_CASCADE_FILE = "cascades/car_following_400x300.xml"
 
 _extracted = contextlib.ExitStack()        # zipped installs: files copied out once per process
 atexit.register(_extracted.close)

@@ -102,7 +102,7 @@ class FlightConfig:
     reference_gains (None: :func:`default_reference_gains` of the vision mode),
     flight_gains (default :func:`loop_flight_gains`): the gain sets; unstable_tilt_deg: tilt that ends
     the flight as "unstable" [deg]; lost_timeout_s: no box for longer ends it as
-    "lost_target" [s]; fusion: the detector's many-to-one box rule ("max" | "average");
+    "lost_target" [s];
     air_drag_cda: drag area C_d A of the airframe [m^2] (0: no air drag, the drone model
     as it is; > 0 wraps the vehicle in :class:`~matfly_core.drone.DragQuadrotor`);
     car_color: the followed car's body colour, RGB 0-255 (None: the scenario's);
@@ -129,7 +129,6 @@ class FlightConfig:
     flight_gains: FlightGains = field(default_factory=lambda: loop_flight_gains())
     unstable_tilt_deg: float = 60.0
     lost_timeout_s: float = 2.0
-    fusion: str = "max"
     air_drag_cda: float = 0.0
     scenario_params: dict = field(default_factory=dict)
     car_color: Optional[tuple] = None
@@ -171,8 +170,6 @@ class FlightConfig:
         v = self.air_drag_cda
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
             raise ValueError(f"air_drag_cda must be a finite number >= 0 (m^2), got {v!r}")
-        if self.fusion not in ("max", "average", "matfly"):
-            raise ValueError(f"fusion must be 'max', 'average' or 'matfly', got {self.fusion!r}")
         if not isinstance(self.scenario_params, dict):
             raise ValueError("scenario_params must be a dict of the scenario's parameters")
         if self.car_color is not None:
@@ -278,8 +275,7 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
         if config.vision == "ground_truth":
             b.vision = GroundTruthVision()
         else:
-            b.vision = SelectorVision(load_cascade_detector(config.detector, config.width, config.height),
-                                      fusion=config.fusion)
+            b.vision = SelectorVision(load_cascade_detector(config.detector))
     if b.reference is None:
         b.reference = ReferenceGenerator(b.camera, b.mount, config.reference_gains, config.standoff,
                                          config.area_ref, config.vision_dt)

@@ -194,8 +194,6 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
     following camera, optionally with a crossing car (added to ``world`` on first use)
     and camera ``effects`` (:class:`matfly_core.render_effects.Effects`; its noise seed is
     advanced by the frame index, so every frame has its own noise)."""
-    from dataclasses import replace
-
     from .render import render
     t = np.atleast_1d(np.asarray(times, dtype=float))
     cams = follow_cameras(traj, t, camera, follow)
@@ -211,7 +209,7 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
         world.set_pose(car_name, traj.pose(float(tk)))
         if crossing is not None:
             world.set_pose(crossing.name, crossing_pose(traj, float(tk), crossing))
-        fx = None if effects is None else replace(effects, seed=int(effects.seed) + k)
+        fx = None if effects is None else effects.for_frame(k)
         frame = render(world, cam, fx)
         rgb.append(frame.rgb)
         truth.append(frame.bbox(car_id))

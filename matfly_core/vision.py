@@ -22,13 +22,13 @@ from typing import Any
 import numpy as np
 
 from .blocks import DetectorBlock, Observation
-from .resources import data_file
+from .resources import DEFAULT_CASCADE_FILE, data_file
 
 __all__ = ["Observation", "GroundTruthVision", "SelectorVision", "flight_tracker", "load_cascade_detector",
            "DEFAULT_CASCADE", "VISION_MODES"]
 
 #: the default detector's cascade, shipped with the library (built by ``assets/build_cascade.py``)
-DEFAULT_CASCADE = data_file("cascades/car_following_400x300.xml")
+DEFAULT_CASCADE = data_file(DEFAULT_CASCADE_FILE)
 #: the named vision blocks of ``FlightConfig.vision``
 VISION_MODES = ("ground_truth", "cascade")
 
@@ -126,13 +126,10 @@ class SelectorVision:
                            sel.reason, frozenset(sel.flags), sel.detection, t_det, total - t_det)
 
 
-def load_cascade_detector(path: str | os.PathLike | None = None, width: int = 400, height: int = 300) -> Any:
+def load_cascade_detector(path: str | os.PathLike | None = None) -> Any:
     """The detector of ``vision="cascade"``: the book's default detector
     (:func:`matfly_core.detect.default.default_detector`) on the cascade XML ``path``
-    (None: :data:`DEFAULT_CASCADE`), for ``width`` x ``height`` px frames. ValueError when
-    the file is missing or is not an OpenCV cascade."""
+    (None: :data:`DEFAULT_CASCADE`). ValueError when the file is missing or is not an
+    OpenCV cascade."""
     from .detect.default import default_detector
-    for name, v in (("width", width), ("height", height)):
-        if isinstance(v, bool) or not isinstance(v, int) or v < 16:
-            raise ValueError(f"frame {name} must be a whole number of pixels >= 16, got {v!r}")
     return default_detector(path=path)

@@ -27,6 +27,7 @@ from typing import Optional
 
 import numpy as np
 
+from ..resources import DEFAULT_CASCADE_FILE
 from .detector import Box, Cv2CascadeDetector, fuse_boxes, to_gray
 from .refine import RefineParams, refine_box
 
@@ -38,7 +39,7 @@ __all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", 
            "TRAINING", "following_positives", "train_default_cascade"]
 
 #: the shipped cascade of the default detector (inside the package's data folder)
-DEFAULT_DETECTOR_FILE = "cascades/car_following_400x300.xml"
+DEFAULT_DETECTOR_FILE = DEFAULT_CASCADE_FILE
 
 
 @dataclass(frozen=True)

@@ -28,25 +28,16 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
-from typing import Protocol
-
 import numpy as np
 
 from .model import Cascade, run_cascade
 from .windows import ImageWindows
 
-__all__ = ["Box", "Detector", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
+__all__ = ["Box", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
            "opencv_scales", "clip_boxes", "FUSIONS"]
 
 Box = tuple[int, int, int, int]
 FUSIONS = ("max", "average", "matfly", "strongest")
-
-
-class Detector(Protocol):
-    name: str
-
-    def detect(self, image: np.ndarray) -> list[Box]:
-        """Raw (or grouped) boxes (x, y, w, h) in pixels of ``image``."""
 
 
 def to_gray(image: np.ndarray) -> np.ndarray:

@@ -332,4 +332,4 @@ def check_resolvable(runs: list[Run]) -> None:
         if key in seen:
             continue
         seen.add(key)
-        load_cascade_detector(c.detector, c.width, c.height)
+        load_cascade_detector(c.detector)

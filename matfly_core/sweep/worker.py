@@ -40,7 +40,7 @@ METRICS = ("ended_at_s", "tracked_fraction", "iou_ok_fraction", "standoff_rms_m"
 #: FlightConfig fields each cached block is built from (read in ``sim.default_blocks``)
 BLOCK_INPUTS = {
     "scenario": frozenset({"scenario", "scenario_params", "seed", "duration", "car_color", "car_model"}),
-    "vision": frozenset({"vision", "detector", "width", "height", "fusion"}),
+    "vision": frozenset({"vision", "detector", "width", "height"}),
     "renderer": frozenset({"effects"}),
 }
 #: FlightConfig fields known to shape none of the cached blocks (the loop, the reference
