@@ -56,7 +56,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
-from typing import Optional, Sequence
+from typing import NamedTuple, Optional, Sequence
 
 import numpy as np
 
@@ -278,47 +278,62 @@ class ReferenceGenerator:
         s = [float(v) for v in np.asarray(state, float).reshape(12)]
         if not all(math.isfinite(v) for v in s):
             raise ValueError("state must be 12 finite numbers")
-        g, dt = self.gains, self.dt
-        psi = s[8]
         if not self.started:
             self.started = True
-            self.psi0, self.z0 = psi, s[2]
-            self.psi_r, self.z_r = psi, s[2]
-        if box is not None:
-            b = np.asarray(box, float).reshape(-1)
-            if b.shape != (4,) or not np.all(np.isfinite(b)) or b[2] <= 0 or b[3] <= 0:
-                box = None
-        if box is None:
+            self.psi0, self.z0 = s[8], s[2]
+            self.psi_r, self.z_r = s[8], s[2]
+        b = _usable_box(box)
+        if b is None:
             return self._coast(s)
         x, y, w, h = (float(v) for v in b)
+        sight = self._sight(s, x, y, w, h)
+        rng = self._range(sight, w * h if self.gains.range_cue == "area" else h * h, self._cut(x, y, w, h))
+        d_left = self._follow_target(sight, rng)
+        theta_r = self._attitude_part(sight)
+        e_x, e_y = self._position_errors(s, sight, w * h, d_left)
+        ref = self._position_part(s, sight, theta_r, e_x, e_y)
+        return ReferenceOutput(ref, False, 0.0, sight.e_u_raw, sight.e_v_raw, sight.e_u, sight.e_v, rng,
+                               (float(self.target_xy[0]), float(self.target_xy[1]), self.target_z),
+                               (float(self.target_v[0]), float(self.target_v[1])), theta_r, w * h)
+
+    def _sight(self, s: list[float], x: float, y: float, w: float, h: float) -> "_Sight":
+        """Where the box centre lies: the raw distance vector [px], the one measured (in
+        the level virtual camera or raw, at 800 x 600 px), the bearing and elevation [rad]."""
         u, v = x + w / 2.0, y + h / 2.0
         W, H = self.camera.width, self.camera.height
         e_u_raw, e_v_raw = W / 2.0 - u, H / 2.0 - v
         C, ray = self._ray(s, u, v)
-        ch, sh = math.cos(psi), math.sin(psi)
+        ch, sh = math.cos(s[8]), math.sin(s[8])
         fwd = ray[0] * ch + ray[1] * sh
         left = -ray[0] * sh + ray[1] * ch
         up = ray[2]
         horiz = math.hypot(fwd, left)
         bearing = math.atan2(left, fwd)
         elev = math.atan2(up, horiz)                       # < 0: below the horizon
-        if g.derotate:
+        if self.gains.derotate:
             e_u = F_PAPER_PX * math.tan(bearing)
             e_v = F_PAPER_PX * math.tan(elev + self.tilt)
         else:
             e_u, e_v = e_u_raw * self.scale_px, e_v_raw * self.scale_px
-        # range from the box area
-        area = w * h
-        size = area if g.range_cue == "area" else h * h       # px^2 either way
+        return _Sight(e_u_raw, e_v_raw, e_u, e_v, C, ch, sh, bearing, elev)
+
+    def _cut(self, x: float, y: float, w: float, h: float) -> bool:
+        """The box touches the image edge (the car is partly outside: the box is too small)."""
+        return x <= 0 or y <= 0 or x + w >= self.camera.width or y + h >= self.camera.height
+
+    def _range(self, sight: "_Sight", size: float, cut: bool) -> float:
+        """The slant range [m] from the box ``size`` (area or height^2, px^2), calibrated
+        on the first box, gated against the predicted range."""
+        g, elev = self.gains, sight.elev
         if self.area_ref is None:
             self.area_ref = size
         if self.range_ref is None:
             # the reference area is seen at d_ref horizontally, along this first ray
             self.range_ref = self.d_ref / max(math.cos(elev), 1e-3)
         rng = self.range_ref * math.sqrt(self.area_ref / size)
-        cut = x <= 0 or y <= 0 or x + w >= W or y + h >= H
         if self.target_xy is not None and self.lost_for <= g.coast_s:
-            pred = self.target_xy + self.target_v * dt
+            C = sight.C
+            pred = self.target_xy + self.target_v * self.dt
             rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / max(math.cos(elev), 1e-3)
             # a box cut by the image edge is too small, and a range jumping by more than
             # range_gate in one frame is a window that lags a fast image motion (the
@@ -329,9 +344,14 @@ class ReferenceGenerator:
                 self.gated += 1
             else:
                 self.gated = 0
+        return rng
+
+    def _follow_target(self, sight: "_Sight", rng: float) -> float:
+        """Update the target estimate (alpha-beta filter on the horizontal position) from
+        the measured range and bearing; returns the target's offset to the left [m]."""
+        g, dt, elev, C, ch, sh = self.gains, self.dt, sight.elev, sight.C, sight.ch, sight.sh
         d_h = rng * math.cos(elev)
-        d_fwd, d_left = d_h * math.cos(bearing), d_h * math.sin(bearing)
-        # target estimate (alpha-beta filter on the horizontal position)
+        d_fwd, d_left = d_h * math.cos(sight.bearing), d_h * math.sin(sight.bearing)
         meas = np.array([C[0] + d_fwd * ch - d_left * sh, C[1] + d_fwd * sh + d_left * ch])
         if self.target_xy is None or self.lost_for > g.coast_s + 1e-9:
             self.target_xy, self.target_v = meas, (self.target_v if self.target_xy is not None
@@ -347,28 +367,37 @@ class ReferenceGenerator:
             self.target_v = self.target_v + dv
         self.target_z = C[2] + rng * math.sin(elev)
         self.lost_for = 0.0
-        # attitude part (PI, forward Euler)
-        self.I_u = self._clamp(self.I_u + e_u * dt)
-        self.I_v = self._clamp(self.I_v + e_v * dt)
-        self.psi_r = self.psi0 + g.kp_psi * e_u + g.ki_psi * self.I_u
-        theta_r = g.kp_theta * e_v + g.ki_theta * self.I_v
-        # position part
-        if g.x_error == "distance":
-            # forward error from the filtered target (less noise than the raw range)
-            # stand-off point: d_ref behind the target along its estimated velocity (the
-            # line of sight while it is slow), so the drone trails the car on its track
-            rel = self.target_xy - np.array(s[0:2])
-            speed = float(np.hypot(*self.target_v))
-            if speed > g.trail_speed:
-                u_dir = self.target_v / speed
-            else:
-                u_dir = rel / max(float(np.hypot(*rel)), 1e-6)
-            off = rel - self.d_ref * u_dir
-            e_x = off[0] * ch + off[1] * sh
-            e_y = -off[0] * sh + off[1] * ch
+        return d_left
+
+    def _attitude_part(self, sight: "_Sight") -> float:
+        """The PI on the distance vector: sets the yaw reference, returns theta_r [rad]."""
+        g, dt = self.gains, self.dt
+        self.I_u = self._clamp(self.I_u + sight.e_u * dt)
+        self.I_v = self._clamp(self.I_v + sight.e_v * dt)
+        self.psi_r = self.psi0 + g.kp_psi * sight.e_u + g.ki_psi * self.I_u
+        return g.kp_theta * sight.e_v + g.ki_theta * self.I_v
+
+    def _position_errors(self, s: list[float], sight: "_Sight", area: float, d_left: float) -> tuple[float, float]:
+        """(e_x, e_y): forward and left errors, metres to the stand-off point in the heading
+        frame ("distance"), or the paper's area error [px^2 at 800 x 600] and left offset."""
+        if self.gains.x_error != "distance":
+            return (self.area_ref - area) * self.scale_area, d_left
+        # forward error from the filtered target (less noise than the raw range)
+        # stand-off point: d_ref behind the target along its estimated velocity (the
+        # line of sight while it is slow), so the drone trails the car on its track
+        rel = self.target_xy - np.array(s[0:2])
+        speed = float(np.hypot(*self.target_v))
+        if speed > self.gains.trail_speed:
+            u_dir = self.target_v / speed
         else:
-            e_x = (self.area_ref - area) * self.scale_area
-            e_y = d_left
+            u_dir = rel / max(float(np.hypot(*rel)), 1e-6)
+        off = rel - self.d_ref * u_dir
+        ch, sh = sight.ch, sight.sh
+        return off[0] * ch + off[1] * sh, -off[0] * sh + off[1] * ch
+
+    def _position_part(self, s: list[float], sight: "_Sight", theta_r: float, e_x: float, e_y: float) -> Reference:
+        """The PI(D) loops on the position errors and theta_r: the reference (kept as ``last``)."""
+        g, dt = self.gains, self.dt
         self.I_x = self._clamp(self.I_x + e_x * dt)
         self.I_y = self._clamp(self.I_y + e_y * dt)
         self.I_th = self._clamp(self.I_th + theta_r * dt)
@@ -378,14 +407,13 @@ class ReferenceGenerator:
         x_r = min(max(g.kp_x * e_x + g.ki_x * self.I_x, -m), m)
         y_r = min(max(g.kp_y * e_y + g.ki_y * self.I_y, -m), m)
         self.z_r = self.z0 + g.kp_z * theta_r + g.ki_z * self.I_th + g.kd_z * d_th
+        ch, sh = sight.ch, sight.sh
         ref_x = s[0] + x_r * ch - y_r * sh
         ref_y = s[1] + x_r * sh + y_r * ch
         vx, vy = (float(self.target_v[0]), float(self.target_v[1])) if g.feedforward else (0.0, 0.0)
         ref = Reference(ref_x, ref_y, self.z_r, self.psi_r, vx, vy)
         self.last = ref
-        return ReferenceOutput(ref, False, 0.0, e_u_raw, e_v_raw, e_u, e_v, rng,
-                               (float(self.target_xy[0]), float(self.target_xy[1]), self.target_z),
-                               (float(self.target_v[0]), float(self.target_v[1])), theta_r, area)
+        return ref
 
     def _coast(self, s: list[float]) -> ReferenceOutput:
         """No box: move the last reference with the target's velocity for coast_s, then hold."""
@@ -407,3 +435,27 @@ class ReferenceGenerator:
             float(self.target_xy[0]), float(self.target_xy[1]), self.target_z)
         return ReferenceOutput(ref, True, self.lost_for, target=tgt,
                                target_velocity=(ref.vx, ref.vy))
+
+
+class _Sight(NamedTuple):
+    """The box centre as the generator reads it (see :meth:`ReferenceGenerator._sight`)."""
+
+    e_u_raw: float
+    e_v_raw: float
+    e_u: float
+    e_v: float
+    C: np.ndarray
+    ch: float
+    sh: float
+    bearing: float
+    elev: float
+
+
+def _usable_box(box: Optional[Sequence[float]]) -> Optional[np.ndarray]:
+    """``box`` as 4 floats if it is a finite box with a width and a height, else None."""
+    if box is None:
+        return None
+    b = np.asarray(box, float).reshape(-1)
+    if b.shape != (4,) or not np.all(np.isfinite(b)) or b[2] <= 0 or b[3] <= 0:
+        return None
+    return b

@@ -32,11 +32,11 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator, Optional, Sequence
 
-import numpy as np
 
 from .blocks import (ControllerBlock, ReferenceBlock, RendererBlock, ScenarioBlock, VehicleBlock,
                      VisionBlock, check_block)
 from .camera import Camera, CameraMount
+from .checks import check_number
 from .control import FlightController, FlightGains
 from .drone import DragQuadrotor, Quadrotor, body_pose
 from .flight_log import BLOCK_NAMES, FrameRecord, LogBuilder
@@ -142,19 +142,13 @@ class FlightConfig:
         if self.vision not in VISION_MODES:
             raise ValueError(f"unknown vision mode {self.vision!r}; allowed: {', '.join(VISION_MODES)}")
         if self.duration is not None:
-            d = self.duration
-            if isinstance(d, bool) or not isinstance(d, (int, float)) or not math.isfinite(d) or d <= 0:
-                raise ValueError(f"duration must be a finite number of seconds > 0, got {d!r}")
-        for name in ("dt", "control_dt", "vision_dt", "standoff", "start_height",
-                     "unstable_tilt_deg", "lost_timeout_s"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ValueError(f"FlightConfig.{name} must be a finite number > 0, got {v!r}")
-        for name in ("width", "height", "seed"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < (0 if name == "seed" else 16):
-                raise ValueError(f"FlightConfig.{name} must be an integer "
-                                 f"{'>= 0' if name == 'seed' else '>= 16 px'}, got {v!r}")
+            check_number("FlightConfig.duration (s)", self.duration, 0.0, lo_open=True)
+        for name in ("dt", "control_dt", "vision_dt", "standoff", "start_height", "lost_timeout_s"):
+            check_number(f"FlightConfig.{name}", getattr(self, name), 0.0, lo_open=True)
+        check_number("FlightConfig.unstable_tilt_deg", self.unstable_tilt_deg, 0.0, 90.0, lo_open=True, hi_open=True)
+        check_number("FlightConfig.width (px)", self.width, 16, integer=True)
+        check_number("FlightConfig.height (px)", self.height, 16, integer=True)
+        check_number("FlightConfig.seed", self.seed, 0, integer=True)
         whole_steps(self.control_dt, self.dt, "control_dt / dt")
         whole_steps(self.vision_dt, self.control_dt, "vision_dt / control_dt")
         if self.reference_gains is None:
@@ -163,13 +157,9 @@ class FlightConfig:
             raise ValueError("reference_gains must be a ReferenceGains")
         if not isinstance(self.flight_gains, FlightGains):
             raise ValueError("flight_gains must be a FlightGains")
-        if self.unstable_tilt_deg >= 90:
-            raise ValueError(f"unstable_tilt_deg must be < 90, got {self.unstable_tilt_deg!r}")
-        if self.area_ref is not None and not (math.isfinite(self.area_ref) and self.area_ref > 0):
-            raise ValueError(f"area_ref must be None or a finite area > 0 px^2, got {self.area_ref!r}")
-        v = self.air_drag_cda
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-            raise ValueError(f"air_drag_cda must be a finite number >= 0 (m^2), got {v!r}")
+        if self.area_ref is not None:
+            check_number("FlightConfig.area_ref (px^2; or None)", self.area_ref, 0.0, lo_open=True)
+        check_number("FlightConfig.air_drag_cda (m^2)", self.air_drag_cda, 0.0)
         if not isinstance(self.scenario_params, dict):
             raise ValueError("scenario_params must be a dict of the scenario's parameters")
         if self.car_color is not None:
