@@ -184,3 +184,29 @@ def test_a_swapped_controller_reaches_the_rotors():
     assert free.max_seen > 240.0                      # the book's controller asks for more
     assert capped.max_seen == pytest.approx(240.0)    # the loop passed the capped speeds on
     assert res.summary["status"] == "ok"
+
+
+def test_the_interfaces_load_no_opencv():
+    import subprocess
+    import sys
+    code = ("import sys, matfly_core.blocks as B; assert 'cv2' not in sys.modules, 'cv2 loaded'; "
+            "assert B.TrackResult((1, 2, 3, 4), ((0, 0), (0, 0), 0), 1.0).confidence == 1.0")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+
+
+def test_track_result_confidence_is_a_share():
+    from matfly_core.blocks import TrackResult
+    assert TrackResult((0, 0, 5, 5), ((0, 0), (0, 0), 0), 2.0, confidence=0.25).confidence == 0.25
+    for bad in (-0.1, 1.5, math.nan, "high"):
+        with pytest.raises(ValueError, match="confidence"):
+            TrackResult((0, 0, 5, 5), ((0, 0), (0, 0), 0), 2.0, confidence=bad)
+
+
+def test_every_loop_block_resets_and_the_controller_reports_last():
+    cfg = FlightConfig(duration=1.0, **SMALL)
+    b = default_blocks(cfg)
+    for kind in ("scenario", "renderer", "vision", "reference", "controller", "vehicle"):
+        assert "reset" in B._members(B.BLOCK_KINDS[kind])[0], kind
+        B.check_block(getattr(b, kind), kind)
+    assert "last" in B._members(B.ControllerBlock)[1]
