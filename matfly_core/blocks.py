@@ -8,15 +8,16 @@ there), and the loop calls nothing else. :func:`check_block` says what an object
 =============  =================================================  =======================================
 block          interface                                          the book's block
 =============  =================================================  =======================================
-scenario       ``reset()``, ``world_at(t)``, ``car_pose(name, t)``, :class:`matfly_core.scenarios.Scenario`
-               ``ground_height(x, y)``, ``cars``,
-               ``followed_car``, ``duration``
+scenario       ``reset()``, ``world_at(t)``,                      :class:`matfly_core.scenarios.Scenario`
+               ``car_pose(name, t)``, ``ground_height(x, y)``,
+               ``cars``, ``followed_car``, ``duration``
 renderer       ``reset()``, ``render(world, camera) -> frame``    :class:`matfly_core.render.Renderer`
 vision         ``reset()``, ``observe(frame, target_id)``         :class:`matfly_core.vision.SelectorVision`,
                ``-> Observation``                                 :class:`matfly_core.vision.GroundTruthVision`
-  detector     ``detect(rgb) -> [(x, y, w, h), ...]``             ``detect.detector.Cv2CascadeDetector``
-  tracker      ``init(image, box)``, ``update(image)``            :class:`matfly_core.track.CamShiftTracker`
-               ``-> TrackResult``
+  detector     ``reset()``, ``detect(rgb)``                       ``detect.default.DefaultDetector``
+               ``-> [(x, y, w, h), ...]``
+  tracker      ``reset()``, ``init(image, box)``,                 :class:`matfly_core.track.CamShiftTracker`
+               ``update(image) -> TrackResult``
 reference      ``reset()``, ``step(state, box)``                  :class:`matfly_core.reference.ReferenceGenerator`
                ``-> ReferenceOutput``
 controller     ``reset()``, ``update(state, reference, dt)``      :class:`matfly_core.control.FlightController`
@@ -25,10 +26,10 @@ vehicle        ``reset()``, ``step(state, rotor_speeds, dt)``     :class:`matfly
                ``-> state``                                       :class:`matfly_core.drone.DragQuadrotor`
 =============  =================================================  =======================================
 
-The loop resets every one of its six blocks before a flight (a block without memory has an
-empty ``reset``); the detector and the tracker are the vision's parts, which its ``reset``
-looks after (a tracker starts afresh at every ``init``, a detector keeps nothing between
-images). The loop's stepping (controller and vehicle at their rates, how a run ends) is
+Every block has ``reset()`` (a block without memory has an empty one): the loop resets its
+six blocks before a flight; the detector and the tracker are the vision's parts (after a
+reset its selector runs the detector first, and the tracker's ``init`` starts afresh). The
+loop's stepping (controller and vehicle at their rates, how a run ends) is
 :mod:`matfly_core.stepping`.
 
 Units and conventions: SI (metres, seconds, radians, rad/s); images in pixels, a box is
@@ -116,6 +117,10 @@ class RendererBlock(Protocol):
 class DetectorBlock(Protocol):
     """Finds cars in one image (a cascade, HOG, a network...)."""
 
+    def reset(self) -> None:
+        """Before a new flight (most detectors keep nothing between images)."""
+        ...
+
     def detect(self, rgb: np.ndarray) -> list:
         """Every detection in ``rgb`` ((H, W, 3) uint8) as boxes (x, y, w, h) px; [] if none."""
         ...
@@ -124,6 +129,10 @@ class DetectorBlock(Protocol):
 @runtime_checkable
 class TrackerBlock(Protocol):
     """Follows one target from frame to frame (CAMShift)."""
+
+    def reset(self) -> None:
+        """Forget the target (the next ``init`` gives the new one)."""
+        ...
 
     def init(self, image: np.ndarray, box: Sequence[float]) -> TrackResult:
         """Take the target's model from ``box`` (x, y, w, h) px of ``image`` ((H, W, 3) uint8)

@@ -663,6 +663,10 @@ class CamShiftTracker:
         self.shape: Optional[tuple[int, int]] = None
         self.last_prob: Optional[np.ndarray] = None
 
+    def reset(self) -> None:
+        """Forget the target and its colour model (``init`` starts the next one)."""
+        self.hist, self.window, self.shape, self.last_prob = None, None, None, None
+
     @property
     def uses_brightness(self) -> bool:
         """True when the colour model is the brightness-and-hue one (a target without hue)."""

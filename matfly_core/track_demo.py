@@ -238,6 +238,9 @@ class TruthDetector:
         """What the next :meth:`detect` call will see."""
         self.box, self.visible = box, float(visible)
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list:
         self.calls += 1
         if self.box is None or self.visible < self.min_visible:
@@ -336,6 +339,10 @@ class _Recorder:
 
     def __init__(self, tracker: CamShiftTracker) -> None:
         self.tracker, self.last = tracker, None
+
+    def reset(self):
+        self.tracker.reset()
+        self.last = None
 
     def init(self, image, box):
         return self.tracker.init(image, box)

@@ -58,6 +58,9 @@ class _TimedDetector:
         self.elapsed = 0.0
         self.calls = 0
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list:
         t0 = time.perf_counter()
         det = self.detector.detect if hasattr(self.detector, "detect") else self.detector

@@ -170,10 +170,13 @@ def test_the_worker_cache_keeps_plugins_the_detector_and_the_rasteriser(plugin_d
     assert (cache.misses["vision"], cache.hits["vision"]) == (1, 5)
     assert cache.misses["scenario"] == 3 and len({id(b.scenario) for b in got}) == 3
     noisy = [b.renderer for b, r in zip(got, runs) if r.config.effects is not None]
-    # an EffectsRenderer counts its frames (the noise seed): every flight gets a fresh one
-    # around the same rasteriser
-    assert all(isinstance(x, EffectsRenderer) and x.frames == 0 for x in noisy)
-    assert len({id(x) for x in noisy}) == 3 and len({id(x.renderer) for x in noisy}) == 1
+    # an EffectsRenderer counts its frames (the noise seed): the cached one flies again, and
+    # fly() resets it, so every flight's count starts at 0 (one task at a time per worker)
+    assert all(isinstance(x, EffectsRenderer) for x in noisy) and len({id(x) for x in noisy}) == 1
+    cfg = next(r.config for r in runs if r.config.effects is not None)
+    for _ in range(2):                                  # 1 s at 20 Hz: 21 frames, counted from 0 each time
+        fly(cfg, cache.blocks_for(cfg))
+        assert noisy[0].frames == 21
     # plug-ins: one block per spec, or per spec and configuration when it takes config
     c0, c1 = (FlightConfig.for_scenario("object_tracking", seed=s, duration=1.0) for s in (0, 1))
     plug = {"vision": "mine:FlakyLink", "controller": "plugblocks.control:CappedController(cap_rad_s=250.0)"}

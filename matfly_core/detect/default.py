@@ -103,6 +103,9 @@ class DefaultDetector:
             return fused
         return refine_box(rgb, fused, self.params.refine)[0]
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, rgb: np.ndarray) -> list[Box]:
         """``[locate(rgb)]``, or ``[]`` when there is no car."""
         b = self.locate(rgb)

@@ -140,6 +140,9 @@ class CascadeDetector:
                 boxes.append((int(_cv_round(np.float32(x) * f)), int(_cv_round(np.float32(y) * f)), ww, hh))
         return boxes
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list[Box]:
         """Boxes grouped (min_neighbors > 0) and clipped to the image, as cv2 returns them."""
         boxes = self.raw(image)
@@ -192,6 +195,9 @@ class Cv2CascadeDetector:
         if self.max_size:
             kw["maxSize"] = tuple(int(v) for v in self.max_size)
         return kw
+
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
 
     def detect(self, image: np.ndarray) -> list[Box]:
         r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,

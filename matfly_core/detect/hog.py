@@ -190,5 +190,8 @@ class HogDetector:
             scores = scores[:len(keep)]
         return keep, scores
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list[Box]:
         return self.detect_scored(image)[0]

@@ -209,5 +209,8 @@ class RefinedDetector:
             scores = [1.0] * len(boxes)
         return _fuse_and_refine(image, boxes, scores, self.fusion, self.params)
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list[Box]:
         return self.detect_scored(image)[0]
