@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .block_data import ControlOutput, Reference
-from .drone import QuadParams, Quadrotor, _ModelVehicle, check_dt, check_state
+from .drone import QuadParams, Quadrotor, check_dt, check_state
 from .frames import euler_zyx_to_matrix
 
 __all__ = [
@@ -435,8 +435,7 @@ def simulate(controller: FlightController, reference: Reference | ReferenceSourc
     if n_sub < 1 or abs(n_sub * h - hc) > 1e-9 * max(1.0, hc):
         raise ValueError(f"control_dt ({control_dt!r} s) must be a whole multiple of dt ({dt!r} s)")
     quad = quad if quad is not None else Quadrotor(controller.params)
-    vehicle = quad if model == "full" else _ModelVehicle(quad, model)
-    stepper = Stepper(controller, vehicle, h, hc, max_tilt_deg=90.0)
+    stepper = Stepper(controller, quad.as_vehicle(model), h, hc, max_tilt_deg=90.0)
     stepper.reset()
     s = check_state(state0 if state0 is not None else [0, 0, 4.0] + [0.0] * 9).tolist()
     ref_fn = reference if callable(reference) else (lambda t, r=reference: r)

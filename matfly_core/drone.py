@@ -473,6 +473,11 @@ class Quadrotor:
             return self._deriv_small
         raise ValueError(f"model must be 'full' or 'small_angle', got {model!r}")
 
+    def as_vehicle(self, model: str = "full") -> "Quadrotor | _ModelVehicle":
+        """This quad-rotor as a vehicle block stepping ``model`` ("full": itself;
+        "small_angle": paper eq. 5), for the stepping core."""
+        return self if model == "full" else _ModelVehicle(self, model)
+
     def motor_step(self, actual: Sequence[float], command: Sequence[float], dt: float) -> list[float]:
         """Rotor speeds after ``dt`` of first-order lag towards ``command`` (exact for a
         held command); with motor_tau = 0 the command itself."""
@@ -495,7 +500,7 @@ class Quadrotor:
         h = check_dt(dt)
         duration = check_dt(duration, "duration")
         s = check_state(state0).tolist()
-        vehicle = self if model == "full" else _ModelVehicle(self, model)
+        vehicle = self.as_vehicle(model)
         stepper = Stepper(RotorSchedule(rotor_speeds, check_rotor_speeds), vehicle, h, h, max_tilt_deg=None)
         stepper.reset()
         n = int(round(duration / h))

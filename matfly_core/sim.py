@@ -8,6 +8,12 @@ reset between frames)::
     every 5 ms (200 Hz)   controller.update (PD + integral backstepping) -> rotor speeds
     every 1 ms (1 kHz)    vehicle.step (quad-rotor dynamics, RK4), rotor speeds held
 
+:func:`fly` is that loop, one named step a line; the controller and the vehicle are advanced
+by the stepping core (:class:`matfly_core.stepping.Stepper`, the same as chapter 07's
+``simulate``). Each frame is one :class:`~matfly_core.flight_log.FrameRecord` (image,
+boxes, state, reference): the log (:class:`~matfly_core.flight_log.FlightLog`) is built
+from the records, and every sink given to ``fly`` gets them as they come (the onboard video).
+
 The loop talks to its blocks only through the interfaces of :mod:`matfly_core.blocks`
 (scenario, renderer, vision, reference, controller, vehicle); :class:`Blocks` holds them and
 :func:`default_blocks` fills in the book's: :class:`~matfly_core.scenarios.Scenario`,
@@ -15,9 +21,10 @@ The loop talks to its blocks only through the interfaces of :mod:`matfly_core.bl
 :class:`~matfly_core.reference.ReferenceGenerator`, :class:`~matfly_core.control.FlightController`,
 :class:`~matfly_core.drone.Quadrotor` (or :class:`~matfly_core.drone.DragQuadrotor`).
 
-A flight ends early with ``status`` "unstable" (tilt past ``unstable_tilt_deg``, a
-non-finite state, or a ground hit) or "lost_target" (no box for more than
-``lost_timeout_s``); ``ended_at_s`` says when. :func:`write_flight` flies and writes the
+A flight ends early with ``status`` (:class:`~matfly_core.stepping.RunStatus`) "unstable"
+(tilt past ``unstable_tilt_deg``, a non-finite state, or a ground hit: the stepper) or
+"lost_target" (no box for more than ``lost_timeout_s``: :func:`frame_end`); ``ended_at_s``
+says when. :func:`write_flight` flies and writes the
 folder (:mod:`matfly_core.flight_outputs`: ``log.npz``, ``summary.json``, ``replay.html``,
 ``onboard.mp4``, ``trajectory.png``) into a temporary folder beside it that replaces the old
 one at the end. Command line: :mod:`matfly_core.flight_cli` (``python -m matfly_core fly``).
