@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional
 
@@ -39,7 +39,6 @@ class FlightResult:
     log: FlightLog
     summary: dict
     blocks: Any
-    frames: list = field(default_factory=list)
 
     @property
     def status(self) -> str:

@@ -39,7 +39,6 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator, Optional, Sequence
 
-
 from .blocks import (ControllerBlock, ReferenceBlock, RendererBlock, ScenarioBlock, VehicleBlock,
                      VisionBlock, check_block)
 from .camera import Camera, CameraMount
