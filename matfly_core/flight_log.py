@@ -3,7 +3,7 @@
 :class:`FrameRecord` is one frame of the loop (:func:`matfly_core.sim.fly`): the image, the
 vision's observation, the true boxes, the drone's state, the reference. The loop hands it to
 every sink it was given (``fly(..., sinks=[...])``: the onboard video, a recording) and to
-:class:`LogBuilder`, which turns the frames into a :class:`FlightLog` - the arrays of
+:class:`LogBuilder`, which turns the frames into a :class:`LoopLog` - the arrays of
 ``log.npz``, each one's type and unit written once, on its field.
 """
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 from .blocks import Observation, ReferenceOutput
 from .boxes import iou
 
-__all__ = ["BLOCK_NAMES", "FrameRecord", "FlightLog", "LogBuilder"]
+__all__ = ["BLOCK_NAMES", "FrameRecord", "LoopLog", "LogBuilder"]
 
 #: the timed parts of a frame, seconds ("truth": the ground-truth bookkeeping of the log -
 #: every car's true box and the followed car's visible share - not part of the loop)
@@ -52,8 +52,8 @@ def _column(dtype: type, doc: str) -> Any:
 
 
 @dataclass
-class FlightLog:
-    """The flight's time series (``log.npz``): one row per vision frame (20 Hz), the
+class LoopLog:
+    """The closed loop's time series (``log.npz``): one row per vision frame (20 Hz), the
     ``*_fine`` ones per controller update (200 Hz). Read as a mapping too
     (``log["t"]``, ``**log``), as the files are."""
 
@@ -115,7 +115,7 @@ class FlightLog:
 
 
 _NAN4 = (math.nan,) * 4
-_PER_FRAME = [f.name for f in fields(FlightLog)
+_PER_FRAME = [f.name for f in fields(LoopLog)
               if f.name not in ("car_names", "timing_names", "t_fine", "drone_state_fine")]
 
 
@@ -126,7 +126,7 @@ def _box(b: Optional[Sequence[float]]) -> tuple:
 class LogBuilder:
     """Collects a flight's rows: :meth:`add_frame` per frame (a sink), :meth:`add_control`
     once its controller updates ran, :meth:`add_end` for the row where an unstable
-    flight ended, :meth:`build` for the :class:`FlightLog`."""
+    flight ended, :meth:`build` for the :class:`LoopLog`."""
 
     def __init__(self, car_names: Sequence[str], followed: str) -> None:
         self.car_names, self.i_followed = list(car_names), list(car_names).index(followed)
@@ -185,10 +185,10 @@ class LogBuilder:
             if key not in ("t", "drone_state"):
                 col.append(col[-1])
 
-    def build(self) -> FlightLog:
-        kinds = {f.name: f.metadata["dtype"] for f in fields(FlightLog)}
+    def build(self) -> LoopLog:
+        kinds = {f.name: f.metadata["dtype"] for f in fields(LoopLog)}
         cols = {k: np.asarray(v, dtype=kinds[k]) for k, v in self.rows.items()}
-        return FlightLog(**cols, car_names=np.asarray(self.car_names, dtype=str),
+        return LoopLog(**cols, car_names=np.asarray(self.car_names, dtype=str),
                          timing_names=np.asarray(BLOCK_NAMES, dtype=str),
                          t_fine=np.asarray(self.t_fine, float),
                          drone_state_fine=np.asarray(self.s_fine, float).reshape(-1, 12))

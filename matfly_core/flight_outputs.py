@@ -3,7 +3,7 @@ overlay, the trajectory plot and the MeshCat replay.
 
 A flight folder (:func:`write_files`, called by :func:`matfly_core.sim.write_flight`)::
 
-    log.npz         the time series (:class:`~matfly_core.flight_log.FlightLog`; one row per
+    log.npz         the time series (:class:`~matfly_core.flight_log.LoopLog`; one row per
                     20 Hz frame, *_fine at 200 Hz)
     summary.json    the figures of the flight (:func:`summarise`)
     onboard.mp4     the onboard frames with the boxes drawn (:class:`VideoSink`, :func:`draw_overlay`)
@@ -23,20 +23,20 @@ import numpy as np
 from .blocks import Observation
 from .boxes import iou as box_iou
 from .drone import body_pose
-from .flight_log import FlightLog, FrameRecord
+from .flight_log import LoopLog, FrameRecord
 
 __all__ = ["FlightResult", "summarise", "json_default", "draw_overlay",
            "VideoSink", "plot_trajectory", "save_replay", "write_files"]
 
 @dataclass
 class FlightResult:
-    """A flight: ``log`` (the :class:`~matfly_core.flight_log.FlightLog`, one row per vision
+    """A flight: ``log`` (the :class:`~matfly_core.flight_log.LoopLog`, one row per vision
     frame unless named *_fine),
     ``summary`` (the figures of summary.json), the ``config`` (``sim.FlightConfig``) and the
     ``blocks`` (``sim.Blocks``) flown."""
 
     config: Any
-    log: FlightLog
+    log: LoopLog
     summary: dict
     blocks: Any
 
@@ -53,7 +53,7 @@ def _stat(a: np.ndarray) -> dict:
     return {"mean": float(a.mean()), "median": float(np.median(a)), "min": float(a.min())}
 
 
-def summarise(config: Any, log: FlightLog, status: str, message: str, ended_at: float,
+def summarise(config: Any, log: LoopLog, status: str, message: str, ended_at: float,
               wall: float, followed: str, car_names: list) -> dict:
     """The figures of a flight (summary.json) from its ``log`` and
     ``config`` (``sim.FlightConfig``): status, tracking (IoU with the true box, which car

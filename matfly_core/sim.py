@@ -11,7 +11,7 @@ reset between frames)::
 :func:`fly` is that loop, one named step a line; the controller and the vehicle are advanced
 by the stepping core (:class:`matfly_core.stepping.Stepper`, the same as chapter 07's
 ``simulate``). Each frame is one :class:`~matfly_core.flight_log.FrameRecord` (image,
-boxes, state, reference): the log (:class:`~matfly_core.flight_log.FlightLog`) is built
+boxes, state, reference): the log (:class:`~matfly_core.flight_log.LoopLog`) is built
 from the records, and every sink given to ``fly`` gets them as they come (the onboard video).
 
 The loop talks to its blocks only through the interfaces of :mod:`matfly_core.blocks`
