@@ -2,11 +2,19 @@
 
 Each command lives in the module of its idea; that module defines
 ``register_cli(subparsers)`` which adds its sub-command(s) and sets ``func``.
+
+What a user sees when something is wrong (README, "When something is wrong"): bad input -
+a bad option, value, file or output place - is one line ``error: ...`` naming it and what
+is allowed, and exit code 2, with nothing written; argparse's own errors take the same
+form (the usage is one ``--help`` away). A stop by the user (Ctrl-C, ``kill``) removes
+the half-written output and exits 130 / 143. Anything else is a bug in the library: its
+traceback, and exit code 1.
 """
 from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 
 #: modules that contribute sub-commands, in the order ``--help`` lists them
@@ -23,9 +31,46 @@ COMMAND_MODULES = [
 ]
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line, ``error: ...``, naming the command's
+    ``--help`` (instead of the usage block)."""
+
+    def error(self, message: str) -> "typing.NoReturn":  # noqa: F821
+        text = " ".join(str(message).split())
+        self.exit(2, f"error: {text} (see {self.prog} --help)\n")
+
+
+def int_at_least(low: int, what: str = "a whole number"):
+    """An argparse ``type``: an int >= ``low`` (a count out of range is an error, not a clamp)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what} >= {low}, got {text!r}") from None
+        if value < low:
+            raise argparse.ArgumentTypeError(f"expected {what} >= {low}, got {value}")
+        return value
+    parse.__name__ = f"int >= {low}"
+    return parse
+
+
+def int_list(text: str, option: str) -> list[int]:
+    """Comma-separated whole numbers (``"2,3,4"``); ValueError naming ``option`` and the bad item."""
+    items = [s.strip() for s in str(text).split(",") if s.strip()]
+    if not items:
+        raise ValueError(f"{option} {text!r}: give whole numbers separated by commas, e.g. 2,3,4")
+    out = []
+    for s in items:
+        try:
+            out.append(int(s))
+        except ValueError:
+            raise ValueError(f"{option} {text!r}: {s!r} is not a whole number (give e.g. 2,3,4)") from None
+    return out
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m matfly_core",
-                                     description="matfly: a drone that finds, tracks and follows a car.")
+    parser = OneLineParser(prog="python -m matfly_core",
+                           description="matfly: a drone that finds, tracks and follows a car.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         try:
@@ -38,18 +83,36 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _stop_on_sigterm(signum, frame) -> None:
+    raise SystemExit(128 + signum)     # unwinds: every half-written output is removed
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:           # --help (0) or a one-line argparse error (2)
+        return int(exc.code or 0) if not isinstance(exc.code, str) else 2
     if not getattr(args, "func", None):
-        parser.print_help()
+        print(f"error: give a command (see {parser.prog} --help)", file=sys.stderr)
         return 2
+    previous = None
+    try:
+        previous = signal.signal(signal.SIGTERM, _stop_on_sigterm)
+    except ValueError:                  # not the main thread: leave signals as they are
+        previous = None
     try:
         result = args.func(args)
     except ValueError as exc:  # bad input: one clear line, exit code 2
-        print(f"error: {exc}", file=sys.stderr)
+        print(f"error: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
     except OSError as exc:     # the machine said no mid-run (disk full, ...): one line too
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        print("interrupted: nothing half-written was left", file=sys.stderr)
+        return 130
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
     return int(result or 0)

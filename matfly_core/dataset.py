@@ -76,7 +76,7 @@ import cv2
 import numpy as np
 
 from .camera import Camera
-from .io import atomic_write_bytes, atomic_write_text, check_writable
+from .io import atomic_write_bytes, atomic_write_text, check_output_dir, write_marker
 from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, ConditionedWorlds, RandomizeParams, draw_conditions, \
     paper_conditions
 from .workers import worker_pool
@@ -639,6 +639,19 @@ def _finalise(out: Path, part: Path) -> None:
     shutil.rmtree(part)
 
 
+def _is_dataset(folder: Path) -> bool:
+    """A dataset (or the resumable start of one) made before folders got their marker."""
+    return (folder / "meta.json").is_file() or any(p.is_dir() and (p / "PARTIAL").is_file()
+                                                    for p in folder.glob(".partial-*"))
+
+
+def check_dataset_folder(out: str | Path, force: bool = False) -> Path:
+    """``out`` as a Path if ``acquire`` may write a dataset there: new, empty, or a dataset
+    (:func:`.io.check_output_dir`; ``force``: a folder of other files too, which stay)."""
+    return check_output_dir(out, "acquire", force=force, what="dataset folder", adopt=_is_dataset,
+                            force_option="--force to write the dataset beside them")
+
+
 def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: int | None = None,
             force: bool = False, progress: bool = True,
             world_factory: Callable[[int], object] | None = None,
@@ -652,9 +665,13 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     renderer(world, camera) -> Frame (default :func:`matfly_core.render.render`) can be
     swapped (tests, other scenes). Returns the meta dict (also in ``out/meta.json``).
     """
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"output {str(out)!r} exists and is not a folder")
+    from .limits import check_dataset_fits, check_frames_fit
+    out = check_dataset_folder(out, force)
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
+    n_procs = int(workers if workers is not None else (os.cpu_count() or 1))
+    check_frames_fit(params.width, params.height, processes=n_procs)
+    check_dataset_fits(out, params.n_positives + params.n_negatives, params.width, params.height)
     if world_factory is None:
         from .scene import default_world as world_factory
     if renderer is None:
@@ -699,6 +716,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     # resumed after the library changed restarts instead of mixing old and new frames
     part = out / f".partial-{hashlib.sha256((fp + _code_sha(renderer)).encode()).hexdigest()[:16]}"
     out.mkdir(parents=True, exist_ok=True)
+    write_marker(out, "acquire")
     _clean_partials(out, keep=part.name)
     for sub in ("positives", "negatives", "chunks"):
         (part / sub).mkdir(parents=True, exist_ok=True)
@@ -726,8 +744,7 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
     else:
         for seed in layouts:
             _sampler(seed)
-    n_workers = max(1, int(workers if workers is not None else (os.cpu_count() or 1)))
-    n_workers = min(n_workers, max(1, len(todo)))
+    n_workers = min(n_procs, max(1, len(todo)))
     bar = _progress(total, "acquire", progress, initial=done)
     try:
         if n_workers == 1 or not todo:
@@ -760,7 +777,9 @@ def acquire(out: str | Path, params: AcquireParams = AcquireParams(), workers: i
 
 # ============================================================================ CLI
 def _cmd_acquire(args: argparse.Namespace) -> int:
-    check_writable(args.out, "dataset folder")
+    from .limits import check_frames_fit
+    check_dataset_folder(args.out, args.force)
+    check_frames_fit(args.width, args.height, processes=args.workers or os.cpu_count() or 1)
     params = AcquireParams(radius=args.radius, alpha_steps=args.alpha_steps, beta_steps=args.beta_steps,
                            negatives_ratio=args.negatives_ratio, width=args.width, height=args.height,
                            fov_deg=args.fov, seed=args.seed, variation=args.variation)
@@ -775,9 +794,13 @@ def _cmd_acquire(args: argparse.Namespace) -> int:
 
 
 def register_cli(sub) -> None:
+    from .cli import int_at_least
     p = sub.add_parser("acquire", help="render the training dataset (positives on the hemisphere, negatives)")
     d = AcquireParams()
-    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--out", required=True,
+                   help="output folder: new, empty, or a dataset (the same parameters: resumed or kept; other "
+                        "parameters: refused, --force replaces it); a folder of other files is refused (--force "
+                        "writes the dataset beside them); never the current folder or one above it")
     p.add_argument("--alpha-steps", type=int, default=d.alpha_steps, help="samples of alpha in [0, 2 pi] (101)")
     p.add_argument("--beta-steps", type=int, default=d.beta_steps, help="samples of beta in [0, pi/2] (26)")
     p.add_argument("--radius", type=float, default=d.radius, help="hemisphere radius, m (15)")
@@ -789,7 +812,8 @@ def register_cli(sub) -> None:
     p.add_argument("--variation", default=d.variation, choices=list(VARIATIONS),
                    help="randomized (default: every frame its own paint, body, light, clutter, camera effects) "
                         "or paper (one blue sedan, clean frames)")
-    p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
-    p.add_argument("--force", action="store_true", help="replace a different dataset in --out")
+    p.add_argument("--workers", type=int_at_least(1), default=None, help="processes, >= 1 (default: all cores)")
+    p.add_argument("--force", action="store_true",
+                   help="replace a different dataset in --out (it stays until the new one is complete)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_acquire)

@@ -31,7 +31,7 @@ import numpy as np
 
 from .camera import Camera, CameraMount
 from .frames import pose_from_xyz_euler
-from .io import check_writable, staged_dir
+from .io import check_output_dir, staged_dir
 
 __all__ = ["DemoParams", "run_demo", "run_main_job", "register_cli", "colorize_depth", "colorize_ids",
            "flyaround_poses", "START_POSE"]
@@ -146,20 +146,22 @@ def _write_video(path_mp4: Path, frames: list[np.ndarray], fps: float) -> Path:
 
 
 def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
-             verbose: bool = False) -> dict:
-    """Render the start view and the fly-around, write the folder ``out``; returns the
-    summary (also written as ``summary.json``)."""
+             verbose: bool = False, force: bool = False) -> dict:
+    """Render the start view and the fly-around, write the folder ``out`` (new, empty or an
+    earlier demo's; ``force``: any folder but the current one, :func:`.io.check_output_dir`);
+    returns the summary (also written as ``summary.json``)."""
     import imageio.v3 as iio
 
     from .render import render
     from .viewer import Viewer
     from .scene import default_world
 
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
+    from .limits import check_frames_fit
+
+    out = check_output_dir(out, "demo", force=force, what="demo folder")
+    check_frames_fit(params.width, params.height, kept_frames=params.frames)
     say = print if verbose else (lambda *a, **k: None)
-    with staged_dir(out) as tmp:
+    with staged_dir(out, "demo", force=force) as tmp:
         world = default_world(seed=params.seed)
         car_id = world.object_ids["car"]
         mount = CameraMount()
@@ -226,19 +228,20 @@ def run_demo(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoPara
 
 def run_main_job(out: str | os.PathLike = "runs/demo", params: DemoParams = DemoParams(),
                  vision: str = "cascade", duration: float | None = None,
-                 verbose: bool = False) -> dict:
+                 verbose: bool = False, force: bool = False) -> dict:
     """The object-tracking flight plus the world preview in ``out`` (see the module doc);
     returns the flight's summary. Bad input fails before anything is flown or written."""
     from .sim import FlightConfig, default_blocks, write_flight
 
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"demo output {str(out)!r} exists and is not a folder")
+    from .limits import check_frames_fit
+
+    out = check_output_dir(out, "demo", force=force, what="demo folder")
+    check_frames_fit(params.width, params.height, kept_frames=params.frames)
     kw = {} if duration is None else {"duration": duration}
     config = FlightConfig(scenario="object_tracking", vision=vision, width=params.width,
                           height=params.height, seed=params.seed, **kw)
     default_blocks(config)                       # validate the whole loop before writing
-    with staged_dir(out) as tmp:
+    with staged_dir(out, "demo", force=force) as tmp:
         result = write_flight(config, tmp, progress=verbose)
         run_demo(tmp / "world", params, verbose=verbose)
     return result.summary
@@ -246,15 +249,16 @@ def run_main_job(out: str | os.PathLike = "runs/demo", params: DemoParams = Demo
 
 # --------------------------------------------------------------------- command line
 def _cmd(args: argparse.Namespace) -> int:
-    check_writable(args.out, "demo folder", replace=True)
+    check_output_dir(args.out, "demo", force=args.force, what="demo folder")
     params = DemoParams(width=args.width, height=args.height, frames=args.frames, fps=args.fps,
                         seed=args.seed)
     if args.preview_only:
-        summary = run_demo(args.out, params, verbose=True)
+        summary = run_demo(args.out, params, verbose=True, force=args.force)
         print(json.dumps({k: summary[k] for k in ("frames", "fps", "triangles", "render_ms_per_frame",
                                                   "start_car_bbox", "video")}))
         return 0
-    summary = run_main_job(args.out, params, vision=args.vision, duration=args.duration, verbose=True)
+    summary = run_main_job(args.out, params, vision=args.vision, duration=args.duration, verbose=True,
+                           force=args.force)
     keys = ("status", "ended_at_s", "sim_s", "wall_s", "tracked_fraction", "standoff_rms_m")
     print(json.dumps({k: summary.get(k) for k in keys}))
     print(f"wrote {args.out}/ (flight: summary.json, log.npz, onboard.mp4, replay.html, "
@@ -264,13 +268,18 @@ def _cmd(args: argparse.Namespace) -> int:
 
 def register_cli(subparsers) -> None:
     """Add the ``demo`` sub-command."""
+    from .cli import int_at_least
     d = DemoParams()
     p = subparsers.add_parser("demo", help="the main job, headless: the object-tracking flight and a world preview in runs/demo/",
                               description=__doc__.split("\n\n")[0])
-    p.add_argument("--out", default="runs/demo", help="output folder (replaced whole), default runs/demo")
-    p.add_argument("--width", type=int, default=d.width, help="image width, pixels")
-    p.add_argument("--height", type=int, default=d.height, help="image height, pixels")
-    p.add_argument("--frames", type=int, default=d.frames, help="fly-around frames (one circle)")
+    p.add_argument("--out", default="runs/demo",
+                   help="output folder, default runs/demo: replaced whole when it is new, empty or an earlier "
+                        "demo's; a folder of other files is refused (--force replaces it); never the current "
+                        "folder or one above it")
+    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
+    p.add_argument("--width", type=int_at_least(1), default=d.width, help="image width, pixels")
+    p.add_argument("--height", type=int_at_least(1), default=d.height, help="image height, pixels")
+    p.add_argument("--frames", type=int_at_least(1), default=d.frames, help="fly-around frames (one circle)")
     p.add_argument("--fps", type=float, default=d.fps, help="video / animation frame rate")
     p.add_argument("--seed", type=int, default=d.seed, help="seed of the world's clutter and the flight")
     p.add_argument("--vision", choices=("cascade", "ground_truth"), default="cascade",

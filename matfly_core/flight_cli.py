@@ -15,7 +15,7 @@ import argparse
 import json
 
 from .flight_outputs import json_default
-from .io import check_writable
+from .io import check_output_dir
 from .reference import ReferenceGains
 from .render_effects import Effects
 from .sim import FlightConfig, write_flight
@@ -25,6 +25,7 @@ __all__ = ["register_cli", "config_from_args"]
 
 
 def _add_args(p: argparse.ArgumentParser) -> None:
+    from .cli import int_at_least
     from .scenarios import scenario_names
     p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(scenario_names())}")
     p.add_argument("--vision", default="cascade",
@@ -34,8 +35,8 @@ def _add_args(p: argparse.ArgumentParser) -> None:
                    help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE.name})")
     p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
     p.add_argument("--seed", type=int, default=0, help="world clutter seed (0)")
-    p.add_argument("--width", type=int, default=400, help="onboard image width, px (400)")
-    p.add_argument("--height", type=int, default=300, help="onboard image height, px (300)")
+    p.add_argument("--width", type=int_at_least(1), default=400, help="onboard image width, px (400)")
+    p.add_argument("--height", type=int_at_least(1), default=300, help="onboard image height, px (300)")
     p.add_argument("--gains", default="default", help="reference generator gains: default | paper")
     p.add_argument("--offset", default=None, help="two_cars: second car offset name (ahead, side, same, ahead_left)")
     p.add_argument("--car-color", default=None, metavar="R,G,B|NAME",
@@ -48,7 +49,11 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--effects", default=None, metavar="KEY=VALUE,...",
                    help="the onboard camera's effects, fresh noise every frame: noise=SIGMA (grey levels), "
                         "blur=SIGMA (px), vignetting=0..1, exposure=GAIN, gamma=EXP, jpeg=QUALITY, seed=N")
-    p.add_argument("--out", default=None, help="output folder (default runs/fly/<scenario>)")
+    p.add_argument("--out", default=None,
+                   help="output folder (default runs/fly/<scenario>): replaced whole when it is new, empty or an "
+                        "earlier flight's; a folder of other files is refused (--force replaces it); never the "
+                        "current folder, one above it, or one holding --detector / --car-model")
+    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
     p.add_argument("--no-video", action="store_true", help="skip onboard.mp4")
     p.add_argument("--no-replay", action="store_true", help="skip replay.html")
     p.add_argument("--quiet", action="store_true")
@@ -80,9 +85,12 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
 
 def _cmd(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
-    out = check_writable(args.out or f"runs/fly/{cfg.scenario}", "flight folder", replace=True)
+    from .limits import check_frames_fit
+    out = check_output_dir(args.out or f"runs/fly/{cfg.scenario}", "fly", force=args.force, what="flight folder",
+                           inputs=(cfg.detector, cfg.car_model))
+    check_frames_fit(cfg.width, cfg.height)
     res = write_flight(cfg, out, video=not args.no_video, replay=not args.no_replay,
-                       progress=not args.quiet)
+                       progress=not args.quiet, force=args.force)
     s = res.summary
     keys = ("status", "message", "ended_at_s", "sim_s", "wall_s", "tracked_fraction", "iou_ok_fraction",
             "standoff_rms_m", "standoff_range_m", "ended_on_car")

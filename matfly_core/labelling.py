@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
-from .io import atomic_write_text, check_writable, read_image
+from .io import atomic_write_text, check_writable, json_text, read_image
 from .workers import worker_pool
 
 __all__ = [
@@ -739,24 +739,83 @@ def _auto_csv_name(method: str) -> str:
     return f"labels_auto_{method}.csv"
 
 
-def read_boxes_csv(path: str | Path) -> list[dict]:
+#: the columns every labels CSV has (``labels_truth.csv``, ``labels_auto*.csv``)
+BOX_COLUMNS = ("path", "x", "y", "w", "h")
+
+
+def read_boxes_csv(path: str | Path, expected_rows: int | None = None,
+                   columns: tuple[str, ...] = BOX_COLUMNS) -> list[dict]:
     """Rows of a labels CSV (``labels_truth.csv`` or ``labels_auto*.csv``), with the box as
-    a tuple of ints or None (empty x/y/w/h) under key "box"."""
+    a tuple of ints or None (empty x/y/w/h) under key "box".
+
+    The whole file is checked first: ValueError naming the file (and line) when it is
+    missing, empty, lacks one of ``columns``, has no rows, a line cut short, a path that
+    is empty or a box that is not numbers, or (``expected_rows``) not that many rows."""
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"labels file {str(path)!r} does not exist")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    for r in rows:
-        vals = [r.get(k, "") for k in ("x", "y", "w", "h")]
-        r["box"] = None if any(v in ("", None) for v in vals) else tuple(int(float(v)) for v in vals)
+    allowed = f"a CSV with the columns {', '.join(columns)} (as acquire and label write it)"
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.DictReader(f)
+            head = reader.fieldnames
+            if not head:
+                raise ValueError(f"labels file {str(path)!r} is empty; allowed: {allowed}")
+            missing = [c for c in columns if c not in head]
+            if missing:
+                raise ValueError(f"labels file {str(path)!r} line 1: column(s) {', '.join(missing)} missing "
+                                 f"(it has {', '.join(map(str, head))[:200]}); allowed: {allowed}")
+            rows = []
+            for r in reader:
+                line = reader.line_num
+                if None in r or any(r.get(c) is None for c in head):
+                    raise ValueError(f"labels file {str(path)!r} line {line}: "
+                                     f"{'too many' if None in r else 'too few'} fields (cut short or damaged); "
+                                     f"allowed: {allowed}")
+                if not r["path"].strip():
+                    raise ValueError(f"labels file {str(path)!r} line {line}: the path is empty")
+                vals = [r[k] for k in ("x", "y", "w", "h")]
+                if any(v == "" for v in vals):
+                    r["box"] = None
+                else:
+                    try:
+                        r["box"] = tuple(int(float(v)) for v in vals)
+                    except ValueError:
+                        raise ValueError(f"labels file {str(path)!r} line {line}: box {vals} is not numbers "
+                                         "(allowed: whole pixels, or all four empty)") from None
+                rows.append(r)
+    except UnicodeDecodeError:
+        raise ValueError(f"labels file {str(path)!r} is not text (UTF-8); allowed: {allowed}") from None
+    except csv.Error as exc:
+        raise ValueError(f"labels file {str(path)!r}: not a valid CSV ({exc})") from None
+    if not rows:
+        raise ValueError(f"labels file {str(path)!r} has a header but no rows; allowed: {allowed}, one row a frame")
+    if expected_rows is not None and len(rows) != expected_rows:
+        raise ValueError(f"labels file {str(path)!r} has {len(rows)} rows, but the dataset has {expected_rows} "
+                         "positives (meta.json): the file is cut short or from another dataset; acquire the "
+                         "dataset again (--force)")
     return rows
+
+
+def read_truth_checked(root: str | Path) -> list[dict]:
+    """``labels_truth.csv`` of the dataset ``root``, checked whole (:func:`read_boxes_csv`)
+    and against the number of positives its ``meta.json`` counts (when it has one)."""
+    root = Path(root)
+    expected = None
+    meta = root / "meta.json"
+    if meta.is_file():
+        try:
+            expected = int(json.loads(meta.read_text(encoding="utf-8"))["counts"]["positives"])
+        except (ValueError, KeyError, TypeError, UnicodeDecodeError):
+            raise ValueError(f"{str(meta)!r} is not a dataset's meta.json (no counts.positives); "
+                             "acquire the dataset again (--force)") from None
+    return read_boxes_csv(root / "labels_truth.csv", expected_rows=expected)
 
 
 def _positive_paths(root: Path) -> list[str]:
     truth = root / "labels_truth.csv"
     if truth.is_file():
-        return [r["path"] for r in read_boxes_csv(truth)]
+        return [r["path"] for r in read_truth_checked(root)]
     pos = root / "positives"
     if not pos.is_dir():
         raise ValueError(f"{str(root)!r} is not a dataset folder: no labels_truth.csv and no positives/")
@@ -794,6 +853,10 @@ def label_dataset(root: str | Path, params: LabelParams = LabelParams(), progres
     """
     root = Path(root)
     paths = _positive_paths(root)
+    if not paths:
+        raise ValueError(f"{str(root)!r} holds no positives to label (positives/ has no PNG)")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise ValueError(f"workers must be a whole number >= 1, got {workers!r}")
     for p in paths:  # fail before any work when something is missing
         if not (root / p).is_file():
             raise ValueError(f"image {str(root / p)!r} listed in the dataset is missing")
@@ -933,7 +996,7 @@ def score_labels(root: str | Path, methods=METHODS, params: LabelParams = LabelP
     """Label (when ``labels_auto_<method>.csv`` is missing, or ``relabel``) and score every
     method against ``labels_truth.csv``; writes ``scores.json`` and returns it."""
     root = Path(root)
-    truth = read_boxes_csv(root / "labels_truth.csv")
+    truth = read_truth_checked(root)
     out = {"dataset": str(root), "params": asdict(params), "methods": {}}
     for m in methods:
         p = replace(params, method=m)
@@ -941,12 +1004,15 @@ def score_labels(root: str | Path, methods=METHODS, params: LabelParams = LabelP
         t0 = time.perf_counter()
         if relabel or not f.is_file():
             label_dataset(root, p, progress=progress)
-        auto = read_boxes_csv(f)
+        auto = read_boxes_csv(f, columns=BOX_COLUMNS + ("found",))
+        if len(auto) != len(truth) or any(a["path"] != t["path"] for a, t in zip(auto, truth)):
+            raise ValueError(f"labels file {str(f)!r} does not match labels_truth.csv ({len(auto)} rows, the "
+                             f"truth {len(truth)}, or other paths); label again with --relabel")
         s = score_rows(auto, truth)
         s["by_condition"] = score_by_condition(auto, truth)
         s["seconds"] = time.perf_counter() - t0
         out["methods"][m] = s
-    atomic_write_text(root / "scores.json", json.dumps(out, indent=1))
+    atomic_write_text(root / "scores.json", json_text(out, indent=1))
     return out
 
 

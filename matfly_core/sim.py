@@ -465,15 +465,18 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
 
 def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | None = None,
                  video: bool = True, replay: bool = True, plot: bool = True,
-                 progress: bool = False) -> FlightResult:
-    """Fly and write the flight's folder ``out`` (replaced whole at the end): ``log.npz``,
+                 progress: bool = False, force: bool = False) -> FlightResult:
+    """Fly and write the flight's folder ``out`` (replaced whole at the end; new, empty or an
+    earlier flight's, any other with ``force``: :func:`.io.check_output_dir`): ``log.npz``,
     ``summary.json``, and unless switched off ``onboard.mp4``, ``replay.html``,
     ``trajectory.png``. Bad input raises ValueError before anything is flown or written."""
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"flight output {str(out)!r} exists and is not a folder")
+    from .io import check_output_dir
+    from .limits import check_frames_fit
+    out = check_output_dir(out, "fly", force=force, what="flight folder",
+                           inputs=(config.detector, config.car_model))
+    check_frames_fit(config.width, config.height)
     b = default_blocks(config, blocks)              # all bad input fails here
-    with staged_dir(out) as tmp:
+    with staged_dir(out, "fly", force=force) as tmp:
         sink = VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
         try:
             res = fly(config, b, on_frame=sink, progress=progress)

@@ -8,14 +8,13 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import os
 import platform
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from ..io import atomic_write_text, check_writable
+from ..io import atomic_write_text, check_output_dir, json_text, write_marker
 
 #: suite name -> module, in run order
 SUITES = {
@@ -93,18 +92,20 @@ def run_suites(names: list[str], quick: bool = False) -> list[Row]:
 
 def _cmd(args: argparse.Namespace) -> int:
     names = args.suites or list(SUITES)
-    check_writable(args.out, "bench folder")
+    check_output_dir(args.out, "bench", force=args.force, what="bench folder",
+                     adopt=lambda p: (p / "bench.json").is_file(), force_option="--force to write beside them")
     rows = run_suites(names, quick=args.quick)
     print(format_table(rows))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    write_marker(out, "bench")
     doc = {
         "machine": {"python": platform.python_version(), "cpu_count": os.cpu_count(),
                     "platform": platform.platform()},
         "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
         "rows": [asdict(r) for r in rows],
     }
-    atomic_write_text(out / "bench.json", json.dumps(doc, indent=2))
+    atomic_write_text(out / "bench.json", json_text(doc, indent=2))
     print(f"[bench] written {out / 'bench.json'}")
     return 0
 
@@ -112,6 +113,10 @@ def _cmd(args: argparse.Namespace) -> int:
 def register_cli(sub) -> None:
     p = sub.add_parser("bench", help="speed benchmarks: a table and bench.json")
     p.add_argument("suites", nargs="*", help=f"suites to run (default all): {', '.join(SUITES)}")
-    p.add_argument("--out", default="runs/bench", help="folder for bench.json (default runs/bench)")
+    p.add_argument("--out", default="runs/bench",
+                   help="folder for bench.json (default runs/bench): new, empty or an earlier bench's (its file "
+                        "is replaced); a folder of other files is refused (--force writes beside them); never the "
+                        "current folder or one above it")
+    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     p.set_defaults(func=_cmd)

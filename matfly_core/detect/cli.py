@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -85,10 +84,18 @@ def _neg_paths(root: Path) -> list[str]:
     return NegativeImages(root).paths
 
 
+def _own_detector(path: Path) -> bool:
+    """A detector file ``train`` wrote: its ``.report.json`` is beside it."""
+    return Path(path).with_suffix(".report.json").is_file()
+
+
 def _cmd_train(args: argparse.Namespace) -> int:
-    from ..io import check_writable
-    check_writable(args.out, "detector file", replace=True)
+    from ..io import check_output_file
+    check_output_file(args.out, "train", force=args.force, inputs=(args.dir,), what="detector file",
+                      own=_own_detector)
     root = _dataset(args.dir)
+    from .data import read_labels
+    read_labels(root, args.labels)             # a bad labels file fails before minutes of training
     window = parse_window(args.window)
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
@@ -135,7 +142,7 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, check_writable, staged_dir
+    from ..io import atomic_write_text, check_output_dir, json_text, staged_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
@@ -144,7 +151,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from .refine import RefinedDetector
     from .views_eval import evaluate_views, format_view_scores
     from ..flight_views import CONDITIONS
-    check_writable(args.out, "comparison folder", replace=True)
+    inputs = (args.dir, args.test, args.paper_set)
+    check_output_dir(args.out, "compare-detectors", force=args.force, inputs=inputs, what="comparison folder")
     root = _dataset(args.dir)
     view_conditions = [c.strip() for c in args.view_conditions.split(",") if c.strip()]
     for c in view_conditions:
@@ -181,7 +189,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     if not frames:
         raise ValueError("no held-out frames to evaluate on")
     out = Path(args.out)
-    with staged_dir(out) as work:   # put in place of out whole at the end: a rerun never mixes runs
+    # put in place of out whole at the end: a rerun never mixes runs
+    with staged_dir(out, "compare-detectors", force=args.force, inputs=inputs) as work:
         results = []
         for feature, labels, stages in runs:
             t0 = time.perf_counter()
@@ -223,10 +232,10 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         gap = reality_gap(args.paper_set, root, work, args.views, args.views_seed) if args.paper_set else None
         if gap is not None:
             print(format_reality_gap(gap))
-        atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
-                                                             "n_frames": len(frames), "results": results,
-                                                             "reality_gap": gap},
-                                                            indent=1, default=str))
+        atomic_write_text(work / "compare.json", json_text({"args": vars(args) | {"func": None},
+                                                            "n_frames": len(frames), "results": results,
+                                                            "reality_gap": gap},
+                                                           indent=1, default=str))
     print(f"[compare] written {out / 'compare.json'}")
     return 0
 
@@ -263,7 +272,8 @@ def format_reality_gap(gap: dict) -> str:
 
 
 def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--stages", type=int, default=4, help="cascade stages at most (default 4)")
+    from ..cli import int_at_least
+    p.add_argument("--stages", type=int_at_least(1), default=4, help="cascade stages at most (default 4)")
     p.add_argument("--window", default=DEFAULT_WINDOW_TEXT,
                    help=f"detection window WxH in pixels (default {DEFAULT_WINDOW_TEXT}: see DEFAULT_WINDOW)")
     p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
@@ -273,22 +283,27 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="let stage 0 pass this share (e.g. 0.25: a short stage 0, faster detection) and the "
                         "later stages share the rest of the budget (default: the even schedule)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--pool", type=int, default=20000, help="Haar/LBP features drawn for training (default 20000)")
-    p.add_argument("--max-pos", type=int, default=2000, help="positives per stage (default 2000)")
-    p.add_argument("--max-neg", type=int, default=4000, help="negative windows per stage (default 4000)")
+    p.add_argument("--pool", type=int_at_least(1), default=20000, help="Haar/LBP features drawn for training (default 20000)")
+    p.add_argument("--max-pos", type=int_at_least(1), default=2000, help="positives per stage (default 2000)")
+    p.add_argument("--max-neg", type=int_at_least(1), default=4000, help="negative windows per stage (default 4000)")
     p.add_argument("--min-beta", type=float, default=DEFAULT_MIN_BETA,
                    help="train only on positives at least this many degrees from the top of the hemisphere "
                         f"(default {DEFAULT_MIN_BETA:g}; 0 keeps every view)")
 
 
 def register_cli(sub) -> None:
+    from ..cli import int_at_least
     p = sub.add_parser("train", help="train a Haar/LBP cascade (OpenCV XML) or a HOG detector on a dataset")
     p.add_argument("dir", help="dataset folder (positives/, negatives/, labels_*.csv)")
     p.add_argument("--feature", default="haar", help="haar | lbp | hog (default haar)")
     p.add_argument("--labels", default="truth", choices=["truth", "auto"], help="corrected (truth) or automatic labels")
     p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
     p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
-    p.add_argument("--out", required=True, help="output file (.xml)")
+    p.add_argument("--out", required=True,
+                   help="output file (.xml) and its .report.json beside it: an existing file is overwritten only "
+                        "when train wrote it (its .report.json is there; --force overwrites any); never a folder, "
+                        "nor inside the dataset")
+    p.add_argument("--force", action="store_true", help="overwrite --out even when train did not write it")
     p.add_argument("--recipe", default=None, choices=["default"],
                    help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
                         "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
@@ -296,7 +311,7 @@ def register_cli(sub) -> None:
     p.add_argument("--max-offset", type=float, default=None,
                    help="train only on views within this many degrees of end-on (behind or in front; default: all)")
     p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")
-    p.add_argument("--max-weak", type=int, default=100, help="stumps per stage at most (default 100)")
+    p.add_argument("--max-weak", type=int_at_least(1), default=100, help="stumps per stage at most (default 100)")
     _common(p)
     p.set_defaults(func=_cmd_train)
     q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")
@@ -311,8 +326,12 @@ def register_cli(sub) -> None:
                         "(e.g. haar:truth:10 for a 10-stage cascade beside the --stages one)")
     q.add_argument("--eval-min-size", default=None,
                    help="test positives: car at least this WxH (default: the window)")
-    q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
-    q.add_argument("--views", type=int, default=100,
+    q.add_argument("--out", default="runs/compare",
+                   help="folder for the detectors and compare.json (default runs/compare): replaced whole when it "
+                        "is new, empty or an earlier comparison's; a folder of other files is refused (--force "
+                        "replaces it); never the current folder, one above it, or one holding a dataset")
+    q.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
+    q.add_argument("--views", type=int_at_least(0), default=100,
                    help="also score each detector on this many flight-like views per condition (0: none; 100)")
     q.add_argument("--views-seed", type=int, default=2, help="seed of the flight-like views (default 2)")
     q.add_argument("--view-conditions", default="blue,red,yellow,white,black,silver,blue_noisy,coupe_model,randomized",

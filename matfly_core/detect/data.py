@@ -33,21 +33,20 @@ def read_labels(root: Path, labels: str) -> list[dict]:
     """Rows of the labels CSV with ``box`` (x, y, w, h) or None, and ``beta`` (rad) or None."""
     if labels not in LABELS:
         raise ValueError(f"labels {labels!r} not allowed; allowed: {', '.join(LABELS)}")
+    from ..labelling import read_boxes_csv, read_truth_checked
     path = root / ("labels_truth.csv" if labels == "truth" else "labels_auto.csv")
     if not path.is_file():
         raise ValueError(f"{path} does not exist (is {root} a dataset folder?)")
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    need = {"path", "x", "y", "w", "h"}
-    if rows and not need <= set(rows[0]):
-        raise ValueError(f"{path}: columns {sorted(need - set(rows[0]))} missing")
+    truth_rows = read_truth_checked(root) if (root / "labels_truth.csv").is_file() else []
+    rows = truth_rows if labels == "truth" else read_boxes_csv(path, expected_rows=len(truth_rows) or None)
     beta = {}
-    truth = root / "labels_truth.csv"
-    if truth.is_file():
-        with open(truth, newline="") as f:
-            for r in csv.DictReader(f):
-                if r.get("beta") not in (None, ""):
-                    beta[r["path"]] = float(r["beta"])
+    for r in truth_rows:
+        if r.get("beta") not in (None, ""):
+            try:
+                beta[r["path"]] = float(r["beta"])
+            except ValueError:
+                raise ValueError(f"{root / 'labels_truth.csv'}: beta {r['beta']!r} of {r['path']} is not a "
+                                 "number") from None
     out = []
     for i, r in enumerate(rows):
         vals = [r.get(k, "") for k in ("x", "y", "w", "h")]

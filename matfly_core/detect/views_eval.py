@@ -157,12 +157,15 @@ def format_seed_scores(result: dict, title: str = "") -> str:
 
 
 def _cmd_score(args) -> int:
-    import json
     from pathlib import Path
-    from ..io import atomic_write_text, check_writable
+    from ..cli import int_list
+    from ..io import atomic_write_text, check_output_dir, json_text, write_marker
     from .default import default_detector
-    out = check_writable(args.out, "scores folder") if args.out else None
-    seeds = [int(s) for s in str(args.seeds).split(",") if s.strip()]
+    out = (check_output_dir(args.out, "score-detector", force=args.force, inputs=(args.detector,),
+                            what="scores folder", adopt=lambda p: (p / "view_scores.json").is_file(),
+                            force_option="--force to write beside them")
+           if args.out else None)
+    seeds = int_list(args.seeds, "--seeds")
     conditions = [c.strip() for c in args.conditions.split(",") if c.strip()]
     for c in conditions:
         if c not in CONDITIONS:
@@ -176,7 +179,8 @@ def _cmd_score(args) -> int:
     print(format_seed_scores(res, f"default detector ({args.detector or 'shipped'}) on flight-like views"))
     if out is not None:
         Path(out).mkdir(parents=True, exist_ok=True)
-        atomic_write_text(Path(out) / "view_scores.json", json.dumps(res, indent=1, default=str))
+        write_marker(out, "score-detector")
+        atomic_write_text(Path(out) / "view_scores.json", json_text(res, indent=1, default=str))
         print(f"written {Path(out) / 'view_scores.json'}")
     return 0
 
@@ -190,6 +194,10 @@ def register_cli(sub) -> None:
     p.add_argument("--negatives", type=int, default=300, help="car-free views per negative condition and seed (300)")
     p.add_argument("--seeds", default="2,3,4", help="view seeds, comma-separated (default 2,3,4)")
     p.add_argument("--conditions", default=",".join(CONDITIONS), help=f"default: all ({', '.join(CONDITIONS)})")
-    p.add_argument("--out", default=None, help="folder for view_scores.json")
+    p.add_argument("--out", default=None,
+                   help="folder for view_scores.json: new, empty or an earlier score-detector's (its file is "
+                        "replaced); a folder of other files is refused (--force writes beside them); never the "
+                        "current folder or one above it")
+    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=_cmd_score)

@@ -19,8 +19,8 @@ from pathlib import Path
 
 from .grid import Grid, check_resolvable
 from .report import write_report
-from .runner import run_sweep
-from .study import StudyFolder
+from .runner import DEFAULT_MAX_RUNS, check_grid_size, run_sweep
+from .study import StudyFolder, check_study_folder
 
 __all__ = ["register_cli"]
 
@@ -37,6 +37,8 @@ def _sweep(args: argparse.Namespace) -> int:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
     if args.connect_timeout <= 0:
         raise ValueError(f"--connect-timeout must be > 0 s, got {args.connect_timeout:g}")
+    check_grid_size(grid, args.max_runs)
+    check_study_folder(args.out, inputs=(args.spec,))
     if args.dry_run:
         runs = grid.runs()
         check_resolvable(runs)
@@ -50,7 +52,7 @@ def _sweep(args: argparse.Namespace) -> int:
             print(f"  ... and {len(runs) - 10} more")
         return 0
     try:
-        outcome = run_sweep(grid, args.out, scheduler=args.scheduler, n_workers=args.workers,
+        outcome = run_sweep(grid, args.out, scheduler=args.scheduler, n_workers=args.workers, max_runs=args.max_runs,
                             keep_logs=args.keep_logs, retries=args.retries, connect_timeout=args.connect_timeout,
                             dashboard_port=None if args.no_dashboard else args.dashboard_port,
                             progress=not args.quiet)
@@ -69,6 +71,7 @@ def _report(args: argparse.Namespace) -> int:
 
 def register_cli(sub) -> None:
     """Add the ``sweep`` and ``sweep-report`` sub-commands."""
+    from ..cli import int_at_least
     p = sub.add_parser("sweep", help="fly a grid of configurations on Dask (resumable): results.csv/.parquet",
                        description="Fly every configuration of a grid on Dask distributed; a rerun flies only "
                                    "the runs missing from the results.")
@@ -77,7 +80,13 @@ def register_cli(sub) -> None:
                         "parameters; gains = reference_gains; vision, reference, controller also take a block of "
                         "your own as module:Class or module:Class(key=value,...))")
     p.add_argument("--spec", default=None, help="the study as a TOML file with a [grid] table")
-    p.add_argument("--out", required=True, help="the study's folder (study.json, results.csv, results.parquet)")
+    p.add_argument("--out", required=True,
+                   help="the study's folder (study.json, results.csv, results.parquet): new, empty, or this "
+                        "study's (resumed); another study's folder or a folder of other files is refused (give "
+                        "another --out); never the current folder or one above it")
+    p.add_argument("--max-runs", type=int_at_least(1), default=DEFAULT_MAX_RUNS,
+                   help=f"refuse a grid of more combinations than this (default {DEFAULT_MAX_RUNS}: about three "
+                        "hours of 33 s flights on two cores); raise it for a bigger study")
     p.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a running Dask scheduler "
                                                      "(default: a local cluster, one worker per core)")
     p.add_argument("--workers", type=int, default=None, help="workers of the local cluster (default: one per core)")
@@ -96,7 +105,9 @@ def register_cli(sub) -> None:
     r = sub.add_parser("sweep-report", help="a study's plots and self-contained report.html",
                        description="Box plots of each figure and success rates with binomial confidence "
                                    "intervals against each swept key: DIR/report/.")
-    r.add_argument("folder", help="the study's folder (the sweep's --out)")
+    r.add_argument("folder", help="the study's folder (the sweep's --out); the report goes to FOLDER/report/, "
+                                  "replaced whole when it is new, empty or an earlier report's (anything else "
+                                  "there is refused)")
     r.add_argument("--interval", default="wilson", help="wilson (default) | clopper-pearson")
     r.add_argument("--confidence", type=float, default=0.95, help="confidence of the intervals (0.95)")
     r.set_defaults(func=_report)

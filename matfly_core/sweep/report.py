@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
-from ..io import atomic_write_text, staged_dir
+from ..io import atomic_write_text, check_output_dir, staged_dir
 from .binomial import binomial_interval
 from .study import read_results, read_study
 
@@ -237,6 +237,11 @@ def _table(head: list[str], body: list[list[str]]) -> str:
     return f"<table><thead><tr>{th}</tr></thead><tbody>{trs}</tbody></table>"
 
 
+def _is_report(folder: Path) -> bool:
+    """A report written before report folders got their marker."""
+    return (folder / "report.html").is_file()
+
+
 def write_report(folder: str | Path, confidence: float = 0.95, method: str = "wilson") -> Path:
     """Write ``folder/report/`` (PNG plots and the self-contained ``report.html``) from the
     study's results; returns the path of ``report.html``. ValueError when ``folder`` is not
@@ -244,6 +249,8 @@ def write_report(folder: str | Path, confidence: float = 0.95, method: str = "wi
     import matplotlib
     matplotlib.use("Agg", force=False)
     folder = Path(folder)
+    check_output_dir(folder / "report", "sweep-report", what="report folder", adopt=_is_report,
+                     force_option=None)
     doc = read_study(folder)
     rows = read_results(folder)
     if not rows:
@@ -253,7 +260,7 @@ def write_report(folder: str | Path, confidence: float = 0.95, method: str = "wi
     swept = swept_keys(grid)
     config_keys = [k for k in swept if k not in REPLICATE_KEYS]
     images: list[tuple[str, str, bytes]] = []
-    with staged_dir(folder / "report") as tmp:
+    with staged_dir(folder / "report", "sweep-report", adopt=_is_report) as tmp:
         for key in swept:
             fig = _figure(max(5.0, 1.2 * len(grid[key]) + 2), 3.6)
             plot_success(fig.add_subplot(1, 1, 1), rows, key, confidence, method, grid)

@@ -32,7 +32,7 @@ from typing import Any, Callable, Iterator
 
 from .grid import Grid, check_resolvable
 from .plugins import import_errors
-from .study import StudyFolder
+from .study import StudyFolder, check_study_folder
 from .worker import START_TOPIC, FlightTask, run_flight, setup_process
 
 __all__ = ["run_sweep", "SweepOutcome", "dask_client", "default_workers"]
@@ -145,7 +145,23 @@ def _attempts(client: Any, token: str) -> Counter:
     return counts
 
 
+#: the most combinations a grid may have unless raised (``--max-runs``): a 33 s flight takes
+#: about 4 s of one core, so 5000 runs are about three hours on a two-core machine
+DEFAULT_MAX_RUNS = 5000
+
+
+def check_grid_size(grid: Grid, max_runs: int = DEFAULT_MAX_RUNS) -> int:
+    """The grid's number of combinations; ValueError when it is over ``max_runs`` (checked
+    before the runs are expanded)."""
+    n = grid.combinations()
+    if n > max_runs:
+        raise ValueError(f"the grid has {n:,} combinations ({grid.describe()[:200]}), more than --max-runs "
+                         f"{max_runs}; allowed: at most {max_runs} (raise --max-runs for a bigger study)")
+    return n
+
+
 def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None, n_workers: int | None = None,
+              max_runs: int = DEFAULT_MAX_RUNS,
               keep_logs: bool = False, retries: int = 2, connect_timeout: float = 10.0,
               dashboard_port: int | None = 8787, progress: bool = True, flush_s: float = 2.0,
               log: Callable[[str], Any] = print) -> SweepOutcome:
@@ -161,6 +177,8 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
         grid = Grid.parse(grid)
     if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
         raise ValueError(f"retries must be an integer >= 0, got {retries!r}")
+    check_grid_size(grid, max_runs)
+    check_study_folder(out)
     runs = grid.runs()
     check_resolvable(runs)
     ids = {r.run_id for r in runs}

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 from typing import Any, Iterator
 
-from ..io import atomic_write_text, atomic_write_with
+from ..io import MARKER, atomic_write_text, atomic_write_with, check_output_dir, write_marker
 from .grid import Grid
 from .worker import METRICS
 
@@ -184,6 +184,15 @@ class ResultsWriter:
         atomic_write_with(self.folder / "results.parquet", lambda tmp: pq.write_table(table, tmp))
 
 
+def check_study_folder(path: str | Path, inputs=()) -> Path:
+    """``path`` as a Path if a sweep may write its study there (:func:`..io.check_output_dir`:
+    new, empty or a study's folder; never the current folder or one above it), else
+    ValueError. Which study it holds is checked by :meth:`StudyFolder.existing_rows`."""
+    return check_output_dir(path, "sweep", inputs=inputs, what="study folder", force_option=None,
+                            adopt=lambda p: (p / "study.json").exists()
+                            or all(f.name == ".lock" for f in p.iterdir()))
+
+
 class StudyFolder:
     """The folder ``path`` of the study ``grid``."""
 
@@ -202,7 +211,7 @@ class StudyFolder:
         if not p.is_dir():
             raise ValueError(f"output {str(p)!r} exists and is not a folder")
         if not (p / "study.json").exists():
-            if any(f.name != ".lock" for f in p.iterdir()):
+            if any(f.name not in (".lock", MARKER) for f in p.iterdir()):
                 raise ValueError(f"output folder {str(p)!r} holds files but no study.json (not a sweep folder); "
                                  "choose another --out")
             return []
@@ -231,6 +240,7 @@ class StudyFolder:
             except OSError:
                 raise ValueError(f"another sweep is writing to {str(self.path)!r} (its .lock is held)") from None
             rows = self.existing_rows(run_ids)       # again, under the lock
+            write_marker(self.path, "sweep")
             if not (self.path / "study.json").exists():
                 doc = {"format": FORMAT, "grid": self.labels, "columns": [list(c) for c in self.columns],
                        "runs": len(run_ids), "created": time.strftime("%Y-%m-%dT%H:%M:%S%z")}

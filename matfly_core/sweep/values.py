@@ -119,14 +119,18 @@ def _unquote(text: str) -> str | None:
     return None
 
 
+#: values one range may give (the grid's size has its own limit, ``sweep --max-runs``)
+MAX_RANGE_VALUES = 100_000
+
+
 def _frange(a: float, b: float, step: float) -> list[float]:
     if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(step)) or step <= 0:
         raise GridValueError(f"a range's ends and step must be finite and the step > 0, got {a}..{b}:{step}")
     if b < a:
         raise GridValueError(f"empty range {a:g}..{b:g} (the end is below the start)")
     n = int(math.floor((b - a) / step + 1e-9))
-    if n + 1 > 100_000:
-        raise GridValueError(f"range {a:g}..{b:g}:{step:g} has {n + 1} values (at most 100000)")
+    if n + 1 > MAX_RANGE_VALUES:
+        raise GridValueError(f"range {a:g}..{b:g}:{step:g} has {n + 1} values (at most {MAX_RANGE_VALUES})")
     # 12 significant digits: 0..0.3:0.1 gives 0.3, not 0.30000000000000004
     return [float(f"{a + i * step:.12g}") for i in range(n + 1)]
 
@@ -147,6 +151,9 @@ def _range(text: str, integer: bool) -> list[Value] | None:
             raise GridValueError(f"range {text!r}: the step must be > 0")
         if hi < lo:
             raise GridValueError(f"empty range {text!r} (the end is below the start)")
+        n = len(range(lo, hi + 1, st))
+        if n > MAX_RANGE_VALUES:
+            raise GridValueError(f"range {text!r} has {n} values (at most {MAX_RANGE_VALUES})")
         return [Value(v, v) for v in range(lo, hi + 1, st)]
     vals = _frange(float(a), float(b), float(step) if step else 1.0)
     return [Value(v, v) for v in vals]
@@ -434,10 +441,22 @@ def block_parser(kind: str) -> Parser:
     return parse
 
 
+def _scenario_parser() -> Parser:
+    from ..scenarios import SCENARIOS
+
+    def parse(raw: Any) -> list[Value]:
+        text = _bare(str(raw))
+        if text not in SCENARIOS:
+            raise GridValueError(f"unknown scenario {text!r}; allowed: {', '.join(SCENARIOS)}")
+        return [Value(text, text)]
+    return parse
+
+
 #: keys with a parser of their own (else the field's annotation decides): key -> factory.
 #: The block keys (vision, reference, controller: ``sweep.plugins``) take a user's block as
 #: "package.module:Class".
 KEY_PARSERS: dict[str, Callable[[], Parser]] = {
+    "scenario": _scenario_parser,
     "reference_gains": _reference_gains_parser,
     "flight_gains": _flight_gains_parser,
     "car_color": _car_color_parser,

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from nbformat import NotebookNode
 
-from ..io import atomic_write_text
+from ..io import atomic_write_text, check_output_file
 from .notebooks import check_cells, execute_notebook, read_notebook, validate_nbgrader_metadata
 
 __all__ = ["Exercise", "GradeReport", "grade_notebook", "grade_path", "format_report", "write_report",
@@ -149,16 +149,21 @@ def format_report(report: GradeReport) -> str:
     return "\n".join(lines)
 
 
-def check_writable(path: Path) -> None:
-    """ValueError when a file cannot be written at ``path`` (checked before a long run)."""
-    parent = path.parent
-    if path.is_dir():
-        raise ValueError(f"cannot write the report {str(path)!r}: it is a folder")
-    if not parent.is_dir():
-        what = "is a file, not a folder" if parent.exists() else "does not exist"
-        raise ValueError(f"cannot write the report {str(path)!r}: {str(parent)!r} {what}")
-    if not os.access(parent, os.W_OK):
-        raise ValueError(f"cannot write the report {str(path)!r}: no permission to write in {str(parent)!r}")
+def is_grade_report(path: Path) -> bool:
+    """A JSON report ``grade`` wrote (it may be overwritten by the next grading)."""
+    try:
+        doc = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError, UnicodeDecodeError):
+        return False
+    return isinstance(doc, dict) and {"notebook", "exercises", "score"} <= set(doc)
+
+
+def check_report_path(path: str | os.PathLike, notebook: str | os.PathLike, force: bool = False) -> Path:
+    """ValueError when the report cannot be written at ``path`` (checked before a long run):
+    the rule of :func:`..io.check_output_file` (never the notebook; an existing file only
+    when it is a grade report, or ``force``)."""
+    return check_output_file(path, "grade", force=force, inputs=(notebook,), what="report",
+                             own=is_grade_report)
 
 
 def write_report(report: GradeReport, path: str | os.PathLike) -> Path:
@@ -169,11 +174,12 @@ def write_report(report: GradeReport, path: str | os.PathLike) -> Path:
 
 
 def grade_path(notebook: str | os.PathLike, out: str | os.PathLike | None = None, *,
-               test_mode: bool = True, timeout_s: float | None = None) -> tuple[GradeReport, Path]:
+               test_mode: bool = True, timeout_s: float | None = None,
+               force: bool = False) -> tuple[GradeReport, Path]:
     """Grade ``notebook`` and write its report to ``out`` (default: beside it); the
-    output place is checked before the notebook runs."""
+    output place is checked before the notebook runs (:func:`check_report_path`)."""
     out_path = Path(out) if out is not None else default_report_path(notebook)
     read_notebook(notebook)                     # a missing notebook fails first
-    check_writable(out_path)
+    check_report_path(out_path, notebook, force)
     report = grade_notebook(notebook, test_mode=test_mode, timeout_s=timeout_s)
     return report, write_report(report, out_path)

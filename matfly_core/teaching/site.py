@@ -31,7 +31,7 @@ from typing import Callable
 import nbformat
 from nbformat import NotebookNode
 
-from ..io import staged_dir
+from ..io import check_output_dir, staged_dir, write_marker
 from .notebooks import chapter_notebooks, execute_notebook_in_subprocess, read_notebook
 from .student import student_notebook
 
@@ -261,9 +261,29 @@ def _chapter_title(nb: NotebookNode, fallback: str) -> str:
     return fallback
 
 
+def _is_site(folder: Path) -> bool:
+    """A site written before folders got their marker (Sphinx's index and build info)."""
+    return (folder / "index.html").is_file() and (folder / ".buildinfo").is_file()
+
+
+def _is_cache(folder: Path) -> bool:
+    """An executed-notebook cache of ``site``: only its mode sub-folders."""
+    return all(p.name in ("test", "full") and p.is_dir() for p in folder.iterdir())
+
+
+def check_site_places(book: str | os.PathLike, out: str | os.PathLike, cache: str | os.PathLike,
+                      force: bool = False) -> None:
+    """ValueError unless the site may go to ``out`` and the cache to ``cache``
+    (:func:`..io.check_output_dir`: never the book, inside it or above it; the cache not
+    inside the site, which is replaced whole)."""
+    check_output_dir(out, "site", force=force, inputs=(book, cache), what="site folder", adopt=_is_site)
+    check_output_dir(cache, "site", force=force, inputs=(book, out), what="cache folder", adopt=_is_cache,
+                     force_option="--force to write beside them")
+
+
 def build_site(book: str | os.PathLike, out: str | os.PathLike, *, cache: str | os.PathLike,
                test_mode: bool = False, timeout_s: float | None = None,
-               chapters: list[str] | None = None,
+               chapters: list[str] | None = None, force: bool = False,
                log: Callable[[str], None] = lambda line: None) -> SiteResult:
     """Build the website of ``book`` into ``out`` (replaced whole, only when the build
     succeeds). ``cache`` keeps the executed notebooks (a sub-folder per mode);
@@ -279,10 +299,10 @@ def build_site(book: str | os.PathLike, out: str | os.PathLike, *, cache: str | 
     teacher_page = book / "README.md"
     if not teacher_page.is_file():
         raise ValueError(f"the teacher's page {str(teacher_page)!r} is missing")
-    from .student import _check_writable_dir
-    _check_writable_dir(out)
+    check_site_places(book, out, cache, force)
     cache_dir = cache / ("test" if test_mode else "full")
     cache_dir.mkdir(parents=True, exist_ok=True)
+    write_marker(cache, "site")
     result = SiteResult(out)
     with tempfile.TemporaryDirectory(prefix="matfly-site-") as tmp:
         src = Path(tmp) / "src"
@@ -314,7 +334,7 @@ def build_site(book: str | os.PathLike, out: str | os.PathLike, *, cache: str | 
         shutil.copytree(mj, static / "mathjax", ignore=shutil.ignore_patterns("sre", "output", "*-full*", "*-speech*",
                                                                                "tex-chtml*", "tex-mml*", "mml-*"))
         log("rendering the pages (Sphinx)")
-        with staged_dir(out) as target:
+        with staged_dir(out, "site", force=force, inputs=(book, cache), adopt=_is_site) as target:
             proc = subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-j", "1",
                                    str(src), str(target)], capture_output=True, text=True)
             if proc.returncode != 0:

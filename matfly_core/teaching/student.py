@@ -18,7 +18,7 @@ from pathlib import Path
 import nbformat
 from nbformat import NotebookNode
 
-from ..io import staged_dir
+from ..io import check_output_dir, staged_dir
 from .notebooks import chapter_notebooks, check_cells, is_graded, read_notebook, validate_nbgrader_metadata
 
 __all__ = ["student_notebook", "write_student_edition", "StudentChapter"]
@@ -57,14 +57,28 @@ class StudentChapter:
     points: float
 
 
-def write_student_edition(book: str | os.PathLike, out: str | os.PathLike) -> list[StudentChapter]:
+def is_student_edition(folder: Path) -> bool:
+    """A student edition written before folders got their marker: chapter notebooks only."""
+    entries = list(Path(folder).iterdir())
+    return bool(entries) and all(p.is_file() and p.suffix == ".ipynb" and p.name[:2].isdigit() for p in entries)
+
+
+def check_student_out(book: str | os.PathLike, out: str | os.PathLike, force: bool = False) -> Path:
+    """``out`` as a Path if the student edition of ``book`` may be written there
+    (:func:`..io.check_output_dir`: never the book, inside it or above it), else ValueError."""
+    return check_output_dir(out, "student", force=force, inputs=(book,), what="student edition folder",
+                            adopt=is_student_edition)
+
+
+def write_student_edition(book: str | os.PathLike, out: str | os.PathLike,
+                          force: bool = False) -> list[StudentChapter]:
     """Write the student edition of every chapter of ``book`` into the folder ``out``
-    (replaced whole; nothing is left half-written when a chapter fails)."""
+    (replaced whole when it is new, empty or an earlier student edition, any other but the
+    book with ``force``; nothing is left half-written when a chapter fails)."""
     chapters = chapter_notebooks(book)
-    out = Path(out)
-    _check_writable_dir(out)
+    out = check_student_out(book, out, force)
     done = []
-    with staged_dir(out) as tmp:
+    with staged_dir(out, "student", force=force, inputs=(book,), adopt=is_student_edition) as tmp:
         for src in chapters:
             nb = read_notebook(src)
             student = student_notebook(nb, name=src.name)
@@ -73,17 +87,3 @@ def write_student_edition(book: str | os.PathLike, out: str | os.PathLike) -> li
             points = sum(float(c.metadata["nbgrader"].get("points", 0)) for _, c in cells)
             done.append(StudentChapter(out / src.name, len(cells), points))
     return done
-
-
-def _check_writable_dir(out: Path) -> None:
-    """ValueError when the folder ``out`` cannot be created or replaced."""
-    parent = out.parent
-    probe = parent
-    while not probe.exists():
-        probe = probe.parent
-    if not probe.is_dir():
-        raise ValueError(f"cannot write {str(out)!r}: {str(probe)!r} is a file, not a folder")
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"cannot write the folder {str(out)!r}: a file of that name is in the way")
-    if not os.access(probe, os.W_OK):
-        raise ValueError(f"cannot write {str(out)!r}: no permission to write in {str(probe)!r}")
