@@ -47,7 +47,7 @@ def check_writable(out: str | Path, what: str = "output folder", replace: bool =
     while not where.exists() and where.parent != where:
         where = where.parent
     if not where.is_dir():
-        raise ValueError(f"cannot write the {what} {str(out)!r}: {str(where)!r} is not a folder")
+        raise ValueError(f"cannot write the {what} {str(out)!r}: {str(where)!r} is a file, not a folder")
     try:
         probe = tempfile.mkdtemp(prefix=".write-probe-", dir=where)
     except OSError as exc:

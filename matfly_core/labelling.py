@@ -805,10 +805,16 @@ def read_truth_checked(root: str | Path) -> list[dict]:
     meta = root / "meta.json"
     if meta.is_file():
         try:
-            expected = int(json.loads(meta.read_text(encoding="utf-8"))["counts"]["positives"])
-        except (ValueError, KeyError, TypeError, UnicodeDecodeError):
-            raise ValueError(f"{str(meta)!r} is not a dataset's meta.json (no counts.positives); "
-                             "acquire the dataset again (--force)") from None
+            doc = json.loads(meta.read_text(encoding="utf-8"))
+        except (ValueError, UnicodeDecodeError):
+            raise ValueError(f"{str(meta)!r} is not valid JSON (damaged); acquire the dataset again (--force)") from None
+        counts = doc.get("counts") if isinstance(doc, dict) else None
+        if isinstance(counts, dict) and "positives" in counts:      # acquire's datasets count their frames
+            try:
+                expected = int(counts["positives"])
+            except (TypeError, ValueError):
+                raise ValueError(f"{str(meta)!r}: counts.positives {counts['positives']!r} is not a whole "
+                                 "number (damaged); acquire the dataset again (--force)") from None
     return read_boxes_csv(root / "labels_truth.csv", expected_rows=expected)
 
 

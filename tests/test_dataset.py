@@ -187,7 +187,7 @@ def test_a_different_dataset_is_refused_unless_forced(small_dataset, tmp_path):
 def test_stray_files_without_meta_are_refused(tmp_path):
     out = tmp_path / "stray"
     (out / "positives").mkdir(parents=True)
-    with pytest.raises(ValueError, match="no meta.json"):
+    with pytest.raises(ValueError, match="holds files not written by `acquire`"):
         D.acquire(out, SMALL, workers=1, progress=False, world_factory=tiny_world)
 
 

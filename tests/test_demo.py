@@ -6,12 +6,17 @@ import pytest
 
 from matfly_core.cli import main
 from matfly_core.demo import DemoParams, run_main_job
+from matfly_core.io import write_marker
 
 
 def test_main_job_writes_flight_and_preview(tmp_path):
     out = tmp_path / "demo"
     out.mkdir()
     (out / "stale.txt").write_text("older run")
+    with pytest.raises(ValueError, match="holds files not written by `demo`"):     # not a demo's folder
+        run_main_job(out, DemoParams(width=160, height=120, frames=4, fps=4), vision="ground_truth", duration=1.0)
+    assert sorted(p.name for p in out.iterdir()) == ["stale.txt"]
+    write_marker(out, "demo")                                # an earlier demo's: replaced whole
     summary = run_main_job(out, DemoParams(width=160, height=120, frames=4, fps=4),
                            vision="ground_truth", duration=1.0)
     names = {p.name for p in out.iterdir()}

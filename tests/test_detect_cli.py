@@ -90,7 +90,8 @@ def test_compare_detectors_table_with_stage_counts_and_refined_hits(toy, tmp_pat
     assert json.loads((out / "haar_truth.report.json").read_text())["stages"]
     assert main(["compare-detectors", str(toy), "--runs", "hog:truth", "--window", "24x16", "--max-neg", "150",
                  "--holdout", "0.3", "--min-beta-eval", "0", "--min-beta", "0", "--views", "0", "--out", str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["compare.json", "hog_truth.report.json", "hog_truth.xml"]
+    assert sorted(p.name for p in out.iterdir()) == [".matfly-output.json", "compare.json", "hog_truth.report.json",
+                                                     "hog_truth.xml"]     # the marker: a rerun may replace it
     for bad in ("haar:truth:0", "haar:truth:x", "sift:truth", "haar:auto:2:3"):
         assert main(["compare-detectors", str(toy), "--runs", bad, "--out", str(tmp_path / "bad")]) == 2
     assert capsys.readouterr().err.count("FEATURE:LABELS[:STAGES]") == 4

@@ -16,6 +16,7 @@ from pathlib import Path
 import nbformat
 from nbformat.v4 import new_code_cell, new_notebook
 
+from matfly_core.io import MARKER, write_marker
 from matfly_core.teaching.grading import grade_notebook
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -110,9 +111,15 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path):
 def test_student_command_writes_every_chapter_and_replaces_the_folder(tmp_path):
     out = tmp_path / "student"
     out.mkdir()
-    (out / "stale.ipynb").write_text("{}")                 # a rerun never mixes old and new
+    (out / "notes.txt").write_text("mine")                 # a folder of other files is refused
+    proc = run_cli("student", "--out", str(out))
+    assert proc.returncode == 2 and "notes.txt" in proc.stderr and "--force" in proc.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt"]
+    (out / "notes.txt").unlink()
+    write_marker(out, "student")                           # an earlier student edition ...
+    (out / "stale.ipynb").write_text("{}")                 # ... is replaced whole: a rerun never mixes
     proc = run_cli("student", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     chapters = sorted(p.name for p in (ROOT / "book").glob("[0-9][0-9]_*.ipynb"))
-    assert sorted(p.name for p in out.iterdir()) == chapters
+    assert sorted(p.name for p in out.iterdir()) == [MARKER] + chapters
     assert "graded exercises" in proc.stdout

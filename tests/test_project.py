@@ -46,8 +46,8 @@ WRITERS = [
     ["acquire", "--out", "{bad}"],
     ["label", "{bad}"],
     ["score-labels", "{bad}"],
-    ["train", "{tmp}", "--out", "{bad}/haar.xml"],
-    ["compare-detectors", "{tmp}", "--out", "{bad}"],
+    ["train", "{tmp}/dataset", "--out", "{bad}/haar.xml"],
+    ["compare-detectors", "{tmp}/dataset", "--out", "{bad}"],
     ["bench", "fly", "--out", "{bad}"],
 ]
 

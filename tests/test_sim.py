@@ -18,6 +18,7 @@ import pytest
 from matfly_core.blocks import Observation
 from matfly_core.reference import ReferenceGains
 from matfly_core.render_effects import Effects
+from matfly_core.io import MARKER
 from matfly_core.sim import Blocks, FlightConfig, fly, write_flight
 from matfly_core.vision import DEFAULT_CASCADE, GroundTruthVision, load_cascade_detector
 
@@ -34,7 +35,7 @@ def short_flight(tmp_path_factory):
 def test_flight_folder_format(short_flight):
     out, res = short_flight
     names = sorted(p.name for p in out.iterdir())
-    assert names == ["log.npz", "onboard.mp4", "replay.html", "summary.json", "trajectory.png"]
+    assert names == [MARKER, "log.npz", "onboard.mp4", "replay.html", "summary.json", "trajectory.png"]
     assert not any(p.name.startswith(".") for p in out.parent.iterdir())  # no temp folder left
     log = np.load(out / "log.npz")
     n = len(log["t"])

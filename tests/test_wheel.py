@@ -83,4 +83,4 @@ def test_a_cascade_flight_from_outside_the_checkout(installed):
     assert summary["vision"] == "cascade" and summary["status"] == "ok"
     assert summary["ended_at_s"] == pytest.approx(1.0)
     assert summary["selector"]["detector"] >= 1            # the shipped cascade found the car
-    assert sorted(p.name for p in out.iterdir()) == ["log.npz", "summary.json", "trajectory.png"]
+    assert sorted(p.name for p in out.iterdir()) == [".matfly-output.json", "log.npz", "summary.json", "trajectory.png"]
