@@ -18,7 +18,7 @@ import pytest
 from matfly_core.blocks import Observation
 from matfly_core.reference import ReferenceGains
 from matfly_core.render_effects import Effects
-from matfly_core.io import MARKER
+from matfly_core.io import MARKER, write_marker
 from matfly_core.sim import Blocks, FlightConfig, fly, write_flight
 from matfly_core.vision import DEFAULT_CASCADE, GroundTruthVision, load_cascade_detector
 
@@ -82,6 +82,7 @@ def test_rerun_replaces_the_folder_and_same_seed_gives_the_same_log(tmp_path):
     cfg = FlightConfig(duration=1.5, **SMALL)
     out = tmp_path / "f"
     out.mkdir()
+    write_marker(out, "fly")                            # an earlier flight's folder: replaced whole
     (out / "stale.txt").write_text("old")
     a = write_flight(cfg, out, video=False, replay=False, plot=False)
     assert not (out / "stale.txt").exists()

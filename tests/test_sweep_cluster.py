@@ -81,7 +81,7 @@ def test_local_cluster_sweep_error_row_resume_and_report(tmp_path):
     assert sorted(r["run_id"] for r in rows) == sorted(ids)               # every run exactly once
     by_id = {r["run_id"]: r for r in rows}
     err = by_id[blocked.run_id]
-    assert err["status"] == "error" and "exists and is not a folder" in err["message"]
+    assert err["status"] == "error" and "is a file" in err["message"]
     assert err["max_tilt_deg"] is None and err["attempts"] == 1
     assert len({r["worker"] for r in rows}) == 2                          # both worker processes flew
     for r in runs:

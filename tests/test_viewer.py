@@ -292,9 +292,11 @@ def test_demo_writes_a_complete_folder_and_replaces_the_old_one(tmp_path):
 
     from matfly_core.cli import main
     from matfly_core.demo import START_POSE, DemoParams, run_demo
+    from matfly_core.io import write_marker
 
     out = tmp_path / "demo"
     out.mkdir()
+    write_marker(out, "demo")                          # an older demo's folder: replaced whole
     (out / "stale.txt").write_text("from an older run")
     summary = run_demo(out, DemoParams(width=96, height=72, frames=6, fps=6))
     names = {p.name for p in out.iterdir()}

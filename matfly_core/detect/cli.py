@@ -159,6 +159,9 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         if c not in CONDITIONS:
             raise ValueError(f"--view-conditions: unknown condition {c!r}; allowed: {', '.join(CONDITIONS)}")
     if args.paper_set:
+        if args.views < 1:
+            raise ValueError(f"--paper-set scores the reality gap on flight-like views: it needs --views >= 1, "
+                             f"got --views {args.views}")
         _dataset(args.paper_set)
         from ..dataset import load_meta
         if load_meta(args.paper_set).get("params", {}).get("variation") != "paper":
@@ -253,8 +256,8 @@ def reality_gap(paper_root, randomized_root, work: Path, n: int, seed: int) -> d
         cascade, rep = train_default_cascade(root)
         path = work / f"gap_{name}.xml"
         save_detector(cascade, "haar", path, rep | {"seconds": time.perf_counter() - t0})
-        s = evaluate_views(DefaultDetector([path]), conditions=("blue", "randomized"), n=max(n, 1), seed=seed,
-                           n_negatives=max(n, 1))
+        s = evaluate_views(DefaultDetector([path]), conditions=("blue", "randomized"), n=n, seed=seed,
+                           n_negatives=n)
         out[name] = {"clean": s["conditions"]["blue"]["hit_rate"], "randomized": s["conditions"]["randomized"]["hit_rate"],
                      "false_boxes_clean": s["negatives"]["blue"]["false_box_rate"],
                      "false_boxes_noisy": s["negatives"]["blue_noisy"]["false_box_rate"], "scores": s}
