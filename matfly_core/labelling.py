@@ -1078,7 +1078,8 @@ def _cmd_score(args: argparse.Namespace) -> int:
 
 def register_cli(sub) -> None:
     p = sub.add_parser("label", help="auto-label the positives of a dataset (labels_auto.csv)")
-    p.add_argument("dir", help="dataset folder (made by `acquire`)")
+    p.add_argument("dir", help="dataset folder (made by `acquire`); labels_auto*.csv in it are replaced (label's "
+                               "own files), nothing else is touched")
     p.add_argument("--method", default=LabelParams().method, choices=METHODS,
                    help=f"threshold (default {LabelParams().method}; bth is the paper's)")
     p.add_argument("--reuse-previous", action="store_true",
@@ -1086,7 +1087,8 @@ def register_cli(sub) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_label)
     s = sub.add_parser("score-labels", help="miss rate and IoU of the auto labels against the truth")
-    s.add_argument("dir", help="dataset folder")
+    s.add_argument("dir", help="dataset folder; its scores.json (and missing labels_auto*.csv) are written, "
+                               "replacing earlier ones of score-labels; nothing else is touched")
     s.add_argument("--methods", default=",".join(METHODS), help="comma-separated (default all)")
     s.add_argument("--relabel", action="store_true", help="label again even if the CSV exists")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
