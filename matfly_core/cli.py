@@ -1,7 +1,7 @@
 """``python -m matfly_core ...``: the command line of the book.
 
-Each command lives in the module of its idea; that module defines
-``register_cli(subparsers)`` which adds its sub-command(s) and sets ``func``.
+Each command's options are in :mod:`.commands` (light: ``--help`` imports no numpy,
+OpenCV or Dask); its work lives in the module of its idea and is imported when it runs.
 
 What a user sees when something is wrong (README, "When something is wrong"): bad input -
 a bad option, value, file or output place - is one line ``error: ...`` naming it and what
@@ -13,23 +13,8 @@ traceback, and exit code 1.
 from __future__ import annotations
 
 import argparse
-import importlib
 import signal
 import sys
-
-#: modules that contribute sub-commands, in the order ``--help`` lists them
-COMMAND_MODULES = [
-    "matfly_core.demo",
-    "matfly_core.dataset",
-    "matfly_core.labelling",
-    "matfly_core.detect.cli",
-    "matfly_core.detect.views_eval",
-    "matfly_core.flight_cli",
-    "matfly_core.sweep.cli",
-    "matfly_core.benchmarks",
-    "matfly_core.teaching.cli",
-]
-
 
 class OneLineParser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line, ``error: ...``, naming the command's
@@ -69,17 +54,11 @@ def int_list(text: str, option: str) -> list[int]:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The parser of every sub-command (:mod:`.commands`: no heavy module is imported)."""
+    from .commands import register_all
     parser = OneLineParser(prog="python -m matfly_core",
                            description="matfly: a drone that finds, tracks and follows a car.")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for name in COMMAND_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as exc:
-            if exc.name is not None and name.startswith(exc.name):
-                continue  # that chapter's module is not written yet
-            raise
-        module.register_cli(sub)
+    register_all(parser.add_subparsers(dest="command", metavar="COMMAND"))
     return parser
 
 

@@ -84,7 +84,7 @@ from .workers import worker_pool
 __all__ = [
     "AcquireParams", "hemisphere_grid", "hemisphere_eyes", "car_sphere", "positive_camera",
     "positive_cameras", "negative_camera", "frustum_may_contain_sphere", "acquire",
-    "load_meta", "read_truth", "register_cli", "DATASET_FORMAT", "VARIATIONS", "frame_conditions",
+    "load_meta", "read_truth", "DATASET_FORMAT", "VARIATIONS", "frame_conditions",
 ]
 
 DATASET_FORMAT = "matfly-dataset/2"
@@ -791,29 +791,3 @@ def _cmd_acquire(args: argparse.Namespace) -> int:
     print(f"dataset in {args.out}: {c['positives']} positives + {c['negatives']} negatives "
           f"({params.width}x{params.height}) in {dt:.1f} s ({n / max(dt, 1e-9):.1f} frames/s)")
     return 0
-
-
-def register_cli(sub) -> None:
-    from .cli import int_at_least
-    p = sub.add_parser("acquire", help="render the training dataset (positives on the hemisphere, negatives)")
-    d = AcquireParams()
-    p.add_argument("--out", required=True,
-                   help="output folder: new, empty, or a dataset (the same parameters: resumed or kept; other "
-                        "parameters: refused, --force replaces it); a folder of other files is refused (--force "
-                        "writes the dataset beside them); never the current folder or one above it")
-    p.add_argument("--alpha-steps", type=int, default=d.alpha_steps, help="samples of alpha in [0, 2 pi] (101)")
-    p.add_argument("--beta-steps", type=int, default=d.beta_steps, help="samples of beta in [0, pi/2] (26)")
-    p.add_argument("--radius", type=float, default=d.radius, help="hemisphere radius, m (15)")
-    p.add_argument("--negatives-ratio", type=int, default=d.negatives_ratio, help="negatives per positive (4)")
-    p.add_argument("--width", type=int, default=d.width, help="image width, px (400)")
-    p.add_argument("--height", type=int, default=d.height, help="image height, px (300)")
-    p.add_argument("--fov", type=float, default=d.fov_deg, help="field of view across the short side, deg (45)")
-    p.add_argument("--seed", type=int, default=d.seed, help="seed of the world and the negatives (0)")
-    p.add_argument("--variation", default=d.variation, choices=list(VARIATIONS),
-                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects) "
-                        "or paper (one blue sedan, clean frames)")
-    p.add_argument("--workers", type=int_at_least(1), default=None, help="processes, >= 1 (default: all cores)")
-    p.add_argument("--force", action="store_true",
-                   help="replace a different dataset in --out (it stays until the new one is complete)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=_cmd_acquire)

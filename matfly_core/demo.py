@@ -33,7 +33,7 @@ from .camera import Camera, CameraMount
 from .frames import pose_from_xyz_euler
 from .io import check_output_dir, staged_dir
 
-__all__ = ["DemoParams", "run_demo", "run_main_job", "register_cli", "colorize_depth", "colorize_ids",
+__all__ = ["DemoParams", "run_demo", "run_main_job", "colorize_depth", "colorize_ids",
            "flyaround_poses", "START_POSE"]
 
 #: the drone's start pose: 15 m behind the car (at the origin), 4 m up, facing +X
@@ -264,27 +264,3 @@ def _cmd(args: argparse.Namespace) -> int:
     print(f"wrote {args.out}/ (flight: summary.json, log.npz, onboard.mp4, replay.html, "
           f"trajectory.png; world preview: world/)")
     return 0
-
-
-def register_cli(subparsers) -> None:
-    """Add the ``demo`` sub-command."""
-    from .cli import int_at_least
-    d = DemoParams()
-    p = subparsers.add_parser("demo", help="the main job, headless: the object-tracking flight and a world preview in runs/demo/",
-                              description=__doc__.split("\n\n")[0])
-    p.add_argument("--out", default="runs/demo",
-                   help="output folder, default runs/demo: replaced whole when it is new, empty or an earlier "
-                        "demo's; a folder of other files is refused (--force replaces it); never the current "
-                        "folder or one above it")
-    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
-    p.add_argument("--width", type=int_at_least(1), default=d.width, help="image width, pixels")
-    p.add_argument("--height", type=int_at_least(1), default=d.height, help="image height, pixels")
-    p.add_argument("--frames", type=int_at_least(1), default=d.frames, help="fly-around frames (one circle)")
-    p.add_argument("--fps", type=float, default=d.fps, help="video / animation frame rate")
-    p.add_argument("--seed", type=int, default=d.seed, help="seed of the world's clutter and the flight")
-    p.add_argument("--vision", choices=("cascade", "ground_truth"), default="cascade",
-                   help="the flight's vision: the shipped cascade + CAMShift (default) or true boxes")
-    p.add_argument("--duration", type=float, default=None, help="flight length, s (default: the scenario's 33 s)")
-    p.add_argument("--preview-only", action="store_true",
-                   help="only the world preview (start view, fly-around, 3D scene), no flight")
-    p.set_defaults(func=_cmd)

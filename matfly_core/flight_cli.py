@@ -19,44 +19,8 @@ from .io import check_output_dir
 from .reference import ReferenceGains
 from .render_effects import Effects
 from .sim import FlightConfig, write_flight
-from .vision import DEFAULT_CASCADE, VISION_MODES
 
-__all__ = ["register_cli", "config_from_args"]
-
-
-def _add_args(p: argparse.ArgumentParser) -> None:
-    from .cli import int_at_least
-    from .scenarios import scenario_names
-    p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(scenario_names())}")
-    p.add_argument("--vision", default="cascade",
-                   help=f"{' | '.join(VISION_MODES)} (default cascade: the shipped cascade + CAMShift, "
-                        "the paper's system; ground_truth: the renderer's true boxes)")
-    p.add_argument("--detector", default=None,
-                   help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE.name})")
-    p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
-    p.add_argument("--seed", type=int, default=0, help="world clutter seed (0)")
-    p.add_argument("--width", type=int_at_least(1), default=400, help="onboard image width, px (400)")
-    p.add_argument("--height", type=int_at_least(1), default=300, help="onboard image height, px (300)")
-    p.add_argument("--gains", default="default", help="reference generator gains: default | paper")
-    p.add_argument("--offset", default=None, help="two_cars: second car offset name (ahead, side, same, ahead_left)")
-    p.add_argument("--car-color", default=None, metavar="R,G,B|NAME",
-                   help="the followed car's body colour, 0-255 each, or white, black, silver, blue, red, yellow "
-                        "(default: the scenario's)")
-    p.add_argument("--car-model", default=None, metavar="FILE",
-                   help="a glTF/GLB/OBJ car drawn as the followed car, scaled to the sedan's 4.70 m "
-                        "(its own colours, or --car-color's body paint); coupe.glb and microcar.glb ship with "
-                        "the library")
-    p.add_argument("--effects", default=None, metavar="KEY=VALUE,...",
-                   help="the onboard camera's effects, fresh noise every frame: noise=SIGMA (grey levels), "
-                        "blur=SIGMA (px), vignetting=0..1, exposure=GAIN, gamma=EXP, jpeg=QUALITY, seed=N")
-    p.add_argument("--out", default=None,
-                   help="output folder (default runs/fly/<scenario>): replaced whole when it is new, empty or an "
-                        "earlier flight's; a folder of other files is refused (--force replaces it); never the "
-                        "current folder, one above it, or one holding --detector / --car-model")
-    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
-    p.add_argument("--no-video", action="store_true", help="skip onboard.mp4")
-    p.add_argument("--no-replay", action="store_true", help="skip replay.html")
-    p.add_argument("--quiet", action="store_true")
+__all__ = ["config_from_args"]
 
 
 def config_from_args(args: argparse.Namespace) -> FlightConfig:
@@ -97,11 +61,3 @@ def _cmd(args: argparse.Namespace) -> int:
     print(json.dumps({k: s.get(k) for k in keys}, default=json_default))
     print(f"wrote {out}/")
     return 0
-
-
-def register_cli(sub) -> None:
-    """Add the ``fly`` sub-command."""
-    p = sub.add_parser("fly", help="the closed loop: fly a scenario, write log, summary, video, replay",
-                       description=__doc__.split("\n\n")[0])
-    _add_args(p)
-    p.set_defaults(func=_cmd)

@@ -45,7 +45,7 @@ __all__ = [
     "multilevel_thresholds", "band_image", "clear_border", "fill_holes", "roi_window", "FOREGROUNDS",
     "decide_foreground", "foreground_mask", "connected_components",
     "label_components_two_pass", "blob_table", "select_blob", "label_image",
-    "iou", "label_dataset", "score_labels", "read_boxes_csv", "register_cli",
+    "iou", "label_dataset", "score_labels", "read_boxes_csv", 
 ]
 
 #: the threshold methods, in the order the chapter compares them
@@ -1074,22 +1074,3 @@ def _cmd_score(args: argparse.Namespace) -> int:
     print(format_scores(scores))
     print(f"written {Path(args.dir) / 'scores.json'}")
     return 0
-
-
-def register_cli(sub) -> None:
-    p = sub.add_parser("label", help="auto-label the positives of a dataset (labels_auto.csv)")
-    p.add_argument("dir", help="dataset folder (made by `acquire`); labels_auto*.csv in it are replaced (label's "
-                               "own files), nothing else is touched")
-    p.add_argument("--method", default=LabelParams().method, choices=METHODS,
-                   help=f"threshold (default {LabelParams().method}; bth is the paper's)")
-    p.add_argument("--reuse-previous", action="store_true",
-                   help="give a failed frame the previous frame's box (MAT-Fly's behaviour)")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=_cmd_label)
-    s = sub.add_parser("score-labels", help="miss rate and IoU of the auto labels against the truth")
-    s.add_argument("dir", help="dataset folder; its scores.json (and missing labels_auto*.csv) are written, "
-                               "replacing earlier ones of score-labels; nothing else is touched")
-    s.add_argument("--methods", default=",".join(METHODS), help="comma-separated (default all)")
-    s.add_argument("--relabel", action="store_true", help="label again even if the CSV exists")
-    s.add_argument("--quiet", action="store_true", help="no progress bar")
-    s.set_defaults(func=_cmd_score)

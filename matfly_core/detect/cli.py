@@ -35,7 +35,7 @@ def _cascade_defaults() -> tuple[tuple[int, int], float]:
     return DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM
 
 
-__all__ = ["register_cli", "parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
+__all__ = ["parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
 
 #: Default detection window (W, H) px: :data:`.cascade.DEFAULT_WINDOW` (why: see there).
 DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM = _cascade_defaults()
@@ -272,75 +272,3 @@ def format_reality_gap(gap: dict) -> str:
         lines.append(f"{name + ' set':17s} {100 * g['clean']:6.1f} %                   {100 * g['randomized']:6.1f} %"
                      f"           {100 * g['false_boxes_clean']:.1f} / {100 * g['false_boxes_noisy']:.1f} %")
     return "\n".join(lines)
-
-
-def _common(p: argparse.ArgumentParser) -> None:
-    from ..cli import int_at_least
-    p.add_argument("--stages", type=int_at_least(1), default=4, help="cascade stages at most (default 4)")
-    p.add_argument("--window", default=DEFAULT_WINDOW_TEXT,
-                   help=f"detection window WxH in pixels (default {DEFAULT_WINDOW_TEXT}: see DEFAULT_WINDOW)")
-    p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
-    p.add_argument("--max-false-alarm", type=float, default=DEFAULT_MAX_FALSE_ALARM,
-                   help=f"per stage; the cascade's budget is this ** stages (default {DEFAULT_MAX_FALSE_ALARM:g})")
-    p.add_argument("--first-stage-false-alarm", type=float, default=None,
-                   help="let stage 0 pass this share (e.g. 0.25: a short stage 0, faster detection) and the "
-                        "later stages share the rest of the budget (default: the even schedule)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--pool", type=int_at_least(1), default=20000, help="Haar/LBP features drawn for training (default 20000)")
-    p.add_argument("--max-pos", type=int_at_least(1), default=2000, help="positives per stage (default 2000)")
-    p.add_argument("--max-neg", type=int_at_least(1), default=4000, help="negative windows per stage (default 4000)")
-    p.add_argument("--min-beta", type=float, default=DEFAULT_MIN_BETA,
-                   help="train only on positives at least this many degrees from the top of the hemisphere "
-                        f"(default {DEFAULT_MIN_BETA:g}; 0 keeps every view)")
-
-
-def register_cli(sub) -> None:
-    from ..cli import int_at_least
-    p = sub.add_parser("train", help="train a Haar/LBP cascade (OpenCV XML) or a HOG detector on a dataset")
-    p.add_argument("dir", help="dataset folder (positives/, negatives/, labels_*.csv)")
-    p.add_argument("--feature", default="haar", help="haar | lbp | hog (default haar)")
-    p.add_argument("--labels", default="truth", choices=["truth", "auto"], help="corrected (truth) or automatic labels")
-    p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
-    p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
-    p.add_argument("--out", required=True,
-                   help="output file (.xml) and its .report.json beside it: an existing file is overwritten only "
-                        "when train wrote it (its .report.json is there; --force overwrites any); never a folder, "
-                        "nor inside the dataset")
-    p.add_argument("--force", action="store_true", help="overwrite --out even when train did not write it")
-    p.add_argument("--recipe", default=None, choices=["default"],
-                   help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
-                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
-                        "but --seed are then not used")
-    p.add_argument("--max-offset", type=float, default=None,
-                   help="train only on views within this many degrees of end-on (behind or in front; default: all)")
-    p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")
-    p.add_argument("--max-weak", type=int_at_least(1), default=100, help="stumps per stage at most (default 100)")
-    _common(p)
-    p.set_defaults(func=_cmd_train)
-    q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")
-    q.add_argument("dir", help="dataset folder")
-    q.add_argument("--test", default=None, help="a separate test dataset folder (default: a held-out split)")
-    q.add_argument("--holdout", type=float, default=0.2, help="share of frames held out (default 0.2)")
-    q.add_argument("--min-beta-eval", type=float, default=60.0, help="flight-like test views: beta >= this (deg)")
-    q.add_argument("--fusion", default=DEFAULT_FUSION, choices=["max", "average", "matfly", "strongest"],
-                   help=f"one box per frame (default {DEFAULT_FUSION}: see DEFAULT_FUSION)")
-    q.add_argument("--runs", default="haar:truth,lbp:truth,hog:truth,haar:auto",
-                   help="detectors to train and score, FEATURE:LABELS[:STAGES] comma-separated "
-                        "(e.g. haar:truth:10 for a 10-stage cascade beside the --stages one)")
-    q.add_argument("--eval-min-size", default=None,
-                   help="test positives: car at least this WxH (default: the window)")
-    q.add_argument("--out", default="runs/compare",
-                   help="folder for the detectors and compare.json (default runs/compare): replaced whole when it "
-                        "is new, empty or an earlier comparison's; a folder of other files is refused (--force "
-                        "replaces it); never the current folder, one above it, or one holding a dataset")
-    q.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
-    q.add_argument("--views", type=int_at_least(0), default=100,
-                   help="also score each detector on this many flight-like views per condition (0: none; 100)")
-    q.add_argument("--views-seed", type=int, default=2, help="seed of the flight-like views (default 2)")
-    q.add_argument("--view-conditions", default="blue,red,yellow,white,black,silver,blue_noisy,coupe_model,randomized",
-                   help="the conditions of the flight-like views (see matfly_core.flight_views.CONDITIONS)")
-    q.add_argument("--paper-set", default=None,
-                   help="a paper-variation dataset: also train the default detector's cascade on it and on DIR and "
-                        "print the reality-gap table (each scored on clean and on randomised views)")
-    _common(q)
-    q.set_defaults(func=_cmd_compare)

@@ -20,7 +20,7 @@ from .detector import fuse_boxes
 from .evaluate import iou
 
 __all__ = ["locator", "score_views", "evaluate_views", "format_view_scores", "evaluate_seeds", "format_seed_scores",
-           "register_cli", "DEFAULT_NEGATIVE_CONDITIONS"]
+           "DEFAULT_NEGATIVE_CONDITIONS"]
 
 #: car-free views are scored clean and through the noisy camera
 DEFAULT_NEGATIVE_CONDITIONS = ("blue", "blue_noisy")
@@ -183,21 +183,3 @@ def _cmd_score(args) -> int:
         atomic_write_text(Path(out) / "view_scores.json", json_text(res, indent=1, default=str))
         print(f"written {Path(out) / 'view_scores.json'}")
     return 0
-
-
-def register_cli(sub) -> None:
-    """``score-detector``: the default detector on flight-like views, per condition and sector."""
-    p = sub.add_parser("score-detector", help="the default detector on flight-like test views: hits per car colour, "
-                                              "body, camera noise and view sector, false boxes on car-free views")
-    p.add_argument("--detector", default=None, help="cascade XML (default: the shipped one)")
-    p.add_argument("--n", type=int, default=200, help="views per condition and seed (default 200)")
-    p.add_argument("--negatives", type=int, default=300, help="car-free views per negative condition and seed (300)")
-    p.add_argument("--seeds", default="2,3,4", help="view seeds, comma-separated (default 2,3,4)")
-    p.add_argument("--conditions", default=",".join(CONDITIONS), help=f"default: all ({', '.join(CONDITIONS)})")
-    p.add_argument("--out", default=None,
-                   help="folder for view_scores.json: new, empty or an earlier score-detector's (its file is "
-                        "replaced); a folder of other files is refused (--force writes beside them); never the "
-                        "current folder or one above it")
-    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
-    p.add_argument("--quiet", action="store_true")
-    p.set_defaults(func=_cmd_score)

@@ -19,10 +19,10 @@ from pathlib import Path
 
 from .grid import Grid, check_resolvable
 from .report import write_report
-from .runner import DEFAULT_MAX_RUNS, check_grid_size, run_sweep
+from .runner import check_grid_size, run_sweep
 from .study import StudyFolder, check_study_folder
 
-__all__ = ["register_cli"]
+__all__: list[str] = []          # the commands themselves: _sweep, _report (matfly_core.commands)
 
 
 def _grid(args: argparse.Namespace) -> Grid:
@@ -67,47 +67,3 @@ def _report(args: argparse.Namespace) -> int:
     path = write_report(args.folder, confidence=args.confidence, method=args.interval)
     print(f"wrote {path} and the plots beside it")
     return 0
-
-
-def register_cli(sub) -> None:
-    """Add the ``sweep`` and ``sweep-report`` sub-commands."""
-    from ..cli import int_at_least
-    p = sub.add_parser("sweep", help="fly a grid of configurations on Dask (resumable): results.csv/.parquet",
-                       description="Fly every configuration of a grid on Dask distributed; a rerun flies only "
-                                   "the runs missing from the results.")
-    p.add_argument("--grid", default=None,
-                   help="the study: \"key=v1,v2 key2=a..b ...\" (keys: FlightConfig fields and scenario "
-                        "parameters; gains = reference_gains; vision, reference, controller also take a block of "
-                        "your own as module:Class or module:Class(key=value,...))")
-    p.add_argument("--spec", default=None, help="the study as a TOML file with a [grid] table")
-    p.add_argument("--out", required=True,
-                   help="the study's folder (study.json, results.csv, results.parquet): new, empty, or this "
-                        "study's (resumed); another study's folder or a folder of other files is refused (give "
-                        "another --out); never the current folder or one above it")
-    p.add_argument("--max-runs", type=int_at_least(1), default=DEFAULT_MAX_RUNS,
-                   help=f"refuse a grid of more combinations than this (default {DEFAULT_MAX_RUNS}: about three "
-                        "hours of 33 s flights on two cores); raise it for a bigger study")
-    p.add_argument("--scheduler", default=None, help="tcp://HOST:PORT of a running Dask scheduler "
-                                                     "(default: a local cluster, one worker per core)")
-    p.add_argument("--workers", type=int, default=None, help="workers of the local cluster (default: one per core)")
-    p.add_argument("--keep-logs", action="store_true", help="keep each run's log.npz and summary.json in "
-                                                            "OUT/runs/<run id>/ (on a cluster: a shared file system)")
-    p.add_argument("--retries", type=int, default=2,
-                   help="reruns of a task that fails outside its flight (default 2)")
-    p.add_argument("--connect-timeout", type=float, default=10.0, help="seconds to reach --scheduler (10)")
-    p.add_argument("--dashboard-port", type=int, default=8787,
-                   help="the local cluster's dashboard port on 127.0.0.1 (8787; 0: any free port)")
-    p.add_argument("--no-dashboard", action="store_true", help="no dashboard for the local cluster")
-    p.add_argument("--dry-run", action="store_true", help="list the runs and how many are done; fly nothing")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=_sweep)
-
-    r = sub.add_parser("sweep-report", help="a study's plots and self-contained report.html",
-                       description="Box plots of each figure and success rates with binomial confidence "
-                                   "intervals against each swept key: DIR/report/.")
-    r.add_argument("folder", help="the study's folder (the sweep's --out); the report goes to FOLDER/report/, "
-                                  "replaced whole when it is new, empty or an earlier report's (anything else "
-                                  "there is refused)")
-    r.add_argument("--interval", default="wilson", help="wilson (default) | clopper-pearson")
-    r.add_argument("--confidence", type=float, default=0.95, help="confidence of the intervals (0.95)")
-    r.set_defaults(func=_report)

@@ -19,8 +19,11 @@ def _positive(text: str) -> float:
     return value
 
 
+#: ``notebooks.CELL_TIMEOUT_S`` (s per cell), here so that ``--help`` imports no notebook machinery
+CELL_TIMEOUT_S = {"test": 300.0, "full": 1200.0}
+
+
 def _limits() -> str:
-    from .notebooks import CELL_TIMEOUT_S
     return ", ".join(f"{v:g} in {k} mode" for k, v in CELL_TIMEOUT_S.items())
 
 
