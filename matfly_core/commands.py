@@ -1,7 +1,7 @@
 """Every sub-command's options, built without importing the work.
 
 ``python -m matfly_core --help`` and every ``COMMAND --help`` read only this module (and
-the light ``benchmarks`` and ``teaching.cli``): a sub-command's ``func`` is a
+the light ``teaching.cli``): a sub-command's ``func`` is a
 :func:`lazy` reference that imports its module (numpy, OpenCV, Dask, ...) only when the
 command runs. The defaults shown here are the library's own (its dataclasses and
 constants); ``tests/test_cli_startup.py`` checks that they are the same values and that
@@ -17,7 +17,7 @@ from .cli import int_at_least
 
 __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_METHODS", "VIEW_CONDITIONS",
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
-           "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS"]
+           "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS", "BENCH_SUITES"]
 
 #: ``demo.DemoParams``'s defaults
 DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
@@ -43,6 +43,8 @@ DEFAULT_MIN_BETA = 45.0
 DEFAULT_FUSION = "strongest"
 #: ``sweep.runner.DEFAULT_MAX_RUNS``
 DEFAULT_MAX_RUNS = 5000
+#: ``benchmarks.SUITES`` (names, in run order)
+BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "sweep", "cli")
 
 
 def lazy(module: str, function: str) -> Callable[[argparse.Namespace], int]:
@@ -291,9 +293,20 @@ def _sweep(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(func=lazy("matfly_core.sweep.cli", "_report"))
 
 
+def _bench(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="speed benchmarks: a table and bench.json")
+    p.add_argument("suites", nargs="*", help=f"suites to run (default all): {', '.join(BENCH_SUITES)}")
+    p.add_argument("--out", default="runs/bench",
+                   help="folder for bench.json (default runs/bench): new, empty or an earlier bench's (its file "
+                        "is replaced); a folder of other files is refused (--force writes beside them); never the "
+                        "current folder or one above it")
+    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
+    p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
+    p.set_defaults(func=lazy("matfly_core.benchmarks", "_cmd"))
+
+
 def register_all(sub: argparse._SubParsersAction) -> None:
     """Add every sub-command, in the order ``--help`` lists them."""
-    from .benchmarks import register_cli as bench
     from .teaching.cli import register_cli as teaching
-    for add in (_demo, _acquire, _labelling, _detectors, _score_detector, _fly, _sweep, bench, teaching):
+    for add in (_demo, _acquire, _labelling, _detectors, _score_detector, _fly, _sweep, _bench, teaching):
         add(sub)

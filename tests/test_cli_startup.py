@@ -38,8 +38,8 @@ def test_help_imports_no_heavy_module():
     heavy = sorted({m.split(".")[0] for m in loaded} & set(HEAVY))
     assert heavy == [], f"--help imported {heavy}"
     ours = sorted(m for m in loaded if m.startswith("matfly_core"))
-    assert set(ours) <= {"matfly_core", "matfly_core.cli", "matfly_core.commands", "matfly_core.io",
-                         "matfly_core.benchmarks", "matfly_core.teaching", "matfly_core.teaching.cli"}, ours
+    assert set(ours) <= {"matfly_core", "matfly_core.cli", "matfly_core.commands", "matfly_core.teaching",
+                         "matfly_core.teaching.cli"}, ours
 
 
 def test_every_command_runs_a_function_that_exists():
@@ -57,6 +57,7 @@ def test_every_command_runs_a_function_that_exists():
 
 def test_the_parser_shows_the_library_defaults():
     from matfly_core import commands as C
+    from matfly_core.benchmarks import SUITES
     from matfly_core.dataset import VARIATIONS, AcquireParams
     from matfly_core.demo import DemoParams
     from matfly_core.detect import cli as detect_cli
@@ -83,3 +84,4 @@ def test_the_parser_shows_the_library_defaults():
     assert C.DEFAULT_MAX_FALSE_ALARM == DEFAULT_MAX_FALSE_ALARM
     assert C.DEFAULT_MAX_RUNS == DEFAULT_MAX_RUNS
     assert teaching_cli.CELL_TIMEOUT_S == CELL_TIMEOUT_S
+    assert C.BENCH_SUITES == tuple(SUITES)

@@ -25,6 +25,7 @@ SUITES = {
     "train": "matfly_core.benchmarks.train_bench",
     "fly": "matfly_core.benchmarks.fly_bench",
     "sweep": "matfly_core.benchmarks.sweep_bench",
+    "cli": "matfly_core.benchmarks.cli_bench",
 }
 
 
@@ -108,15 +109,3 @@ def _cmd(args: argparse.Namespace) -> int:
     atomic_write_text(out / "bench.json", json_text(doc, indent=2))
     print(f"[bench] written {out / 'bench.json'}")
     return 0
-
-
-def register_cli(sub) -> None:
-    p = sub.add_parser("bench", help="speed benchmarks: a table and bench.json")
-    p.add_argument("suites", nargs="*", help=f"suites to run (default all): {', '.join(SUITES)}")
-    p.add_argument("--out", default="runs/bench",
-                   help="folder for bench.json (default runs/bench): new, empty or an earlier bench's (its file "
-                        "is replaced); a folder of other files is refused (--force writes beside them); never the "
-                        "current folder or one above it")
-    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
-    p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
-    p.set_defaults(func=_cmd)
