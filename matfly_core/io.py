@@ -183,8 +183,9 @@ def atomic_write_with(path: str | Path, writer: Callable[[str], object], suffix:
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix if suffix is not None else path.suffix,
-                                   dir=path.parent)
+        _remove_dead_temp_files(path)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.tmp-{os.getpid()}-",
+                                   suffix=suffix if suffix is not None else path.suffix, dir=path.parent)
     except OSError:
         check_writable(path, "file", replace=True)     # the one-line reason, as ValueError
         raise
@@ -226,6 +227,15 @@ def remove_stale_temporaries(out: str | Path) -> list[Path]:
                     p.unlink(missing_ok=True)
                 removed.append(p)
     return removed
+
+
+def _remove_dead_temp_files(path: Path) -> None:
+    """Remove the temporary files of ``path`` (``.NAME.tmp-PID-*``) left by a killed process."""
+    for p in path.parent.glob(f".{path.name}.tmp-*-*"):
+        pid = p.name[len(path.name) + 6:].split("-", 1)[0]
+        if pid.isdigit() and int(pid) != os.getpid() and not _pid_alive(int(pid)) and p.is_file():
+            with contextlib.suppress(OSError):
+                p.unlink()
 
 
 def fresh_tmp_dir(out: str | Path) -> Path:

@@ -288,3 +288,25 @@ def test_scores_json_is_valid_json_when_a_rate_is_undefined(tmp_path):
     text = json_text({"wrong_rate": float("nan"), "n": np.int64(3), "iou": [np.float64("inf"), 0.5]})
     assert json.loads(text) == {"wrong_rate": None, "n": 3, "iou": [None, 0.5]}
     assert "NaN" not in text and "Infinity" not in text
+
+
+def test_a_file_writer_killed_outright_leaves_a_temporary_the_next_write_removes(tmp_path):
+    """A file is written to ``.NAME.tmp-PID-*`` and renamed; a process killed by SIGKILL
+    mid-write leaves that file, and the next write of the same file removes it (its pid is
+    gone); a live process's temporary is left alone."""
+    from matfly_core.io import atomic_write_text
+    proc = subprocess.Popen([sys.executable, "-c",
+                             "import sys, time\n"
+                             "from matfly_core.io import atomic_write_with\n"
+                             "def slow(tmp):\n"
+                             "    open(tmp, 'w').write('half')\n"
+                             "    print('writing', flush=True)\n"
+                             "    time.sleep(60)\n"
+                             "atomic_write_with(sys.argv[1], slow)\n", str(tmp_path / "scores.json")],
+                            stdout=subprocess.PIPE, text=True, env=os.environ | {"PYTHONPATH": str(ROOT)})
+    assert proc.stdout.readline().strip() == "writing"
+    proc.kill()
+    proc.wait(timeout=30)
+    assert len(list(tmp_path.glob(".scores.json.tmp-*"))) == 1
+    atomic_write_text(tmp_path / "scores.json", "{}")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scores.json"]
