@@ -18,6 +18,7 @@ COMMAND_MODULES = [
     "matfly_core.detect.views_eval",
     "matfly_core.flight_cli",
     "matfly_core.sweep.cli",
+    "matfly_core.realdata.cli",
     "matfly_core.benchmarks",
     "matfly_core.teaching.cli",
 ]

@@ -1,0 +1,170 @@
+"""``python -m matfly_core score-real``: detector (and tracker) blocks scored on real material.
+
+Sources (any mix, each repeatable): ``--positives DIR`` / ``--negatives DIR`` (crops, one car
+or none each), ``--images DIR`` (photos with YOLO or VOC labels), ``--video FILE`` (a
+fixed-camera clip; truth from a background model, drawn on a contact sheet). Detectors:
+``--detector SPEC`` (repeatable, :mod:`.detectors`) and ``--cascade FILE``. ``--track NAME``
+scores a tracker on the clip's cars (:mod:`.tracking`). Prints a table; ``--out DIR`` writes
+``score_real.json`` (and the clip's contact sheet) there.
+
+Every input is checked before the first frame is scored; the files are written at the end,
+each atomically, so a run that fails leaves nothing half-written.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any, Callable, Iterator
+
+__all__ = ["register_cli", "score_real", "Source"]
+
+
+class Source:
+    """A named source of samples: ``name``, ``kind`` (crops+, crops-, images, video) and
+    ``samples()`` (a fresh iterator of :class:`.sources.Sample` each call)."""
+
+    def __init__(self, name: str, kind: str, samples: Callable[[], Iterator]) -> None:
+        self.name, self.kind, self.samples = name, kind, samples
+
+
+def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float = 0.4) -> dict:
+    """Every detector on every source: ``{"detectors": {label: {source: figures}}}`` (the
+    figures of :meth:`.scoring.SourceTally.summary`). Each sample is read once and given
+    to every detector."""
+    from .scoring import SourceTally, score_samples
+    out: dict = {"min_iou": min_iou, "sources": {s.name: s.kind for s in sources}, "detectors": {}}
+    tallies = {d: {} for d in detectors}
+    for src in sources:
+        for d in detectors:
+            tallies[d][src.name] = SourceTally(min_iou)
+        for sample in src.samples():
+            for d, block in detectors.items():
+                score_samples(block.detect, [sample], min_iou, tallies[d][src.name])
+    for d in detectors:
+        out["detectors"][d] = {s: t.summary() for s, t in tallies[d].items()}
+    return out
+
+
+def _unique(name: str, taken: set) -> str:
+    base, i = name, 2
+    while name in taken:
+        name, i = f"{base} ({i})", i + 1
+    taken.add(name)
+    return name
+
+
+def build_sources(args: argparse.Namespace) -> tuple[list[Source], list[dict]]:
+    """The sources of the command line, each checked now (folders exist, hold images; the
+    clip decodes; its truth is computed); and the clips' truth for their contact sheets."""
+    from . import sources as S
+    from .clip_truth import BackgroundParams, clip_samples, moving_boxes, parse_roi
+    taken: set = set()
+    out, clips = [], []
+    for kind, dirs, has_car in (("crops+", args.positives, True), ("crops-", args.negatives, False)):
+        for d in dirs or []:
+            S.image_files(d, "positives" if has_car else "negatives")
+            name = _unique(Path(d).name or str(d), taken)
+            out.append(Source(name, kind, lambda d=d, h=has_car: S.read_crops(d, h, args.car_width, args.limit, args.fill)))
+    for d in args.images or []:
+        first = next(S.read_labelled_images(d, args.labels, args.label_format, _classes(args), limit=1))
+        del first
+        name = _unique(Path(d).name or str(d), taken)
+        out.append(Source(name, "images", lambda d=d: S.read_labelled_images(d, args.labels, args.label_format,
+                                                                             _classes(args), args.limit)))
+    roi = parse_roi(args.roi)
+    params = BackgroundParams(method=args.background)
+    for v in args.video or []:
+        truth = moving_boxes(v, params, args.limit)
+        name = _unique(Path(v).name, taken)
+        clips.append({"name": name, "path": v, "truth": truth, "roi": roi})
+        out.append(Source(name, "video", lambda v=v, t=truth: clip_samples(v, t, args.min_car_px, roi, args.every)))
+    if not out:
+        raise ValueError("no real material given: use --positives/--negatives DIR, --images DIR or --video FILE")
+    return out, clips
+
+
+def _classes(args) -> set | None:
+    return None if args.classes is None else {c.strip() for c in args.classes.split(",") if c.strip()}
+
+
+def _cmd_score_real(args: argparse.Namespace) -> int:
+    from ..io import atomic_write_text, check_writable
+    from .clip_truth import contact_sheet
+    from .detectors import detector_by_spec, detector_label
+    from .scoring import format_table
+    if args.limit is not None and args.limit < 1:
+        raise ValueError(f"--limit must be >= 1, got {args.limit}")
+    if not 0.0 < args.min_iou <= 1.0:
+        raise ValueError(f"--min-iou must be in (0, 1], got {args.min_iou}")
+    specs = list(args.detector or []) + [f"cascade:{c}" for c in args.cascade or []]
+    specs = specs or ["default"]
+    detectors = {}
+    for s in specs:
+        detectors[_unique(detector_label(s), set(detectors))] = detector_by_spec(s)
+    if args.track is not None:
+        from .tracking import tracker_by_name
+        tracker_by_name(args.track)            # a bad name fails before any work
+        if not args.video:
+            raise ValueError("--track needs a clip: give --video FILE")
+    if args.out is not None:
+        check_writable(args.out)
+    sources, clips = build_sources(args)
+    results = score_real(detectors, sources, args.min_iou)
+    results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
+                           "background": args.background, "every": args.every, "limit": args.limit,
+                           "detectors": specs}
+    if args.track is not None:
+        from .tracking import score_tracking
+        results["tracking"] = {c["name"]: score_tracking(c["path"], c["truth"], args.track, args.min_car_px,
+                                                          c["roi"]) for c in clips}
+    if not args.quiet:
+        print(format_table(results))
+        if args.track is not None:
+            from .tracking import format_tracking
+            print(format_tracking(results["tracking"]))
+    if args.out is not None:
+        out = Path(args.out)
+        for c in clips:
+            sheet = out / f"truth_{Path(c['path']).stem}.png"
+            contact_sheet(c["path"], c["truth"], sheet, args.min_car_px, c["roi"])
+            results.setdefault("contact_sheets", {})[c["name"]] = str(sheet)
+        atomic_write_text(out / "score_real.json", json.dumps(results, indent=1) + "\n")
+        if not args.quiet:
+            print(f"wrote {out / 'score_real.json'}")
+    return 0
+
+
+def register_cli(sub) -> None:
+    """``score-real``: detector blocks on crops, labelled photos and fixed-camera clips."""
+    from .sources import CROP_CAR_WIDTH_PX
+    p = sub.add_parser("score-real", help="score detector blocks on real material: crops, photos with YOLO/VOC "
+                                          "boxes, a fixed-camera clip (truth from a background model)")
+    p.add_argument("--positives", action="append", metavar="DIR", help="folder of crops, one car each")
+    p.add_argument("--negatives", action="append", metavar="DIR", help="folder of car-free crops")
+    p.add_argument("--images", action="append", metavar="DIR", help="folder of photos with YOLO .txt / VOC .xml labels")
+    p.add_argument("--labels", default=None, metavar="DIR", help="folder of the label files (default: the images')")
+    p.add_argument("--label-format", default="auto", choices=["auto", "yolo", "voc"])
+    p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
+                                                    "(default: every object)")
+    p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
+    p.add_argument("--background", default="mog2", choices=["mog2", "knn"], help="background model of a clip")
+    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1",
+                   help="a clip's region scored (px): cars whose centre is outside are ignored")
+    p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
+    p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
+    p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,
+                   help=f"width a crop is scaled to, px (default {CROP_CAR_WIDTH_PX}: a car 15 m ahead)")
+    p.add_argument("--fill", default="blur", choices=["blur", "flat", "reflect"],
+                   help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
+    p.add_argument("--detector", action="append", metavar="SPEC",
+                   help="default | default-boxes | paper | paper-boxes | cascade:FILE | module:Class "
+                        "(repeatable; default: default)")
+    p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
+    p.add_argument("--track", default=None, metavar="NAME",
+                   help="also score a tracker on the clip's cars (names: see matfly_core.realdata.tracking)")
+    p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
+    p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
+    p.add_argument("--out", default=None, metavar="DIR", help="folder for score_real.json and contact sheets")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=_cmd_score_real)

@@ -1,0 +1,79 @@
+"""Detector blocks by name, for scoring on real material (``score-real --detector``).
+
+=====================  ===============================================================
+``default``            the book's default detector (:func:`matfly_core.detect.default_detector`):
+                       one box per frame, the target selector's first-frame box
+``default-boxes``      its cascade's grouped boxes, every one (no fusion, no refinement):
+                       for frames with many cars
+``paper``              the same detector on the cascade trained on the paper's clean set
+                       (``data/cascades/car_following_paper_400x300.xml``)
+``paper-boxes``        that cascade's grouped boxes, every one
+``cascade:FILE``       any OpenCV cascade XML run by ``cv2.CascadeClassifier`` with
+                       OpenCV's own defaults (scale 1.1, 3 neighbours, 16 px smallest),
+                       every box (``--cascade FILE`` is the same)
+``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
+                       sweep's plug-ins (:mod:`matfly_core.sweep.plugins`)
+=====================  ===============================================================
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
+
+#: the cascade trained on the paper's clean set (package data)
+PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
+#: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes")
+
+
+class GroupedBoxes:
+    """Every grouped box of a :class:`~matfly_core.detect.default.DefaultDetector`'s
+    cascade (``detect_scored``), before the fusion to one box and its refinement."""
+
+    def __init__(self, detector: Any, name: str) -> None:
+        self.detector, self.name = detector, name
+
+    def detect(self, rgb: np.ndarray) -> list:
+        return self.detector.detect_scored(rgb)[0]
+
+
+def detector_label(spec: str) -> str:
+    """The name a detector is reported under: the spec, with a cascade file by its name."""
+    spec = spec.strip()
+    if spec.startswith("cascade:"):
+        return "cascade:" + Path(spec[len("cascade:"):]).name
+    return spec
+
+
+def detector_by_spec(spec: str) -> Any:
+    """The detector block of ``spec`` (see the module doc); ValueError naming what is wrong."""
+    from ..detect.default import default_detector
+    from ..resources import data_file
+    spec = spec.strip()
+    if spec in ("default", "default-boxes"):
+        d = default_detector()
+        return d if spec == "default" else GroupedBoxes(d, spec)
+    if spec in ("paper", "paper-boxes"):
+        d = default_detector(path=data_file(PAPER_DETECTOR_FILE))
+        d.name = "paper"
+        return d if spec == "paper" else GroupedBoxes(d, spec)
+    if spec.startswith("cascade:"):
+        from ..detect.detector import Cv2CascadeDetector
+        path = Path(spec[len("cascade:"):])
+        if not path.is_file():
+            raise ValueError(f"cascade file {str(path)!r} does not exist")
+        try:
+            return Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3, min_size=(16, 16),
+                                      name=detector_label(spec))
+        except Exception as exc:  # noqa: BLE001 - cv2 refuses a file that is not a cascade
+            raise ValueError(f"cascade file {str(path)!r} is not an OpenCV cascade XML: {exc}") from None
+    if ":" in spec:
+        from ..sweep.plugins import BlockSpec
+        parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
+        return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
+    raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, cascade:FILE, "
+                     "or a detector block of your own as module:Class[(key=value,...)]")
