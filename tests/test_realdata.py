@@ -183,3 +183,68 @@ def test_bad_input_exits_2_naming_the_file(tmp_path, capsys, make, args, named):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and named in err[0], err
     assert not out.exists()
+
+
+def _synthetic_clip(path: Path, n: int = 150) -> list[list[tuple]]:
+    """A fixed camera over a textured road: a red and a blue rectangle drive across (the
+    red one enters from the left edge, the blue one later), then the road stays empty (a
+    background model takes whatever covers a pixel often for background: here a car covers
+    one for about 10 of the 150 frames); returns the drawn boxes."""
+    rng = np.random.default_rng(3)
+    road = cv2.GaussianBlur(rng.integers(90, 140, (120, 160, 3), dtype=np.uint8), (5, 5), 0)
+    vw = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"FFV1"), 25, (160, 120))
+    drawn = []
+    for i in range(n):
+        img, boxes = road.copy(), []
+        for (x0, y, w, h, v, colour, start) in ((-30, 30, 30, 20, 3, (220, 30, 30), 0),
+                                                 (-28, 75, 28, 22, 4, (30, 60, 220), 15)):
+            x = x0 + v * (i - start)
+            if i >= start and x + w > 0 and x < 160:
+                cv2.rectangle(img, (x, y), (x + w - 1, y + h - 1), colour, -1)
+                bx0, bx1 = max(x, 0), min(x + w, 160)
+                boxes.append((bx0, y, bx1 - bx0, h))
+        vw.write(cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+        drawn.append(boxes)
+    vw.release()
+    return drawn
+
+
+def test_background_model_finds_the_moving_rectangles(tmp_path):
+    from matfly_core.realdata.clip_truth import moving_boxes
+    from matfly_core.track import iou
+    clip = tmp_path / "clip.avi"
+    drawn = _synthetic_clip(clip)
+    from matfly_core.realdata.clip_truth import BackgroundParams
+    for method in ("mog2",):     # KNN keeps learning at rate 0: see clip_truth's doc
+        found = moving_boxes(clip, BackgroundParams(method=method, min_area_px=60))
+        assert len(found) == len(drawn)
+        whole = [[d for d in ds if d[0] >= 2 and d[0] + d[2] <= 158] for ds in drawn]   # not cut by the edge
+        good = sum(1 for ds, fs in zip(whole, found) for d in ds if any(iou(d, f) >= 0.8 for f in fs))
+        total = sum(len(ds) for ds in whole)
+        assert total > 50 and good >= 0.95 * total, (method, good, total)
+
+
+def test_score_real_clip_with_tracker_and_contact_sheet(tmp_path, plugin, capsys):
+    clip = tmp_path / "clip.avi"
+    drawn = _synthetic_clip(clip)
+    out = tmp_path / "out"
+    assert main(["score-real", "--video", str(clip), "--detector", f"{plugin}:Blind", "--min-car-px", "20",
+                 "--track", "camshift", "--out", str(out)]) == 0
+    res = json.loads((out / "score_real.json").read_text())
+    blind = res["detectors"][f"{plugin}:Blind"]["clip.avi"]
+    inside = sum(1 for ds in drawn for x, y, w, h in ds if x >= 2 and x + w <= 158)
+    assert blind["found"]["k"] == 0 and 0.9 * inside <= blind["found"]["n"] <= inside, (blind["found"], inside)
+    tr = res["tracking"]["clip.avi"]
+    assert tr["cars"] == 2 and tr["frames_on_car"]["rate"] >= 0.9 and tr["identity_switches"] == 0
+    sheet = cv2.imread(res["contact_sheets"]["clip.avi"])
+    assert sheet is not None and sheet.shape[1] == 4 * 160
+    assert "| clip.avi | camshift | 2 |" in capsys.readouterr().out
+
+
+def test_tracker_by_name_names_the_allowed():
+    from matfly_core.realdata.tracking import TRACKERS, tracker_by_name
+    from matfly_core.blocks import check_block
+    for name in TRACKERS:
+        check_block(tracker_by_name(name), "tracker")
+    with pytest.raises(ValueError, match="allowed: camshift"):
+        tracker_by_name("kcf-nope")

@@ -149,8 +149,9 @@ def register_cli(sub) -> None:
                                                     "(default: every object)")
     p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
     p.add_argument("--background", default="mog2", choices=["mog2", "knn"], help="background model of a clip")
-    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1",
-                   help="a clip's region scored (px): cars whose centre is outside are ignored")
+    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1[,...]",
+                   help="a clip's region scored (px; a rectangle's corners or 3+ polygon corners): cars whose "
+                        "centre is outside are ignored")
     p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
     p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
     p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,

@@ -4,7 +4,10 @@ The camera does not move, so whatever differs from the learned background is a m
 object. The model (OpenCV's MOG2 or KNN) is first learned over the whole clip (pass 1: every
 frame, at OpenCV's own learning rate), then frozen (learning rate 0) and applied to every
 frame again (pass 2): a car that stops for a while is still told from the road, and the
-first frames get the same model as the last. Per frame the foreground mask (shadows, which
+first frames get the same model as the last. (OpenCV's KNN model keeps updating its samples
+even at learning rate 0: on a test clip a uniformly painted rectangle faded to its leading
+12 px. MOG2 freezes, and is the default.) A pixel that a car covers for more than about a
+tenth of the clip (a queue, a car that waits) becomes background for either model. Per frame the foreground mask (shadows, which
 both models mark grey, dropped) is opened (specks), closed (a car's windows and its paint
 joined), and each 8-connected blob of at least ``min_area_px`` is a box.
 
@@ -26,7 +29,7 @@ import numpy as np
 from .sources import Sample
 
 __all__ = ["BackgroundParams", "clip_frames", "clip_length", "moving_boxes", "clip_samples", "contact_sheet",
-           "parse_roi"]
+           "parse_roi", "split_truth"]
 
 Box = tuple[int, int, int, int]
 
@@ -34,12 +37,16 @@ Box = tuple[int, int, int, int]
 @dataclass(frozen=True)
 class BackgroundParams:
     """The background model and the blob cleaning. method: "mog2" or "knn"; history:
-    frames the model remembers; min_area_px: smallest blob kept (px^2); open_px / close_px:
+    frames the model remembers; shadow_threshold: a pixel darker than the background by a
+    factor in (this, 1) is the background in shadow, not a car (OpenCV's 0.5 takes a dark
+    car on grey asphalt for a shadow: measured on the traffic camera, half the dark cars
+    were lost); min_area_px: smallest blob kept (px^2); open_px / close_px:
     square kernels of the opening and closing (px); edge_px: a blob this close to the frame
     edge (px) is cut by it."""
 
     method: str = "mog2"
     history: int = 500
+    shadow_threshold: float = 0.75
     min_area_px: int = 120
     open_px: int = 3
     close_px: int = 9
@@ -52,12 +59,17 @@ class BackgroundParams:
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 1:
                 raise ValueError(f"{name} must be a whole number >= 1, got {v!r}")
+        if not 0.0 < self.shadow_threshold < 1.0:
+            raise ValueError(f"shadow_threshold must be in (0, 1), got {self.shadow_threshold!r}")
 
     def model(self):
         import cv2
         if self.method == "mog2":
-            return cv2.createBackgroundSubtractorMOG2(history=self.history, detectShadows=True)
-        return cv2.createBackgroundSubtractorKNN(history=self.history, detectShadows=True)
+            m = cv2.createBackgroundSubtractorMOG2(history=self.history, detectShadows=True)
+        else:
+            m = cv2.createBackgroundSubtractorKNN(history=self.history, detectShadows=True)
+        m.setShadowThreshold(self.shadow_threshold)
+        return m
 
 
 def clip_frames(path: str | Path, limit: Optional[int] = None) -> Iterator[np.ndarray]:
@@ -106,39 +118,49 @@ def moving_boxes(path: str | Path, params: BackgroundParams = BackgroundParams()
     return out
 
 
-def parse_roi(text: Optional[str]) -> Optional[Box]:
-    """``"x0,y0,x1,y1"`` (px) as a box (x, y, w, h), or None for the whole frame."""
+Region = tuple[tuple[int, int], ...]
+
+
+def parse_roi(text: Optional[str]) -> Optional[Region]:
+    """``"x0,y0,x1,y1"`` (a rectangle's corners) or ``"x0,y0,x1,y1,x2,y2,..."`` (a polygon of
+    3 or more corners), px, as the polygon's corners; None for the whole frame."""
     if text is None:
         return None
     try:
-        x0, y0, x1, y1 = (int(v) for v in text.split(","))
+        v = [int(t) for t in text.split(",")]
     except ValueError:
-        raise ValueError(f"region {text!r} is not x0,y0,x1,y1 in whole pixels") from None
-    if x1 <= x0 or y1 <= y0 or min(x0, y0) < 0:
-        raise ValueError(f"region {text!r} is empty or starts left of / above the frame")
-    return (x0, y0, x1 - x0, y1 - y0)
+        raise ValueError(f"region {text!r} is not x0,y0,x1,y1[,x2,y2,...] in whole pixels") from None
+    if len(v) % 2 or len(v) < 4 or min(v) < 0:
+        raise ValueError(f"region {text!r} is not x0,y0,x1,y1 (a rectangle) or 3 or more x,y corners >= 0")
+    if len(v) == 4:
+        x0, y0, x1, y1 = v
+        if x1 <= x0 or y1 <= y0:
+            raise ValueError(f"region {text!r} is an empty rectangle")
+        return ((x0, y0), (x1, y0), (x1, y1), (x0, y1))
+    return tuple(zip(v[0::2], v[1::2]))
 
 
-def _counts(box: Box, size: tuple[int, int], min_car_px: int, roi: Optional[Box], edge_px: int) -> bool:
+def _inside(region: Region, x: float, y: float) -> bool:
+    import cv2
+    return cv2.pointPolygonTest(np.array(region, np.float32).reshape(-1, 1, 2), (float(x), float(y)), False) >= 0
+
+
+def _counts(box: Box, size: tuple[int, int], min_car_px: int, roi: Optional[Region], edge_px: int) -> bool:
     x, y, w, h = box
     W, H = size
     if w < min_car_px or x < edge_px or y < edge_px or x + w > W - edge_px or y + h > H - edge_px:
         return False
-    if roi is not None:
-        cx, cy = x + w / 2, y + h / 2
-        if not (roi[0] <= cx < roi[0] + roi[2] and roi[1] <= cy < roi[1] + roi[3]):
-            return False
-    return True
+    return roi is None or _inside(roi, x + w / 2, y + h / 2)
 
 
-def split_truth(boxes: list[Box], size: tuple[int, int], min_car_px: int, roi: Optional[Box],
+def split_truth(boxes: list[Box], size: tuple[int, int], min_car_px: int, roi: Optional[Region],
                 edge_px: int) -> tuple[list[Box], list[Box]]:
     """(cars that count, blobs ignored) of one frame's moving boxes."""
     cars = [b for b in boxes if _counts(b, size, min_car_px, roi, edge_px)]
     return cars, [b for b in boxes if b not in cars]
 
 
-def clip_samples(path: str | Path, truth: list[list[Box]], min_car_px: int = 24, roi: Optional[Box] = None,
+def clip_samples(path: str | Path, truth: list[list[Box]], min_car_px: int = 24, roi: Optional[Region] = None,
                  every: int = 1, edge_px: int = BackgroundParams.edge_px) -> Iterator[Sample]:
     """The clip's frames (every ``every``-th) as samples with the truth of :func:`moving_boxes`."""
     if isinstance(every, bool) or not isinstance(every, int) or every < 1:
@@ -152,7 +174,7 @@ def clip_samples(path: str | Path, truth: list[list[Box]], min_car_px: int = 24,
 
 
 def contact_sheet(path: str | Path, truth: list[list[Box]], out_png: str | Path, min_car_px: int = 24,
-                  roi: Optional[Box] = None, n: int = 12, cols: int = 4) -> Path:
+                  roi: Optional[Region] = None, n: int = 12, cols: int = 4) -> Path:
     """A PNG of ``n`` frames spread evenly over the clip with the truth drawn: counted cars
     green, ignored blobs yellow, the region scored blue, the frame number top left."""
     import cv2
@@ -168,7 +190,7 @@ def contact_sheet(path: str | Path, truth: list[list[Box]], out_png: str | Path,
         H, W = img.shape[:2]
         cars, ignore = split_truth(truth[i], (W, H), min_car_px, roi, BackgroundParams.edge_px)
         if roi is not None:
-            cv2.rectangle(img, roi[:2], (roi[0] + roi[2] - 1, roi[1] + roi[3] - 1), (60, 120, 255), 1)
+            cv2.polylines(img, [np.array(roi, np.int32).reshape(-1, 1, 2)], True, (60, 120, 255), 1)
         for boxes, colour in ((ignore, (255, 220, 0)), (cars, (0, 255, 0))):
             for x, y, w, h in boxes:
                 cv2.rectangle(img, (x, y), (x + w - 1, y + h - 1), colour, 1)
