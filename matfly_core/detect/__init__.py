@@ -1,0 +1,62 @@
+"""Car detectors: the book's default detector, the cascade and HOG families, their training.
+
+    from matfly_core.detect import default_detector
+    det = default_detector()                 # the shipped Haar cascade, fused and refined
+    box = det.locate(rgb)                    # (x, y, w, h) px, or None: no car
+
+What the package offers here (each imported on first use, so that ``import
+matfly_core.detect.integral`` - or any light submodule - does not pull in the rest):
+
+=========================  =================  ============================================
+name                       from               what
+=========================  =================  ============================================
+``default_detector``       :mod:`.default`    the book's default detector (chapter 04)
+``DefaultDetector``        :mod:`.default`    its class: cascade(s), fusion, refinement
+``DefaultDetectorParams``  :mod:`.default`    how it runs, fuses and refines
+``train_default_cascade``  :mod:`.default`    its cascade's training recipe on a dataset
+``CascadeDetector``        :mod:`.detector`   the numpy sliding-window cascade detector
+``Cv2CascadeDetector``     :mod:`.detector`   ``cv2.CascadeClassifier`` on a cascade XML
+``Detector``               :mod:`.detector`   the interface: ``detect(image) -> boxes``
+``fuse_boxes``             :mod:`.detector`   a frame's boxes to one (max, average, ...)
+``HogDetector``            :mod:`.hog`        HOG + linear SVM
+``train_hog``              :mod:`.hog`        its training
+``Cascade``                :mod:`.model`      a trained cascade (stages of weak trees)
+``train_detector``         :mod:`.training`   the trainer: Haar, LBP or HOG on a dataset
+``load_cascade``           :mod:`.opencv_xml` an OpenCV cascade XML as a :class:`Cascade`
+``save_cascade``           :mod:`.opencv_xml` a :class:`Cascade` as OpenCV XML
+=========================  =================  ============================================
+
+(The scoring of a detector on labelled frames is :func:`matfly_core.detect.evaluate.evaluate`:
+its name is its module's, so the package does not hand it out.)
+"""
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: public name -> the submodule that defines it
+_WHERE = {
+    "default_detector": "default", "DefaultDetector": "default", "DefaultDetectorParams": "default",
+    "train_default_cascade": "default",
+    "CascadeDetector": "detector", "Cv2CascadeDetector": "detector", "Detector": "detector",
+    "fuse_boxes": "detector",
+    "HogDetector": "hog", "train_hog": "hog",
+    "Cascade": "model",
+    "train_detector": "training",
+    "load_cascade": "opencv_xml", "save_cascade": "opencv_xml",
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    """Import the submodule of ``name`` on first use (PEP 562)."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
