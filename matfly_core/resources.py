@@ -9,6 +9,8 @@ wheel alike), so nothing depends on the folder a program runs from::
     models/coupe.glb, microcar.glb            two cars made outside the book's body builder
     models/sedan.glb, quadrotor.glb, cone.glb   the procedural meshes as glTF
     params/scene.json                 the gate table, road figures, lane centres, car size
+    real/udacity_dashcam/             six dashcam photos and a 38-frame clip (MIT, its LICENSE
+                                      beside them) with the book's VOC boxes in labels/
 
 The scripts in the project's ``assets/`` folder rebuild them (``build_cascade.py``,
 ``build_assets.py``).

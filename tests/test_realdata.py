@@ -248,3 +248,27 @@ def test_tracker_by_name_names_the_allowed():
         check_block(tracker_by_name(name), "tracker")
     with pytest.raises(ValueError, match="allowed: camshift"):
         tracker_by_name("kcf-nope")
+
+
+def test_scale_samples_scales_frames_and_boxes():
+    from matfly_core.realdata.sources import scale_samples
+    s = Sample(np.zeros((600, 800, 3), np.uint8), [(100, 100, 200, 100)], "x", [(10, 10, 20, 20)])
+    (t,) = scale_samples(iter([s]), 400)
+    assert t.rgb.shape == (300, 400, 3) and t.cars == [(50, 50, 100, 50)] and t.ignore == [(5, 5, 10, 10)]
+
+
+def test_the_shipped_dashcam_material_and_its_boxes(capsys, tmp_path):
+    """The MIT photos ship with the package, with their licence; every car boxed in the
+    label files (counted in their text) is scored; difficult ones are not."""
+    import re
+    from matfly_core.realdata.shipped import dashcam_clip, dashcam_labels, dashcam_license, dashcam_photos
+    assert "MIT" in dashcam_license().read_text() or "Permission is hereby granted" in dashcam_license().read_text()
+    assert len(list(dashcam_photos().glob("test*.jpg"))) == 6 and dashcam_clip().is_file()
+    texts = [p.read_text() for p in sorted(dashcam_labels().glob("*.xml"))]
+    n_cars = sum(len(re.findall(r"<difficult>0</difficult>", t)) for t in texts)
+    assert len(texts) == 6 and n_cars == 9
+    assert main(["score-real", "--dashcam", "--frame-width", "400", "--detector", "default",
+                 "--out", str(tmp_path), "--quiet"]) == 0
+    res = json.loads((tmp_path / "score_real.json").read_text())
+    s = res["detectors"]["default"]["udacity_dashcam"]
+    assert s["frames"] == 6 and s["found"]["n"] == n_cars

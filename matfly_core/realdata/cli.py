@@ -66,21 +66,26 @@ def build_sources(args: argparse.Namespace) -> tuple[list[Source], list[dict]]:
             S.image_files(d, "positives" if has_car else "negatives")
             name = _unique(Path(d).name or str(d), taken)
             out.append(Source(name, kind, lambda d=d, h=has_car: S.read_crops(d, h, args.car_width, args.limit, args.fill)))
-    for d in args.images or []:
-        first = next(S.read_labelled_images(d, args.labels, args.label_format, _classes(args), limit=1))
-        del first
+    images = [(d, args.labels, args.label_format, _classes(args)) for d in args.images or []]
+    if args.dashcam:
+        from .shipped import dashcam_labels, dashcam_photos
+        images.append((dashcam_photos(), dashcam_labels(), "voc", None))
+    for d, labels, fmt, classes in images:
+        next(S.read_labelled_images(d, labels, fmt, classes, limit=1))     # the first image and label read
         name = _unique(Path(d).name or str(d), taken)
-        out.append(Source(name, "images", lambda d=d: S.read_labelled_images(d, args.labels, args.label_format,
-                                                                             _classes(args), args.limit)))
+        out.append(Source(name, "images", lambda d=d, lb=labels, f=fmt, c=classes: S.scale_samples(
+            S.read_labelled_images(d, lb, f, c, args.limit), args.frame_width)))
     roi = parse_roi(args.roi)
     params = BackgroundParams(method=args.background)
     for v in args.video or []:
         truth = moving_boxes(v, params, args.limit)
         name = _unique(Path(v).name, taken)
         clips.append({"name": name, "path": v, "truth": truth, "roi": roi})
-        out.append(Source(name, "video", lambda v=v, t=truth: clip_samples(v, t, args.min_car_px, roi, args.every)))
+        out.append(Source(name, "video", lambda v=v, t=truth: S.scale_samples(
+            clip_samples(v, t, args.min_car_px, roi, args.every), args.frame_width)))
     if not out:
-        raise ValueError("no real material given: use --positives/--negatives DIR, --images DIR or --video FILE")
+        raise ValueError("no real material given: use --positives/--negatives DIR, --images DIR, --dashcam "
+                         "or --video FILE")
     return out, clips
 
 
@@ -95,6 +100,8 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
     from .scoring import format_table
     if args.limit is not None and args.limit < 1:
         raise ValueError(f"--limit must be >= 1, got {args.limit}")
+    if args.frame_width is not None and not 16 <= args.frame_width <= 4096:
+        raise ValueError(f"--frame-width must be 16..4096 px, got {args.frame_width}")
     if not 0.0 < args.min_iou <= 1.0:
         raise ValueError(f"--min-iou must be in (0, 1], got {args.min_iou}")
     specs = list(args.detector or []) + [f"cascade:{c}" for c in args.cascade or []]
@@ -112,7 +119,7 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
     sources, clips = build_sources(args)
     results = score_real(detectors, sources, args.min_iou)
     results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
-                           "background": args.background, "every": args.every, "limit": args.limit,
+                           "background": args.background, "frame_width": args.frame_width, "every": args.every, "limit": args.limit,
                            "detectors": specs}
     if args.track is not None:
         from .tracking import score_tracking
@@ -147,6 +154,8 @@ def register_cli(sub) -> None:
     p.add_argument("--label-format", default="auto", choices=["auto", "yolo", "voc"])
     p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
                                                     "(default: every object)")
+    p.add_argument("--dashcam", action="store_true",
+                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.realdata.shipped)")
     p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
     p.add_argument("--background", default="mog2", choices=["mog2", "knn"], help="background model of a clip")
     p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1[,...]",
@@ -154,6 +163,9 @@ def register_cli(sub) -> None:
                         "centre is outside are ignored")
     p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
     p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
+    p.add_argument("--frame-width", type=int, default=None,
+                   help="scale photos and clip frames to this width, px, before detection (e.g. 400: the book's "
+                        "camera); the clip's truth is found, and --min-car-px / --roi apply, at its own size")
     p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,
                    help=f"width a crop is scaled to, px (default {CROP_CAR_WIDTH_PX}: a car 15 m ahead)")
     p.add_argument("--fill", default="blur", choices=["blur", "flat", "reflect"],

@@ -11,7 +11,8 @@ Three forms, the common ones of real data:
   edge to edge); a negative has none.
 - **images with boxes** (:func:`read_labelled_images`): photographs with YOLO ``.txt``
   (``class cx cy w h``, fractions of the image) or Pascal VOC ``.xml`` labels, one label
-  file per image (an empty ``.txt`` is an image without cars).
+  file per image (an empty ``.txt`` is an image without cars; a VOC object marked
+  ``difficult`` is ignored, as VOC scores it).
 - **a fixed-camera clip** (:mod:`.clip_truth`): the moving cars found by a background model.
 
 Every reader raises ValueError with one line naming the bad file (missing folder,
@@ -29,7 +30,7 @@ import numpy as np
 from ..io import read_image
 
 __all__ = ["Sample", "CROP_CAR_WIDTH_PX", "FRAME_SIZE", "IMAGE_SUFFIXES", "place_crop", "read_crops",
-           "FILLS", "image_files", "read_yolo", "read_voc", "read_labelled_images", "check_folder"]
+           "FILLS", "scale_samples", "image_files", "read_yolo", "read_voc", "read_labelled_images", "check_folder"]
 
 Box = tuple[int, int, int, int]
 
@@ -132,6 +133,29 @@ def read_crops(folder: str | Path, has_car: bool, car_width_px: int = CROP_CAR_W
         yield Sample(frame, [box] if has_car else [], str(f))
 
 
+def _scale_box(b: Box, f: float) -> Box:
+    x0, y0 = int(round(b[0] * f)), int(round(b[1] * f))
+    return (x0, y0, int(round((b[0] + b[2]) * f)) - x0, int(round((b[1] + b[3]) * f)) - y0)
+
+
+def scale_samples(samples: Iterator[Sample], width_px: Optional[int]) -> Iterator[Sample]:
+    """The samples resized to ``width_px`` wide (aspect kept, area resampling when
+    shrinking), their boxes with them; None: as they are. The book's detectors are built
+    for its 400 x 300 camera: a 1280 px photo scaled to 400 px shows its cars at the size
+    the drone's camera would."""
+    import cv2
+    for s in samples:
+        if width_px is None or s.rgb.shape[1] == width_px:
+            yield s
+            continue
+        H, W = s.rgb.shape[:2]
+        f = width_px / W
+        size = (int(width_px), max(1, int(round(H * f))))
+        rgb = cv2.resize(s.rgb, size, interpolation=cv2.INTER_AREA if f < 1 else cv2.INTER_LINEAR)
+        yield Sample(rgb, [_scale_box(b, f) for b in s.cars], s.name, [_scale_box(b, f) for b in s.ignore],
+                     s.frame_index)
+
+
 def _label_error(path: Path, why: str) -> ValueError:
     return ValueError(f"label file {str(path)!r} does not parse: {why}")
 
@@ -165,9 +189,11 @@ def read_yolo(path: str | Path, image_size: tuple[int, int], classes: Optional[s
     return out
 
 
-def read_voc(path: str | Path, classes: Optional[set] = None) -> list[Box]:
+def read_voc(path: str | Path, classes: Optional[set] = None, difficult: bool = False) -> list[Box]:
     """The boxes (x, y, w, h px) of a Pascal VOC annotation (``object/bndbox`` xmin, ymin,
-    xmax, ymax); ``classes``: the object names kept (None: all)."""
+    xmax, ymax); ``classes``: the object names kept (None: all). ``difficult``: the objects
+    marked ``<difficult>1</difficult>`` instead of the others (VOC's rule: a difficult
+    object is neither a hit nor a miss, and a box on it is not a false one)."""
     path = Path(path)
     try:
         root = ET.parse(path).getroot()
@@ -183,7 +209,8 @@ def read_voc(path: str | Path, classes: Optional[set] = None) -> list[Box]:
             raise _label_error(path, f"object {name!r} has no numeric bndbox xmin/ymin/xmax/ymax") from None
         if x1 <= x0 or y1 <= y0:
             raise _label_error(path, f"object {name!r} has an empty bndbox")
-        if classes is None or name in classes:
+        is_difficult = (obj.findtext("difficult") or "0").strip() == "1"
+        if (classes is None or name in classes) and is_difficult == difficult:
             out.append((x0, y0, x1 - x0, y1 - y0))
     return out
 
@@ -214,5 +241,7 @@ def read_labelled_images(images: str | Path, labels: str | Path | None = None, f
             raise ValueError(f"label file {str(lf)!r} is missing for image {str(f)!r}")
         rgb = read_image(f)
         H, W = rgb.shape[:2]
-        boxes = read_yolo(lf, (W, H), classes) if fmt == "yolo" else read_voc(lf, classes)
-        yield Sample(rgb, boxes, str(f))
+        if fmt == "yolo":
+            yield Sample(rgb, read_yolo(lf, (W, H), classes), str(f))
+        else:
+            yield Sample(rgb, read_voc(lf, classes), str(f), read_voc(lf, classes, difficult=True))

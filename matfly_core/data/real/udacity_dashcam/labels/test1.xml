@@ -1,0 +1,19 @@
+<annotation>
+  <filename>test1.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>815</xmin><ymin>412</ymin><xmax>943</xmax><ymax>492</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>1052</xmin><ymin>405</ymin><xmax>1269</xmax><ymax>503</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>1</difficult>
+    <bndbox><xmin>70</xmin><ymin>440</ymin><xmax>140</xmax><ymax>462</ymax></bndbox>
+  </object>
+</annotation>

@@ -1,0 +1,9 @@
+<annotation>
+  <filename>test2.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>1</difficult>
+    <bndbox><xmin>0</xmin><ymin>400</ymin><xmax>23</xmax><ymax>442</ymax></bndbox>
+  </object>
+</annotation>

@@ -1,0 +1,9 @@
+<annotation>
+  <filename>test3.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>872</xmin><ymin>415</ymin><xmax>960</xmax><ymax>468</ymax></bndbox>
+  </object>
+</annotation>

@@ -1,0 +1,19 @@
+<annotation>
+  <filename>test4.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>813</xmin><ymin>410</ymin><xmax>941</xmax><ymax>495</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>1042</xmin><ymin>403</ymin><xmax>1251</xmax><ymax>501</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>1</difficult>
+    <bndbox><xmin>282</xmin><ymin>430</ymin><xmax>322</xmax><ymax>460</ymax></bndbox>
+  </object>
+</annotation>

@@ -1,0 +1,19 @@
+<annotation>
+  <filename>test5.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>813</xmin><ymin>408</ymin><xmax>938</xmax><ymax>489</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>1085</xmin><ymin>401</ymin><xmax>1280</xmax><ymax>512</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>1</difficult>
+    <bndbox><xmin>328</xmin><ymin>420</ymin><xmax>370</xmax><ymax>442</ymax></bndbox>
+  </object>
+</annotation>

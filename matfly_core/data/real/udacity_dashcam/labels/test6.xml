@@ -1,0 +1,14 @@
+<annotation>
+  <filename>test6.jpg</filename>
+  <size><width>1280</width><height>720</height><depth>3</depth></size>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>811</xmin><ymin>410</ymin><xmax>941</xmax><ymax>498</ymax></bndbox>
+  </object>
+  <object>
+    <name>car</name>
+    <difficult>0</difficult>
+    <bndbox><xmin>1011</xmin><ymin>405</ymin><xmax>1200</xmax><ymax>500</ymax></bndbox>
+  </object>
+</annotation>
