@@ -49,6 +49,7 @@ WRITERS = [
     ["train", "{tmp}", "--out", "{bad}/haar.xml"],
     ["compare-detectors", "{tmp}", "--out", "{bad}"],
     ["bench", "fly", "--out", "{bad}"],
+    ["score-real", "--dashcam", "--out", "{bad}"],
 ]
 
 

@@ -163,6 +163,9 @@ def test_score_real_built_in_detectors_run_on_crops(crops, capsys):
     ("badclip", ["--video", "{t}/clip.avi"], "clip.avi"),
     (None, ["--positives", "{t}", "--detector", "nosuch"], "nosuch"),
     (None, ["--positives", "{t}", "--cascade", "{t}/none.xml"], "none.xml"),
+    (None, ["--dashcam", "--track", "kcf-nope"], "kcf-nope"),
+    (None, ["--dashcam", "--track", "camshift"], "--video"),
+    ("clip", ["--video", "{t}/clip.avi", "--roi", "1,2,3"], "1,2,3"),
 ])
 def test_bad_input_exits_2_naming_the_file(tmp_path, capsys, make, args, named):
     img = np.zeros((40, 60, 3), np.uint8)
@@ -177,6 +180,8 @@ def test_bad_input_exits_2_naming_the_file(tmp_path, capsys, make, args, named):
             (tmp_path / "img" / "a.xml").write_text("<annotation><object>")
     if make == "badclip":
         (tmp_path / "clip.avi").write_bytes(b"\0" * 1000)
+    if make == "clip":
+        _synthetic_clip(tmp_path / "clip.avi", 5)
     out = tmp_path / "out"
     argv = ["score-real"] + [a.format(t=tmp_path) for a in args] + ["--out", str(out)]
     assert main(argv) == 2
