@@ -277,3 +277,13 @@ def test_the_shipped_dashcam_material_and_its_boxes(capsys, tmp_path):
     res = json.loads((tmp_path / "score_real.json").read_text())
     s = res["detectors"]["default"]["udacity_dashcam"]
     assert s["frames"] == 6 and s["found"]["n"] == n_cars
+
+
+def test_same_files_same_bytes(crops, tmp_path):
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"out{k}"
+        assert main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
+                     "--detector", "default", "--out", str(out), "--quiet"]) == 0
+        outs.append((out / "score_real.json").read_bytes())
+    assert outs[0] == outs[1]

@@ -11,11 +11,11 @@ with a box - overall and per car size, each with a binomial interval.
 
 Intervals: Wilson at 95 % (:func:`matfly_core.sweep.binomial.binomial_interval`); each car or
 frame is one trial (the cars of one frame are not independent, so on clips and photos with
-many cars per frame the interval is narrower than the truth).
+many cars per frame the interval is narrower than the truth). No time is recorded: the same
+files give the same figures, byte for byte (speed is the benchmark's business).
 """
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Optional
 
@@ -69,7 +69,6 @@ class SourceTally:
     frames_with_off_box: int = 0
     car_free: int = 0
     car_free_with_box: int = 0
-    seconds: float = 0.0
     misses: list = field(default_factory=list)        # (sample name, car box)
     false_frames: list = field(default_factory=list)  # (sample name, boxes off any car)
     keep: int = 40                                    # misses / false frames kept for pictures
@@ -103,7 +102,6 @@ class SourceTally:
             "boxes_off_car_per_frame": (self.off_boxes / self.frames) if self.frames else None,
             "frames_with_box_off_car": rate(self.frames_with_off_box, self.frames),
             "car_free_with_box": rate(self.car_free_with_box, self.car_free),
-            "ms_per_frame": 1000.0 * self.seconds / self.frames if self.frames else None,
             "misses": [[n, list(b)] for n, b in self.misses],
             "false_frames": [[n, [list(b) for b in bs]] for n, bs in self.false_frames],
         }
@@ -121,10 +119,7 @@ def score_samples(detect: Callable, samples: Iterable[Sample], min_iou: float = 
         raise ValueError(f"min_iou must be in (0, 1], got {min_iou!r}")
     t = tally if tally is not None else SourceTally(min_iou)
     for s in samples:
-        t0 = time.perf_counter()
-        boxes = detect(s.rgb)
-        t.seconds += time.perf_counter() - t0
-        t.add(s, boxes)
+        t.add(s, detect(s.rgb))
     return t
 
 
