@@ -146,11 +146,17 @@ def test_score_real_crops_with_plugins(crops, plugin, tmp_path, capsys):
     assert res["settings"]["fill"] == "blur"
 
 
-def test_score_real_built_in_detectors_run_on_crops(crops, capsys):
+def test_score_real_built_in_detectors_run_on_crops(crops, tmp_path, capsys):
+    """The default pipeline on the paper-set cascade file gives the figures of ``paper``."""
+    from matfly_core.resources import data_file
+    paper_xml = data_file("cascades/car_following_paper_400x300.xml")
     assert main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
-                 "--detector", "default", "--detector", "paper-boxes"]) == 0
+                 "--detector", "default", "--detector", "paper-boxes", "--detector", "paper",
+                 "--detector", f"default:{paper_xml}", "--out", str(tmp_path / "o")]) == 0
     table = capsys.readouterr().out
     assert "| default | pos | all |" in table and "| paper-boxes | neg | all |" in table
+    res = json.loads((tmp_path / "o" / "score_real.json").read_text())["detectors"]
+    assert res[f"default:{paper_xml.name}"] == res["paper"]
 
 
 @pytest.mark.parametrize("make, args, named", [

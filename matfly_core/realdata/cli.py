@@ -171,7 +171,8 @@ def register_cli(sub) -> None:
     p.add_argument("--fill", default="blur", choices=["blur", "flat", "reflect"],
                    help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
     p.add_argument("--detector", action="append", metavar="SPEC",
-                   help="default | default-boxes | paper | paper-boxes | cascade:FILE | module:Class "
+                   help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
+                        "cascade:FILE | module:Class "
                         "(repeatable; default: default)")
     p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
     p.add_argument("--track", default=None, metavar="NAME",

@@ -8,6 +8,9 @@
 ``paper``              the same detector on the cascade trained on the paper's clean set
                        (``data/cascades/car_following_paper_400x300.xml``)
 ``paper-boxes``        that cascade's grouped boxes, every one
+``default:FILE``       the default detector's pipeline (blur, cascade, strongest box,
+                       GrabCut) on another cascade XML: a retrained cascade compared
+                       as the default is (``default-boxes:FILE``: its grouped boxes)
 ``cascade:FILE``       any OpenCV cascade XML run by ``cv2.CascadeClassifier`` with
                        OpenCV's own defaults (scale 1.1, 3 neighbours, 16 px smallest),
                        every box (``--cascade FILE`` is the same)
@@ -44,8 +47,9 @@ class GroupedBoxes:
 def detector_label(spec: str) -> str:
     """The name a detector is reported under: the spec, with a cascade file by its name."""
     spec = spec.strip()
-    if spec.startswith("cascade:"):
-        return "cascade:" + Path(spec[len("cascade:"):]).name
+    for head in ("cascade:", "default:", "default-boxes:"):
+        if spec.startswith(head):
+            return head + Path(spec[len(head):]).name
     return spec
 
 
@@ -61,6 +65,10 @@ def detector_by_spec(spec: str) -> Any:
         d = default_detector(path=data_file(PAPER_DETECTOR_FILE))
         d.name = "paper"
         return d if spec == "paper" else GroupedBoxes(d, spec)
+    for head in ("default:", "default-boxes:"):
+        if spec.startswith(head):
+            d = default_detector(path=Path(spec[len(head):]))
+            return d if head == "default:" else GroupedBoxes(d, detector_label(spec))
     if spec.startswith("cascade:"):
         from ..detect.detector import Cv2CascadeDetector
         path = Path(spec[len("cascade:"):])
@@ -75,5 +83,6 @@ def detector_by_spec(spec: str) -> Any:
         from ..sweep.plugins import BlockSpec
         parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
         return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
-    raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, cascade:FILE, "
+    raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, default:FILE, "
+                     "default-boxes:FILE, cascade:FILE, "
                      "or a detector block of your own as module:Class[(key=value,...)]")
