@@ -61,9 +61,9 @@ def crops(tmp_path):
         c = np.full((64, 64, 3), 120, np.uint8)
         c[10:54, 6:58] = 30 + 10 * i
         c[14:20, 8:16] = c[14:20, 48:56] = (230, 40, 30)
-        _write(tmp_path / "pos" / f"car{i}.png", c)
+        _write(tmp_path / "cars" / f"car{i}.png", c)
     for i in range(5):
-        _write(tmp_path / "neg" / f"road{i}.png", rng.integers(118, 123, (64, 64, 3), dtype=np.uint8))
+        _write(tmp_path / "road" / f"road{i}.png", rng.integers(118, 123, (64, 64, 3), dtype=np.uint8))
     return tmp_path
 
 
@@ -132,17 +132,17 @@ def test_tally_counts_found_off_and_car_free():
 
 def test_score_real_crops_with_plugins(crops, plugin, tmp_path, capsys):
     out = tmp_path / "out"
-    rc = main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
+    rc = main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
                "--detector", f"{plugin}:Truthful", "--detector", f"{plugin}:Blind",
                "--detector", f"{plugin}:Corner(size=12)", "--out", str(out), "--quiet"])
     assert rc == 0
     res = json.loads((out / "score_real.json").read_text())
     d = res["detectors"]
-    assert d[f"{plugin}:Truthful"]["pos"]["found"]["k"] == 6
-    assert d[f"{plugin}:Truthful"]["neg"]["car_free_with_box"]["k"] == 0
-    assert d[f"{plugin}:Blind"]["pos"]["found"]["k"] == 0
+    assert d[f"{plugin}:Truthful"]["cars"]["found"]["k"] == 6
+    assert d[f"{plugin}:Truthful"]["road"]["car_free_with_box"]["k"] == 0
+    assert d[f"{plugin}:Blind"]["cars"]["found"]["k"] == 0
     corner = d[f"{plugin}:Corner(size=12)"]
-    assert corner["pos"]["boxes_off_car_per_frame"] == 1.0 and corner["neg"]["car_free_with_box"]["k"] == 5
+    assert corner["cars"]["boxes_off_car_per_frame"] == 1.0 and corner["road"]["car_free_with_box"]["k"] == 5
     assert res["settings"]["fill"] == "blur"
 
 
@@ -150,11 +150,11 @@ def test_score_real_built_in_detectors_run_on_crops(crops, tmp_path, capsys):
     """The default pipeline on the paper-set cascade file gives the figures of ``paper``."""
     from matfly_core.resources import data_file
     paper_xml = data_file("cascades/car_following_paper_400x300.xml")
-    assert main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
+    assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
                  "--detector", "default", "--detector", "paper-boxes", "--detector", "paper",
                  "--detector", f"default:{paper_xml}", "--out", str(tmp_path / "o")]) == 0
     table = capsys.readouterr().out
-    assert "| default | pos | all |" in table and "| paper-boxes | neg | all |" in table
+    assert "| default | cars | all |" in table and "| paper-boxes | road | all |" in table
     res = json.loads((tmp_path / "o" / "score_real.json").read_text())["detectors"]
     assert res[f"default:{paper_xml.name}"] == res["paper"]
 
@@ -261,6 +261,12 @@ def test_tracker_by_name_names_the_allowed():
         tracker_by_name("kcf-nope")
 
 
+def test_a_generic_folder_is_named_with_its_parent(tmp_path):
+    from matfly_core.realdata.cli import source_name
+    assert source_name(tmp_path / "drone_set" / "images") == "drone_set/images"
+    assert source_name(tmp_path / "kitti_crops") == "kitti_crops"
+
+
 def test_scale_samples_scales_frames_and_boxes():
     from matfly_core.realdata.sources import scale_samples
     s = Sample(np.zeros((600, 800, 3), np.uint8), [(100, 100, 200, 100)], "x", [(10, 10, 20, 20)])
@@ -289,7 +295,7 @@ def test_same_files_same_bytes(crops, tmp_path):
     outs = []
     for k in range(2):
         out = tmp_path / f"out{k}"
-        assert main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
+        assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
                      "--detector", "default", "--out", str(out), "--quiet"]) == 0
         outs.append((out / "score_real.json").read_bytes())
     assert outs[0] == outs[1]

@@ -46,6 +46,17 @@ def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float 
     return out
 
 
+#: folder names too common to name a source alone: the parent's name goes in front
+GENERIC_FOLDERS = {"images", "imgs", "pos", "neg", "positives", "negatives", "train", "val", "valid", "test", "data"}
+
+
+def source_name(path: str | Path) -> str:
+    """How a folder or clip is named in the figures: its name, or ``parent/name`` when the
+    name alone says nothing (``drone_set/images``)."""
+    p = Path(path).resolve()
+    return f"{p.parent.name}/{p.name}" if p.name.lower() in GENERIC_FOLDERS else (p.name or str(path))
+
+
 def _unique(name: str, taken: set) -> str:
     base, i = name, 2
     while name in taken:
@@ -64,7 +75,7 @@ def build_sources(args: argparse.Namespace) -> tuple[list[Source], list[dict]]:
     for kind, dirs, has_car in (("crops+", args.positives, True), ("crops-", args.negatives, False)):
         for d in dirs or []:
             S.image_files(d, "positives" if has_car else "negatives")
-            name = _unique(Path(d).name or str(d), taken)
+            name = _unique(source_name(d), taken)
             out.append(Source(name, kind, lambda d=d, h=has_car: S.read_crops(d, h, args.car_width, args.limit, args.fill)))
     images = [(d, args.labels, args.label_format, _classes(args)) for d in args.images or []]
     if args.dashcam:
@@ -72,7 +83,7 @@ def build_sources(args: argparse.Namespace) -> tuple[list[Source], list[dict]]:
         images.append((dashcam_photos(), dashcam_labels(), "voc", None))
     for d, labels, fmt, classes in images:
         next(S.read_labelled_images(d, labels, fmt, classes, limit=1))     # the first image and label read
-        name = _unique(Path(d).name or str(d), taken)
+        name = _unique(source_name(d), taken)
         out.append(Source(name, "images", lambda d=d, lb=labels, f=fmt, c=classes: S.scale_samples(
             S.read_labelled_images(d, lb, f, c, args.limit), args.frame_width)))
     roi = parse_roi(args.roi)
