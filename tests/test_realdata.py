@@ -299,3 +299,14 @@ def test_same_files_same_bytes(crops, tmp_path):
                      "--detector", "default", "--out", str(out), "--quiet"]) == 0
         outs.append((out / "score_real.json").read_bytes())
     assert outs[0] == outs[1]
+
+
+def test_package_names_resolve_and_the_cli_module_stays_light():
+    import importlib
+    import subprocess
+    import matfly_core.realdata as rd
+    for name in rd.__all__:
+        assert getattr(rd, name) is getattr(importlib.import_module(f"matfly_core.realdata.{rd._WHERE[name]}"), name)
+    code = "import sys, matfly_core.realdata.cli; print('cv2' in sys.modules, 'matfly_core.sweep' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "False"]

@@ -9,8 +9,27 @@
 """
 from __future__ import annotations
 
-from .scoring import SIZE_BINS, SourceTally, format_table, score_samples
-from .sources import CROP_CAR_WIDTH_PX, FRAME_SIZE, Sample, place_crop, read_crops, read_labelled_images
+import importlib
+from typing import Any
 
-__all__ = ["Sample", "CROP_CAR_WIDTH_PX", "FRAME_SIZE", "place_crop", "read_crops", "read_labelled_images",
-           "SIZE_BINS", "SourceTally", "score_samples", "format_table"]
+#: public name -> the submodule that defines it (imported on first use, so that the command
+#: line's ``import matfly_core.realdata.cli`` stays light)
+_WHERE = {
+    "Sample": "sources", "CROP_CAR_WIDTH_PX": "sources", "FRAME_SIZE": "sources", "place_crop": "sources",
+    "read_crops": "sources", "read_labelled_images": "sources", "scale_samples": "sources",
+    "SIZE_BINS": "scoring", "SourceTally": "scoring", "score_samples": "scoring", "format_table": "scoring",
+    "moving_boxes": "clip_truth", "contact_sheet": "clip_truth",
+    "detector_by_spec": "detectors", "tracker_by_name": "tracking", "score_tracking": "tracking",
+    "score_real": "cli",
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    """Import the submodule of ``name`` on first use (PEP 562)."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value
