@@ -17,7 +17,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ["demo", "acquire", "label", "score-labels", "train", "compare-detectors", "score-detector", "fly",
-            "sweep", "sweep-report", "bench", "student", "grade", "site"]
+            "sweep", "sweep-report", "score-real", "bench", "student", "grade", "site"]
 #: what a --help must not pull in (each takes 0.1-3 s to import)
 HEAVY = ["numpy", "cv2", "scipy", "trimesh", "matplotlib", "dask", "distributed", "nbformat", "nbconvert",
          "pandas", "pyarrow", "meshcat", "imageio", "tqdm", "jupyter_client"]

@@ -49,6 +49,7 @@ WRITERS = [
     ["train", "{tmp}/dataset", "--out", "{bad}/haar.xml"],
     ["compare-detectors", "{tmp}/dataset", "--out", "{bad}"],
     ["bench", "fly", "--out", "{bad}"],
+    ["score-real", "--dashcam", "--out", "{bad}"],
 ]
 
 
