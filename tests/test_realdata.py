@@ -27,6 +27,8 @@ import numpy as np
 class Truthful:
     """The box a centred crop of width 96 has in a 400 x 300 frame, found from the frame."""
     name = "truthful"
+    def reset(self):
+        pass
     def detect(self, rgb):
         grey = rgb.astype(int).sum(axis=2)
         ys, xs = np.nonzero(np.abs(grey - grey[0, 0]) > 30)
@@ -36,6 +38,8 @@ class Truthful:
 
 class Blind:
     name = "blind"
+    def reset(self):
+        pass
     def detect(self, rgb):
         return []
 
@@ -43,6 +47,8 @@ class Corner:
     name = "corner"
     def __init__(self, size=20):
         self.size = size
+    def reset(self):
+        pass
     def detect(self, rgb):
         return [(0, 0, self.size, self.size)]
 '''
@@ -310,3 +316,17 @@ def test_package_names_resolve_and_the_cli_module_stays_light():
     code = "import sys, matfly_core.realdata.cli; print('cv2' in sys.modules, 'matfly_core.sweep' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert out == ["False", "False"]
+
+
+def test_out_follows_the_output_rule(crops, tmp_path, capsys):
+    """A folder of other files is refused (exit 2, untouched); an earlier score-real's is replaced."""
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "notes.txt").write_text("mine")
+    argv = ["score-real", "--positives", str(crops / "cars"), "--detector", "default", "--quiet"]
+    assert main(argv + ["--out", str(other)]) == 2
+    assert sorted(p.name for p in other.iterdir()) == ["notes.txt"]
+    assert "notes.txt" in capsys.readouterr().err
+    out = tmp_path / "scores"
+    assert main(argv + ["--out", str(out)]) == 0 and main(argv + ["--out", str(out)]) == 0
+    assert (out / "score_real.json").is_file()

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import csv
-import json
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -36,7 +35,7 @@ def _cascade_defaults() -> tuple[tuple[int, int], float]:
     return DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM
 
 
-__all__ = ["register_cli", "parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
+__all__ = ["parse_window", "split_frames", "DEFAULT_WINDOW", "DEFAULT_MIN_BETA", "DEFAULT_FUSION"]
 
 #: Default detection window (W, H) px: :data:`.cascade.DEFAULT_WINDOW` (why: see there).
 DEFAULT_WINDOW, DEFAULT_MAX_FALSE_ALARM = _cascade_defaults()
@@ -85,10 +84,18 @@ def _neg_paths(root: Path) -> list[str]:
     return NegativeImages(root).paths
 
 
+def _own_detector(path: Path) -> bool:
+    """A detector file ``train`` wrote: its ``.report.json`` is beside it."""
+    return Path(path).with_suffix(".report.json").is_file()
+
+
 def _cmd_train(args: argparse.Namespace) -> int:
-    from ..io import check_writable
-    check_writable(args.out, "detector file", replace=True)
+    from ..io import check_output_file
+    check_output_file(args.out, "train", force=args.force, inputs=(args.dir,), what="detector file",
+                      own=_own_detector)
     root = _dataset(args.dir)
+    from .data import read_labels
+    read_labels(root, args.labels)             # a bad labels file fails before minutes of training
     window = parse_window(args.window)
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
@@ -135,7 +142,7 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, check_writable, staged_dir
+    from ..io import atomic_write_text, check_output_dir, json_text, staged_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
@@ -144,13 +151,17 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from .refine import RefinedDetector
     from .views_eval import evaluate_views, format_view_scores
     from ..flight_views import CONDITIONS
-    check_writable(args.out, "comparison folder", replace=True)
+    inputs = (args.dir, args.test, args.paper_set)
+    check_output_dir(args.out, "compare-detectors", force=args.force, inputs=inputs, what="comparison folder")
     root = _dataset(args.dir)
     view_conditions = [c.strip() for c in args.view_conditions.split(",") if c.strip()]
     for c in view_conditions:
         if c not in CONDITIONS:
             raise ValueError(f"--view-conditions: unknown condition {c!r}; allowed: {', '.join(CONDITIONS)}")
     if args.paper_set:
+        if args.views < 1:
+            raise ValueError(f"--paper-set scores the reality gap on flight-like views: it needs --views >= 1, "
+                             f"got --views {args.views}")
         _dataset(args.paper_set)
         from ..dataset import load_meta
         if load_meta(args.paper_set).get("params", {}).get("variation") != "paper":
@@ -181,7 +192,8 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     if not frames:
         raise ValueError("no held-out frames to evaluate on")
     out = Path(args.out)
-    with staged_dir(out) as work:   # put in place of out whole at the end: a rerun never mixes runs
+    # put in place of out whole at the end: a rerun never mixes runs
+    with staged_dir(out, "compare-detectors", force=args.force, inputs=inputs) as work:
         results = []
         for feature, labels, stages in runs:
             t0 = time.perf_counter()
@@ -223,10 +235,10 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         gap = reality_gap(args.paper_set, root, work, args.views, args.views_seed) if args.paper_set else None
         if gap is not None:
             print(format_reality_gap(gap))
-        atomic_write_text(work / "compare.json", json.dumps({"args": vars(args) | {"func": None},
-                                                             "n_frames": len(frames), "results": results,
-                                                             "reality_gap": gap},
-                                                            indent=1, default=str))
+        atomic_write_text(work / "compare.json", json_text({"args": vars(args) | {"func": None},
+                                                            "n_frames": len(frames), "results": results,
+                                                            "reality_gap": gap},
+                                                           indent=1, default=str))
     print(f"[compare] written {out / 'compare.json'}")
     return 0
 
@@ -244,8 +256,8 @@ def reality_gap(paper_root, randomized_root, work: Path, n: int, seed: int) -> d
         cascade, rep = train_default_cascade(root)
         path = work / f"gap_{name}.xml"
         save_detector(cascade, "haar", path, rep | {"seconds": time.perf_counter() - t0})
-        s = evaluate_views(DefaultDetector([path]), conditions=("blue", "randomized"), n=max(n, 1), seed=seed,
-                           n_negatives=max(n, 1))
+        s = evaluate_views(DefaultDetector([path]), conditions=("blue", "randomized"), n=n, seed=seed,
+                           n_negatives=n)
         out[name] = {"clean": s["conditions"]["blue"]["hit_rate"], "randomized": s["conditions"]["randomized"]["hit_rate"],
                      "false_boxes_clean": s["negatives"]["blue"]["false_box_rate"],
                      "false_boxes_noisy": s["negatives"]["blue_noisy"]["false_box_rate"], "scores": s}
@@ -260,65 +272,3 @@ def format_reality_gap(gap: dict) -> str:
         lines.append(f"{name + ' set':17s} {100 * g['clean']:6.1f} %                   {100 * g['randomized']:6.1f} %"
                      f"           {100 * g['false_boxes_clean']:.1f} / {100 * g['false_boxes_noisy']:.1f} %")
     return "\n".join(lines)
-
-
-def _common(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--stages", type=int, default=4, help="cascade stages at most (default 4)")
-    p.add_argument("--window", default=DEFAULT_WINDOW_TEXT,
-                   help=f"detection window WxH in pixels (default {DEFAULT_WINDOW_TEXT}: see DEFAULT_WINDOW)")
-    p.add_argument("--min-hit-rate", type=float, default=0.995, help="per stage (default 0.995)")
-    p.add_argument("--max-false-alarm", type=float, default=DEFAULT_MAX_FALSE_ALARM,
-                   help=f"per stage; the cascade's budget is this ** stages (default {DEFAULT_MAX_FALSE_ALARM:g})")
-    p.add_argument("--first-stage-false-alarm", type=float, default=None,
-                   help="let stage 0 pass this share (e.g. 0.25: a short stage 0, faster detection) and the "
-                        "later stages share the rest of the budget (default: the even schedule)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--pool", type=int, default=20000, help="Haar/LBP features drawn for training (default 20000)")
-    p.add_argument("--max-pos", type=int, default=2000, help="positives per stage (default 2000)")
-    p.add_argument("--max-neg", type=int, default=4000, help="negative windows per stage (default 4000)")
-    p.add_argument("--min-beta", type=float, default=DEFAULT_MIN_BETA,
-                   help="train only on positives at least this many degrees from the top of the hemisphere "
-                        f"(default {DEFAULT_MIN_BETA:g}; 0 keeps every view)")
-
-
-def register_cli(sub) -> None:
-    p = sub.add_parser("train", help="train a Haar/LBP cascade (OpenCV XML) or a HOG detector on a dataset")
-    p.add_argument("dir", help="dataset folder (positives/, negatives/, labels_*.csv)")
-    p.add_argument("--feature", default="haar", help="haar | lbp | hog (default haar)")
-    p.add_argument("--labels", default="truth", choices=["truth", "auto"], help="corrected (truth) or automatic labels")
-    p.add_argument("--fit", default="pad", choices=["pad", "stretch"], help="box to window: pad to aspect or stretch")
-    p.add_argument("--boost", default="GAB", choices=["GAB", "DAB"], help="Gentle or Discrete AdaBoost")
-    p.add_argument("--out", required=True, help="output file (.xml)")
-    p.add_argument("--recipe", default=None, choices=["default"],
-                   help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
-                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
-                        "but --seed are then not used")
-    p.add_argument("--max-offset", type=float, default=None,
-                   help="train only on views within this many degrees of end-on (behind or in front; default: all)")
-    p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")
-    p.add_argument("--max-weak", type=int, default=100, help="stumps per stage at most (default 100)")
-    _common(p)
-    p.set_defaults(func=_cmd_train)
-    q = sub.add_parser("compare-detectors", help="Haar vs LBP vs HOG (and auto labels) on held-out frames")
-    q.add_argument("dir", help="dataset folder")
-    q.add_argument("--test", default=None, help="a separate test dataset folder (default: a held-out split)")
-    q.add_argument("--holdout", type=float, default=0.2, help="share of frames held out (default 0.2)")
-    q.add_argument("--min-beta-eval", type=float, default=60.0, help="flight-like test views: beta >= this (deg)")
-    q.add_argument("--fusion", default=DEFAULT_FUSION, choices=["max", "average", "matfly", "strongest"],
-                   help=f"one box per frame (default {DEFAULT_FUSION}: see DEFAULT_FUSION)")
-    q.add_argument("--runs", default="haar:truth,lbp:truth,hog:truth,haar:auto",
-                   help="detectors to train and score, FEATURE:LABELS[:STAGES] comma-separated "
-                        "(e.g. haar:truth:10 for a 10-stage cascade beside the --stages one)")
-    q.add_argument("--eval-min-size", default=None,
-                   help="test positives: car at least this WxH (default: the window)")
-    q.add_argument("--out", default="runs/compare", help="folder for the detectors and compare.json")
-    q.add_argument("--views", type=int, default=100,
-                   help="also score each detector on this many flight-like views per condition (0: none; 100)")
-    q.add_argument("--views-seed", type=int, default=2, help="seed of the flight-like views (default 2)")
-    q.add_argument("--view-conditions", default="blue,red,yellow,white,black,silver,blue_noisy,coupe_model,randomized",
-                   help="the conditions of the flight-like views (see matfly_core.flight_views.CONDITIONS)")
-    q.add_argument("--paper-set", default=None,
-                   help="a paper-variation dataset: also train the default detector's cascade on it and on DIR and "
-                        "print the reality-gap table (each scored on clean and on randomised views)")
-    _common(q)
-    q.set_defaults(func=_cmd_compare)

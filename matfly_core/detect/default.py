@@ -27,6 +27,7 @@ from typing import Optional
 
 import numpy as np
 
+from ..resources import DEFAULT_CASCADE_FILE
 from .detector import Box, Cv2CascadeDetector, fuse_boxes, to_gray
 from .refine import RefineParams, refine_box
 
@@ -38,7 +39,7 @@ __all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", 
            "TRAINING", "following_positives", "train_default_cascade"]
 
 #: the shipped cascade of the default detector (inside the package's data folder)
-DEFAULT_DETECTOR_FILE = "cascades/car_following_400x300.xml"
+DEFAULT_DETECTOR_FILE = DEFAULT_CASCADE_FILE
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,9 @@ class DefaultDetector:
         if fused is None or self.params.refine is None:
             return fused
         return refine_box(rgb, fused, self.params.refine)[0]
+
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
 
     def detect(self, rgb: np.ndarray) -> list[Box]:
         """``[locate(rgb)]``, or ``[]`` when there is no car."""

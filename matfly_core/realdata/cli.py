@@ -7,17 +7,18 @@ fixed-camera clip; truth from a background model, drawn on a contact sheet). Det
 scores a tracker on the clip's cars (:mod:`.tracking`). Prints a table; ``--out DIR`` writes
 ``score_real.json`` (and the clip's contact sheet) there.
 
-Every input is checked before the first frame is scored; the files are written at the end,
-each atomically, so a run that fails leaves nothing half-written.
+The options are in :mod:`matfly_core.commands` (``_score_real``). Every input is checked
+before the first frame is scored; the files are written at the end, each atomically, so a
+run that fails leaves nothing half-written; ``--out`` follows the output rule of
+:mod:`matfly_core.io`.
 """
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
-__all__ = ["register_cli", "score_real", "Source"]
+__all__ = ["score_real", "Source", "source_name"]
 
 
 class Source:
@@ -31,15 +32,20 @@ class Source:
 def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float = 0.4) -> dict:
     """Every detector on every source: ``{"detectors": {label: {source: figures}}}`` (the
     figures of :meth:`.scoring.SourceTally.summary`). Each sample is read once and given
-    to every detector."""
+    to every detector; a detector's ``reset()`` runs before each photo or crop (each is a
+    frame on its own) and once before a clip (a clip is one run)."""
     from .scoring import SourceTally, score_samples
     out: dict = {"min_iou": min_iou, "sources": {s.name: s.kind for s in sources}, "detectors": {}}
     tallies = {d: {} for d in detectors}
     for src in sources:
         for d in detectors:
             tallies[d][src.name] = SourceTally(min_iou)
+        for block in detectors.values():
+            _reset(block)                           # a clip is one run
         for sample in src.samples():
             for d, block in detectors.items():
+                if src.kind != "video":
+                    _reset(block)                   # photos and crops: each frame on its own
                 score_samples(block.detect, [sample], min_iou, tallies[d][src.name])
     for d in detectors:
         out["detectors"][d] = {s: t.summary() for s, t in tallies[d].items()}
@@ -55,6 +61,12 @@ def source_name(path: str | Path) -> str:
     name alone says nothing (``drone_set/images``)."""
     p = Path(path).resolve()
     return f"{p.parent.name}/{p.name}" if p.name.lower() in GENERIC_FOLDERS else (p.name or str(path))
+
+
+def _reset(block: Any) -> None:
+    reset = getattr(block, "reset", None)
+    if callable(reset):
+        reset()
 
 
 def _unique(name: str, taken: set) -> str:
@@ -105,7 +117,7 @@ def _classes(args) -> set | None:
 
 
 def _cmd_score_real(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, check_writable
+    from ..io import atomic_write_text, check_output_dir, json_text, write_marker
     from .clip_truth import contact_sheet
     from .detectors import detector_by_spec, detector_label
     from .scoring import format_table
@@ -126,7 +138,11 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
         if not args.video:
             raise ValueError("--track needs a clip: give --video FILE")
     if args.out is not None:
-        check_writable(args.out)
+        inputs = [*(args.positives or []), *(args.negatives or []), *(args.images or []), args.labels,
+                  *(args.video or []), *(args.cascade or [])]
+        check_output_dir(args.out, "score-real", force=args.force, inputs=inputs, what="scores folder",
+                         adopt=lambda p: (p / "score_real.json").is_file(),
+                         force_option="--force to write beside them")
     sources, clips = build_sources(args)
     results = score_real(detectors, sources, args.min_iou)
     results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
@@ -143,53 +159,13 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
             print(format_tracking(results["tracking"]))
     if args.out is not None:
         out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        write_marker(out, "score-real")
         for c in clips:
             sheet = out / f"truth_{Path(c['path']).stem}.png"
             contact_sheet(c["path"], c["truth"], sheet, args.min_car_px, c["roi"])
             results.setdefault("contact_sheets", {})[c["name"]] = str(sheet)
-        atomic_write_text(out / "score_real.json", json.dumps(results, indent=1) + "\n")
+        atomic_write_text(out / "score_real.json", json_text(results, indent=1) + "\n")
         if not args.quiet:
             print(f"wrote {out / 'score_real.json'}")
     return 0
-
-
-def register_cli(sub) -> None:
-    """``score-real``: detector blocks on crops, labelled photos and fixed-camera clips."""
-    from .sources import CROP_CAR_WIDTH_PX
-    p = sub.add_parser("score-real", help="score detector blocks on real material: crops, photos with YOLO/VOC "
-                                          "boxes, a fixed-camera clip (truth from a background model)")
-    p.add_argument("--positives", action="append", metavar="DIR", help="folder of crops, one car each")
-    p.add_argument("--negatives", action="append", metavar="DIR", help="folder of car-free crops")
-    p.add_argument("--images", action="append", metavar="DIR", help="folder of photos with YOLO .txt / VOC .xml labels")
-    p.add_argument("--labels", default=None, metavar="DIR", help="folder of the label files (default: the images')")
-    p.add_argument("--label-format", default="auto", choices=["auto", "yolo", "voc"])
-    p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
-                                                    "(default: every object)")
-    p.add_argument("--dashcam", action="store_true",
-                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.realdata.shipped)")
-    p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
-    p.add_argument("--background", default="mog2", choices=["mog2", "knn"], help="background model of a clip")
-    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1[,...]",
-                   help="a clip's region scored (px; a rectangle's corners or 3+ polygon corners): cars whose "
-                        "centre is outside are ignored")
-    p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
-    p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
-    p.add_argument("--frame-width", type=int, default=None,
-                   help="scale photos and clip frames to this width, px, before detection (e.g. 400: the book's "
-                        "camera); the clip's truth is found, and --min-car-px / --roi apply, at its own size")
-    p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,
-                   help=f"width a crop is scaled to, px (default {CROP_CAR_WIDTH_PX}: a car 15 m ahead)")
-    p.add_argument("--fill", default="blur", choices=["blur", "flat", "reflect"],
-                   help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
-    p.add_argument("--detector", action="append", metavar="SPEC",
-                   help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
-                        "cascade:FILE | module:Class "
-                        "(repeatable; default: default)")
-    p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
-    p.add_argument("--track", default=None, metavar="NAME",
-                   help="also score a tracker on the clip's cars (names: see matfly_core.realdata.tracking)")
-    p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
-    p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
-    p.add_argument("--out", default=None, metavar="DIR", help="folder for score_real.json and contact sheets")
-    p.add_argument("--quiet", action="store_true")
-    p.set_defaults(func=_cmd_score_real)

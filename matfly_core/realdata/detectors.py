@@ -40,6 +40,9 @@ class GroupedBoxes:
     def __init__(self, detector: Any, name: str) -> None:
         self.detector, self.name = detector, name
 
+    def reset(self) -> None:
+        self.detector.reset()
+
     def detect(self, rgb: np.ndarray) -> list:
         return self.detector.detect_scored(rgb)[0]
 
