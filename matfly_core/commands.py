@@ -17,7 +17,8 @@ from .cli import int_at_least
 
 __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_METHODS", "VIEW_CONDITIONS",
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
-           "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "CROP_CAR_WIDTH_PX", "VARIATIONS", "BENCH_SUITES"]
+           "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS", "BENCH_SUITES",
+           "CROP_CAR_WIDTH_PX", "CROP_FILLS", "BACKGROUND_MODELS", "TRACKER_NAMES"]
 
 #: ``demo.DemoParams``'s defaults
 DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
@@ -41,10 +42,14 @@ DEFAULT_WINDOW_TEXT = "40x24"
 DEFAULT_MAX_FALSE_ALARM = 0.04
 DEFAULT_MIN_BETA = 45.0
 DEFAULT_FUSION = "strongest"
-#: ``realdata.sources.CROP_CAR_WIDTH_PX``
-CROP_CAR_WIDTH_PX = 96
 #: ``sweep.runner.DEFAULT_MAX_RUNS``
 DEFAULT_MAX_RUNS = 5000
+#: ``realdata.sources.CROP_CAR_WIDTH_PX``, ``FILLS``; ``realdata.clip_truth.BackgroundParams().method``;
+#: ``realdata.tracking.TRACKERS`` (names)
+CROP_CAR_WIDTH_PX = 96
+CROP_FILLS = ("blur", "flat", "reflect")
+BACKGROUND_MODELS = ("mog2", "knn")
+TRACKER_NAMES = ("camshift",)
 #: ``benchmarks.SUITES`` (names, in run order)
 BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "sweep", "cli")
 
@@ -211,6 +216,50 @@ def _score_detector(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=lazy("matfly_core.detect.views_eval", "_cmd_score"))
 
 
+def _score_real(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("score-real", help="score detector blocks on real material: crops, photos with YOLO/VOC "
+                                          "boxes, a fixed-camera clip (truth from a background model)")
+    p.add_argument("--positives", action="append", metavar="DIR", help="folder of crops, one car each")
+    p.add_argument("--negatives", action="append", metavar="DIR", help="folder of car-free crops")
+    p.add_argument("--images", action="append", metavar="DIR", help="folder of photos with YOLO .txt / VOC .xml labels")
+    p.add_argument("--labels", default=None, metavar="DIR", help="folder of the label files (default: the images')")
+    p.add_argument("--label-format", default="auto", choices=["auto", "yolo", "voc"])
+    p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
+                                                    "(default: every object)")
+    p.add_argument("--dashcam", action="store_true",
+                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.realdata.shipped)")
+    p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
+    p.add_argument("--background", default=BACKGROUND_MODELS[0], choices=BACKGROUND_MODELS,
+                   help="background model of a clip")
+    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1[,...]",
+                   help="a clip's region scored (px; a rectangle's corners or 3+ polygon corners): cars whose "
+                        "centre is outside are ignored")
+    p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
+    p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
+    p.add_argument("--frame-width", type=int, default=None,
+                   help="scale photos and clip frames to this width, px, before detection (e.g. 400: the book's "
+                        "camera); the clip's truth is found, and --min-car-px / --roi apply, at its own size")
+    p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,
+                   help=f"width a crop is scaled to, px (default {CROP_CAR_WIDTH_PX}: a car 15 m ahead)")
+    p.add_argument("--fill", default=CROP_FILLS[0], choices=CROP_FILLS,
+                   help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
+    p.add_argument("--detector", action="append", metavar="SPEC",
+                   help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
+                        "cascade:FILE | module:Class (repeatable; default: default)")
+    p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
+    p.add_argument("--track", default=None, metavar="NAME",
+                   help=f"also score a tracker on the clip's cars: {', '.join(TRACKER_NAMES)}")
+    p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
+    p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="folder for score_real.json and the clips' contact sheets: new, empty or an earlier "
+                        "score-real's (its files are replaced); a folder of other files is refused (--force "
+                        "writes beside them); never the current folder or one above it")
+    p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=lazy("matfly_core.realdata.cli", "_cmd_score_real"))
+
+
 def _flight_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(SCENARIOS)}")
     p.add_argument("--vision", default="cascade",
@@ -307,53 +356,9 @@ def _bench(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=lazy("matfly_core.benchmarks", "_cmd"))
 
 
-def _score_real(sub: argparse._SubParsersAction) -> None:
-    """``score-real``: detector blocks on crops, labelled photos and fixed-camera clips."""
-    p = sub.add_parser("score-real", help="score detector blocks on real material: crops, photos with YOLO/VOC "
-                                          "boxes, a fixed-camera clip (truth from a background model)")
-    p.add_argument("--positives", action="append", metavar="DIR", help="folder of crops, one car each")
-    p.add_argument("--negatives", action="append", metavar="DIR", help="folder of car-free crops")
-    p.add_argument("--images", action="append", metavar="DIR", help="folder of photos with YOLO .txt / VOC .xml labels")
-    p.add_argument("--labels", default=None, metavar="DIR", help="folder of the label files (default: the images')")
-    p.add_argument("--label-format", default="auto", choices=["auto", "yolo", "voc"])
-    p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
-                                                    "(default: every object)")
-    p.add_argument("--dashcam", action="store_true",
-                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.realdata.shipped)")
-    p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
-    p.add_argument("--background", default="mog2", choices=["mog2", "knn"], help="background model of a clip")
-    p.add_argument("--roi", default=None, metavar="X0,Y0,X1,Y1[,...]",
-                   help="a clip's region scored (px; a rectangle's corners or 3+ polygon corners): cars whose "
-                        "centre is outside are ignored")
-    p.add_argument("--min-car-px", type=int, default=24, help="a clip's cars narrower than this are ignored (24)")
-    p.add_argument("--every", type=int, default=1, help="score every n-th frame of a clip (default 1)")
-    p.add_argument("--frame-width", type=int, default=None,
-                   help="scale photos and clip frames to this width, px, before detection (e.g. 400: the book's "
-                        "camera); the clip's truth is found, and --min-car-px / --roi apply, at its own size")
-    p.add_argument("--car-width", type=int, default=CROP_CAR_WIDTH_PX,
-                   help=f"width a crop is scaled to, px (default {CROP_CAR_WIDTH_PX}: a car 15 m ahead)")
-    p.add_argument("--fill", default="blur", choices=["blur", "flat", "reflect"],
-                   help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
-    p.add_argument("--detector", action="append", metavar="SPEC",
-                   help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
-                        "cascade:FILE | module:Class "
-                        "(repeatable; default: default)")
-    p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
-    p.add_argument("--track", default=None, metavar="NAME",
-                   help="also score a tracker on the clip's cars (names: see matfly_core.realdata.tracking)")
-    p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
-    p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
-    p.add_argument("--out", default=None, metavar="DIR",
-                   help="folder for score_real.json and the clips' contact sheets, replaced whole when it is new, "
-                        "empty or an earlier score-real's; a folder of other files is refused (--force replaces "
-                        "it); never an input, the current folder or one above it")
-    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
-    p.add_argument("--quiet", action="store_true")
-    p.set_defaults(func=lazy("matfly_core.realdata.cli", "_cmd_score_real"))
-
-
 def register_all(sub: argparse._SubParsersAction) -> None:
     """Add every sub-command, in the order ``--help`` lists them."""
     from .teaching.cli import register_cli as teaching
-    for add in (_demo, _acquire, _labelling, _detectors, _score_detector, _fly, _sweep, _score_real, _bench, teaching):
+    for add in (_demo, _acquire, _labelling, _detectors, _score_detector, _score_real, _fly, _sweep, _bench,
+                teaching):
         add(sub)

@@ -16,8 +16,8 @@ from dataclasses import fields
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-COMMANDS = ["demo", "acquire", "label", "score-labels", "train", "compare-detectors", "score-detector", "fly",
-            "sweep", "sweep-report", "score-real", "bench", "student", "grade", "site"]
+COMMANDS = ["demo", "acquire", "label", "score-labels", "train", "compare-detectors", "score-detector", "score-real", "fly",
+            "sweep", "sweep-report", "bench", "student", "grade", "site"]
 #: what a --help must not pull in (each takes 0.1-3 s to import)
 HEAVY = ["numpy", "cv2", "scipy", "trimesh", "matplotlib", "dask", "distributed", "nbformat", "nbconvert",
          "pandas", "pyarrow", "meshcat", "imageio", "tqdm", "jupyter_client"]
@@ -85,3 +85,8 @@ def test_the_parser_shows_the_library_defaults():
     assert C.DEFAULT_MAX_RUNS == DEFAULT_MAX_RUNS
     assert teaching_cli.CELL_TIMEOUT_S == CELL_TIMEOUT_S
     assert C.BENCH_SUITES == tuple(SUITES)
+    from matfly_core.realdata.clip_truth import BackgroundParams
+    from matfly_core.realdata.sources import CROP_CAR_WIDTH_PX, FILLS
+    from matfly_core.realdata.tracking import TRACKERS
+    assert (C.CROP_CAR_WIDTH_PX, C.CROP_FILLS) == (CROP_CAR_WIDTH_PX, FILLS)
+    assert C.BACKGROUND_MODELS[0] == BackgroundParams().method and C.TRACKER_NAMES == tuple(TRACKERS)

@@ -16,7 +16,6 @@ name                       from               what
 ``train_default_cascade``  :mod:`.default`    its cascade's training recipe on a dataset
 ``CascadeDetector``        :mod:`.detector`   the numpy sliding-window cascade detector
 ``Cv2CascadeDetector``     :mod:`.detector`   ``cv2.CascadeClassifier`` on a cascade XML
-``Detector``               :mod:`.detector`   the interface: ``detect(image) -> boxes``
 ``fuse_boxes``             :mod:`.detector`   a frame's boxes to one (max, average, ...)
 ``HogDetector``            :mod:`.hog`        HOG + linear SVM
 ``train_hog``              :mod:`.hog`        its training
@@ -26,7 +25,7 @@ name                       from               what
 ``save_cascade``           :mod:`.opencv_xml` a :class:`Cascade` as OpenCV XML
 =========================  =================  ============================================
 
-(The scoring of a detector on labelled frames is :func:`matfly_core.detect.evaluate.evaluate`:
+(The interface every detector has is :class:`matfly_core.blocks.DetectorBlock`. The scoring of a detector on labelled frames is :func:`matfly_core.detect.evaluate.evaluate`:
 its name is its module's, so the package does not hand it out.)
 """
 from __future__ import annotations
@@ -38,7 +37,7 @@ from typing import Any
 _WHERE = {
     "default_detector": "default", "DefaultDetector": "default", "DefaultDetectorParams": "default",
     "train_default_cascade": "default",
-    "CascadeDetector": "detector", "Cv2CascadeDetector": "detector", "Detector": "detector",
+    "CascadeDetector": "detector", "Cv2CascadeDetector": "detector",
     "fuse_boxes": "detector",
     "HogDetector": "hog", "train_hog": "hog",
     "Cascade": "model",

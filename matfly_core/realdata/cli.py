@@ -7,17 +7,18 @@ fixed-camera clip; truth from a background model, drawn on a contact sheet). Det
 scores a tracker on the clip's cars (:mod:`.tracking`). Prints a table; ``--out DIR`` writes
 ``score_real.json`` (and the clip's contact sheet) there.
 
-Every input is checked before the first frame is scored; the files are written at the end,
-each atomically, so a run that fails leaves nothing half-written.
+The options are in :mod:`matfly_core.commands` (``_score_real``). Every input is checked
+before the first frame is scored; the files are written at the end, each atomically, so a
+run that fails leaves nothing half-written; ``--out`` follows the output rule of
+:mod:`matfly_core.io`.
 """
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 from typing import Any, Callable, Iterator
 
-__all__ = ["score_real", "Source"]
+__all__ = ["score_real", "Source", "source_name"]
 
 
 class Source:
@@ -31,15 +32,20 @@ class Source:
 def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float = 0.4) -> dict:
     """Every detector on every source: ``{"detectors": {label: {source: figures}}}`` (the
     figures of :meth:`.scoring.SourceTally.summary`). Each sample is read once and given
-    to every detector."""
+    to every detector; a detector's ``reset()`` runs before each photo or crop (each is a
+    frame on its own) and once before a clip (a clip is one run)."""
     from .scoring import SourceTally, score_samples
     out: dict = {"min_iou": min_iou, "sources": {s.name: s.kind for s in sources}, "detectors": {}}
     tallies = {d: {} for d in detectors}
     for src in sources:
         for d in detectors:
             tallies[d][src.name] = SourceTally(min_iou)
+        for block in detectors.values():
+            _reset(block)                           # a clip is one run
         for sample in src.samples():
             for d, block in detectors.items():
+                if src.kind != "video":
+                    _reset(block)                   # photos and crops: each frame on its own
                 score_samples(block.detect, [sample], min_iou, tallies[d][src.name])
     for d in detectors:
         out["detectors"][d] = {s: t.summary() for s, t in tallies[d].items()}
@@ -55,6 +61,12 @@ def source_name(path: str | Path) -> str:
     name alone says nothing (``drone_set/images``)."""
     p = Path(path).resolve()
     return f"{p.parent.name}/{p.name}" if p.name.lower() in GENERIC_FOLDERS else (p.name or str(path))
+
+
+def _reset(block: Any) -> None:
+    reset = getattr(block, "reset", None)
+    if callable(reset):
+        reset()
 
 
 def _unique(name: str, taken: set) -> str:
@@ -105,7 +117,7 @@ def _classes(args) -> set | None:
 
 
 def _cmd_score_real(args: argparse.Namespace) -> int:
-    from ..io import check_output_dir, staged_dir
+    from ..io import atomic_write_text, check_output_dir, json_text, write_marker
     from .clip_truth import contact_sheet
     from .detectors import detector_by_spec, detector_label
     from .scoring import format_table
@@ -125,10 +137,12 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
         tracker_by_name(args.track)            # a bad name fails before any work
         if not args.video:
             raise ValueError("--track needs a clip: give --video FILE")
-    inputs = [*(args.positives or []), *(args.negatives or []), *(args.images or []), *(args.video or []),
-              args.labels, *(args.cascade or [])]
     if args.out is not None:
-        check_output_dir(args.out, "score-real", force=args.force, inputs=inputs)
+        inputs = [*(args.positives or []), *(args.negatives or []), *(args.images or []), args.labels,
+                  *(args.video or []), *(args.cascade or [])]
+        check_output_dir(args.out, "score-real", force=args.force, inputs=inputs, what="scores folder",
+                         adopt=lambda p: (p / "score_real.json").is_file(),
+                         force_option="--force to write beside them")
     sources, clips = build_sources(args)
     results = score_real(detectors, sources, args.min_iou)
     results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
@@ -145,14 +159,13 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
             print(format_tracking(results["tracking"]))
     if args.out is not None:
         out = Path(args.out)
-        with staged_dir(out, "score-real", force=args.force, inputs=inputs) as tmp:
-            for c in clips:
-                name = f"truth_{Path(c['path']).stem}.png"
-                contact_sheet(c["path"], c["truth"], tmp / name, args.min_car_px, c["roi"])
-                results.setdefault("contact_sheets", {})[c["name"]] = str(out / name)
-            (tmp / "score_real.json").write_text(json.dumps(results, indent=1, allow_nan=False) + "\n")
+        out.mkdir(parents=True, exist_ok=True)
+        write_marker(out, "score-real")
+        for c in clips:
+            sheet = out / f"truth_{Path(c['path']).stem}.png"
+            contact_sheet(c["path"], c["truth"], sheet, args.min_car_px, c["roi"])
+            results.setdefault("contact_sheets", {})[c["name"]] = str(sheet)
+        atomic_write_text(out / "score_real.json", json_text(results, indent=1) + "\n")
         if not args.quiet:
             print(f"wrote {out / 'score_real.json'}")
     return 0
-
-
