@@ -4,6 +4,7 @@
     python -m matfly_core fly --vision ground_truth --out runs/gt         # the renderer's true boxes
     python -m matfly_core fly --car-color 240,240,240 --effects noise=6,blur=1 --out runs/white_noisy
     python -m matfly_core fly --car-model my_car.glb --out runs/mine      # any car, scaled to the sedan's length
+    python -m matfly_core fly --record rerun,rosbag --out runs/rec        # + flight.rrd, a ROS 2 bag (MCAP)
 
 The flight is :func:`matfly_core.sim.write_flight` of the scenario's configuration
 (:meth:`matfly_core.sim.FlightConfig.for_scenario`); the folder's files are described in
@@ -51,6 +52,9 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default=None, help="output folder (default runs/fly/<scenario>)")
     p.add_argument("--no-video", action="store_true", help="skip onboard.mp4")
     p.add_argument("--no-replay", action="store_true", help="skip replay.html")
+    p.add_argument("--record", default=None, metavar="FORMAT,...",
+                   help="recordings written while the drone flies: rerun (flight.rrd), rosbag (a ROS 2 bag, "
+                        "MCAP, with foxglove_layout.json); e.g. --record rerun,rosbag")
     p.add_argument("--quiet", action="store_true")
 
 
@@ -75,7 +79,8 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
     return FlightConfig.for_scenario(args.scenario, vision=args.vision, detector=args.detector,
                                      duration=args.duration, seed=args.seed, width=args.width,
                                      height=args.height, reference_gains=gains, scenario_params=sp,
-                                     car_color=color, car_model=args.car_model, effects=effects)
+                                     car_color=color, car_model=args.car_model, effects=effects,
+                                     record=getattr(args, "record", None) or ())
 
 
 def _cmd(args: argparse.Namespace) -> int:

@@ -24,12 +24,13 @@ one at the end. Command line: :mod:`matfly_core.flight_cli` (``python -m matfly_
 """
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import time
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
@@ -39,7 +40,10 @@ from .camera import Camera, CameraMount
 from .control import FlightController, FlightGains, Reference
 from .drone import DragQuadrotor, Quadrotor, body_pose
 from .flight_outputs import BLOCK_NAMES, FlightResult, VideoSink, log_arrays, summarise, write_files
-from .io import staged_dir
+from .io import replace_dir, staged_dir
+from .recordings import open_recorders
+from .recordings.background import close_all
+from .recordings.stream import flight_info, sample_from_loop
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
 from .render_effects import Effects, EffectsRenderer
 from .track import iou as box_iou
@@ -108,7 +112,8 @@ class FlightConfig:
     car_model: a glTF/OBJ file drawn as the followed car, scaled to the sedan's length
     (None: the sedan; a bare file name may name a model shipped in ``data/models``);
     effects: the onboard camera's :class:`~matfly_core.render_effects.Effects` (fresh noise
-    every frame), None for clean frames.
+    every frame), None for clean frames; record: the recordings :func:`write_flight` writes
+    beside the log, a tuple of :data:`matfly_core.recordings.FORMATS` ("rerun", "rosbag").
     """
 
     scenario: str = "object_tracking"
@@ -134,6 +139,7 @@ class FlightConfig:
     car_color: Optional[tuple] = None
     car_model: Optional[str] = None
     effects: Optional[Effects] = None
+    record: tuple = ()
 
     def __post_init__(self) -> None:
         from .scenarios import scenario_names
@@ -186,6 +192,8 @@ class FlightConfig:
             object.__setattr__(self, "car_model", str(self.car_model))
         if self.effects is not None and not isinstance(self.effects, Effects):
             raise ValueError(f"effects must be None or an Effects, got {type(self.effects).__name__}")
+        from .recordings import check_formats
+        object.__setattr__(self, "record", check_formats(self.record))
 
     def with_(self, **changes) -> "FlightConfig":
         return replace(self, **changes)
@@ -303,10 +311,24 @@ def _ground_z(scenario: Any, x: float, y: float, hint: list) -> float:
 
 
 def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
-        on_frame: Any = None, progress: bool = False) -> FlightResult:
+        on_frame: Any = None, progress: bool = False, sinks: Sequence[Any] = ()) -> FlightResult:
     """Fly ``config`` with ``blocks`` (defaults filled in); ``on_frame(k, frame, obs,
     truth_box, ref_out)`` is called after every vision frame (e.g. to record video; its time
-    is not counted in the blocks' timings). Returns the :class:`FlightResult`."""
+    is not counted in the blocks' timings). ``sinks``: recorders (:mod:`matfly_core.recordings`),
+    each called with every frame's :class:`~matfly_core.recordings.stream.FrameSample` and
+    closed when the flight ends, however it ends. Returns the :class:`FlightResult`."""
+    try:
+        result = _fly(config, blocks, on_frame, progress, sinks)
+    except BaseException:
+        with contextlib.suppress(Exception):
+            close_all(sinks)                  # every recording whole up to its last frame
+        raise
+    close_all(sinks)
+    return result
+
+
+def _fly(config: FlightConfig, blocks: Blocks | None, on_frame: Any, progress: bool,
+         sinks: Sequence[Any]) -> FlightResult:
     if not isinstance(config, FlightConfig):
         raise ValueError(f"config must be a FlightConfig, got {type(config).__name__}")
     b = default_blocks(config, blocks)
@@ -345,6 +367,7 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
     no_box = 0
     nan4 = (math.nan,) * 4
     wall0 = time.perf_counter()
+    cmd = None
     for k in range(n_frames + 1):
         t = k * hv
         tm = [0.0] * len(BLOCK_NAMES)
@@ -393,6 +416,11 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
         L["visible_fraction"].append(visible)
         if on_frame is not None:
             on_frame(k, frame, obs, truth, rout)
+        if sinks:
+            sample = sample_from_loop(k, t, s, frame, cam, obs, truth_all, car_names.index(followed), rout,
+                                      carP, cmd, T_wb)
+            for sink in sinks:
+                sink(sample)
         no_box = no_box + 1 if obs.box is None else 0
         if no_box > lost_frames_max:
             status, ended_at = "lost_target", t
@@ -468,17 +496,28 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
                  progress: bool = False) -> FlightResult:
     """Fly and write the flight's folder ``out`` (replaced whole at the end): ``log.npz``,
     ``summary.json``, and unless switched off ``onboard.mp4``, ``replay.html``,
-    ``trajectory.png``. Bad input raises ValueError before anything is flown or written."""
+    ``trajectory.png``; the recordings of ``config.record`` (:mod:`matfly_core.recordings`:
+    ``flight.rrd``, ``rosbag/``, ``foxglove_layout.json``) are written while it flies. Bad
+    input raises ValueError before anything is flown or written. A flight that raises
+    (Ctrl-C, a block's exception, a recording's writer failing) with recordings asked for
+    still leaves the folder, its recordings closed and readable up to the last frame (no
+    log.npz, no summary.json); without recordings nothing is left."""
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise ValueError(f"flight output {str(out)!r} exists and is not a folder")
     b = default_blocks(config, blocks)              # all bad input fails here
     with staged_dir(out) as tmp:
         sink = VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
+        recorders = open_recorders(config.record, tmp, flight_info(config, b)) if config.record else []
         try:
-            res = fly(config, b, on_frame=sink, progress=progress)
-        finally:
+            res = fly(config, b, on_frame=sink, progress=progress, sinks=recorders)
+        except BaseException:
             if sink is not None:
                 sink.close()
+            if recorders:                           # the recordings stay, whole up to the last frame
+                replace_dir(tmp, out)
+            raise
+        if sink is not None:
+            sink.close()
         write_files(res, tmp, video_s=sink.elapsed if sink else 0.0, plot=plot, replay=replay)
     return res
