@@ -14,7 +14,10 @@ Entities (world Z up; timelines ``flight_time`` [s] and ``frame``)::
     /plots/range_m                   the reference generator's range estimate
     /plots/image_error_px            e_u, e_v (the distance vector)
     /plots/reference_position_m, reference_yaw_rad, reference_velocity_m_s    the reference
-    /plots/drone_position_m, /plots/rotor_speeds_rad_s (rotor 1..4)
+    /plots/drone_position_m, drone_velocity_m_s, drone_attitude_rad, drone_rates_rad_s
+                                     the drone's 12-state (float64: the transforms are float32)
+    /plots/rotor_speeds_rad_s        rotor 1..4, commanded
+    /flight/info                     the flight's configuration (JSON text, static)
     /plots/selector_source           0 none, 1 detector, 2 tracker, 3 truth
     /vision/selector                 the selector's decision as a text log
 
@@ -23,13 +26,15 @@ Rerun's own threads batch and write the file; this recorder runs in a
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from .poses import quat_from_matrix
-from .stream import FlightInfo, FrameSample
+from ..flight_outputs import json_default
+from .stream import FlightInfo, FrameSample, info_json
 
 __all__ = ["RerunRecorder", "SOURCE_CODES", "TIMELINE", "APPLICATION_ID"]
 
@@ -42,6 +47,8 @@ BATCH_FRAMES = 20
 #: the plots with several lines, and their names
 SERIES = {"/plots/image_error_px": ("e_u", "e_v"), "/plots/reference_position_m": ("x_r", "y_r", "z_r"),
           "/plots/reference_velocity_m_s": ("vx_r", "vy_r"), "/plots/drone_position_m": ("x", "y", "z"),
+          "/plots/drone_velocity_m_s": ("vx", "vy", "vz"), "/plots/drone_attitude_rad": ("phi", "theta", "psi"),
+          "/plots/drone_rates_rad_s": ("p", "q", "r"),
           "/plots/rotor_speeds_rad_s": ("rotor 1", "rotor 2", "rotor 3", "rotor 4")}
 
 
@@ -94,6 +101,8 @@ class RerunRecorder:
         rec.log("/world/drone/camera", rr.Pinhole(image_from_camera=info.K, resolution=[info.width, info.height],
                                                   camera_xyz=rr.ViewCoordinates.RDF, image_plane_distance=2.0),
                 static=True)
+        rec.log("/flight/info", rr.TextDocument(json.dumps(info_json(info), default=json_default),
+                                                media_type="text/plain"), static=True)
         for entity, names in SERIES.items():
             rec.log(entity, rr.SeriesLines(names=list(names)), static=True)
 
@@ -157,6 +166,9 @@ class RerunRecorder:
             "/plots/reference_yaw_rad": R[:, 3],
             "/plots/reference_velocity_m_s": R[:, 4:6],
             "/plots/drone_position_m": X[:, 0:3],
+            "/plots/drone_velocity_m_s": X[:, 3:6],
+            "/plots/drone_attitude_rad": X[:, 6:9],
+            "/plots/drone_rates_rad_s": X[:, 9:12],
             "/plots/rotor_speeds_rad_s": np.array([s.rotor_speeds for s in S]),
             "/plots/selector_source": np.array([SOURCE_CODES.get(s.source, -1) for s in S], float),
         }

@@ -1,6 +1,7 @@
 """A flight as a ROS 2 bag with MCAP storage (a folder: ``metadata.yaml`` beside the
 ``.mcap``, as ``ros2 bag record -s mcap`` leaves it), written with ``rosbags`` (no ROS
-install), standard message types only, and a Foxglove layout beside it
+install), standard message types only (the flight's configuration as JSON in
+``metadata.yaml``'s custom data, key ``matfly.flight``), and a Foxglove layout beside it
 (:mod:`matfly_core.recordings.foxglove`).
 
 Frames (REP 103 / REP 105): ``map`` = the world (X along the road, Y left, Z up);
@@ -33,6 +34,7 @@ definitions are registered here (:data:`VISION_MSGS`).
 """
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 from typing import Any
@@ -40,7 +42,8 @@ from typing import Any
 import numpy as np
 
 from .poses import quat_from_matrix
-from .stream import FlightInfo, FrameSample
+from ..flight_outputs import json_default
+from .stream import FlightInfo, FrameSample, info_json
 
 __all__ = ["RosbagRecorder", "typestore", "VISION_MSGS", "TOPICS", "MAP", "BASE_LINK", "CAMERA_FRAME"]
 
@@ -158,6 +161,7 @@ class RosbagRecorder:
         self.ts = typestore()
         self.m = _Msgs(self.ts)
         self.writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
+        self.writer.set_custom_data("matfly.flight", json.dumps(info_json(info), default=json_default))
         self.writer.open()
         self.conn = {}
         for topic, msgtype in TOPICS.items():

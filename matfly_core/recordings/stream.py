@@ -16,7 +16,8 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["FrameSample", "FlightInfo", "sample_from_loop", "flight_info", "encode_jpeg", "JPEG_QUALITY"]
+__all__ = ["FrameSample", "FlightInfo", "sample_from_loop", "flight_info", "info_json", "encode_jpeg",
+           "JPEG_QUALITY"]
 
 #: JPEG quality of the onboard image in the recordings (cv2 scale 0-100)
 JPEG_QUALITY = 90
@@ -141,3 +142,10 @@ def flight_info(config: Any, blocks: Any) -> FlightInfo:
                       height=int(blocks.camera.height), K=np.asarray(blocks.camera.K, float),
                       T_body_camera=np.asarray(blocks.mount.T_body_camera, float), vision_dt=float(config.vision_dt),
                       scenario=str(config.scenario), vision=str(config.vision), config=config.as_dict())
+
+
+def info_json(info: FlightInfo) -> dict:
+    """What a recording keeps of ``info`` as plain JSON values (the world apart)."""
+    return {"car_names": list(info.car_names), "followed_car": info.followed_car, "width": info.width,
+            "height": info.height, "K": info.K.tolist(), "T_body_camera": info.T_body_camera.tolist(),
+            "vision_dt": info.vision_dt, "scenario": info.scenario, "vision": info.vision, "config": info.config}
