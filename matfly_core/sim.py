@@ -228,6 +228,8 @@ class FlightConfig:
         d["reference_gains"] = asdict(self.reference_gains)
         d["flight_gains"] = asdict(self.flight_gains)
         d["effects"] = None if self.effects is None else asdict(self.effects)
+        if not self.record:
+            del d["record"]         # a flight without recordings: the dict (and run ids) as before
         return d
 
 

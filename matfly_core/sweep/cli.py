@@ -4,6 +4,7 @@
         vision=cascade,ground_truth gains=default,paper duration=33" --out runs/study
     python -m matfly_core sweep --spec study.toml --out runs/study --scheduler tcp://10.0.0.5:8786
     python -m matfly_core sweep --grid "vision=ground_truth,mine:FlakyLink,mine:FlakyLink(every=2)" --out runs/mine
+    python -m matfly_core sweep --grid "seed=0..3 duration=10" --record rosbag --out runs/bags   # a bag a run
     python -m matfly_core sweep-report runs/study
 
 Bad input - a grid key or value, a block of your own that does not import or lacks a method
@@ -53,7 +54,7 @@ def _sweep(args: argparse.Namespace) -> int:
         outcome = run_sweep(grid, args.out, scheduler=args.scheduler, n_workers=args.workers,
                             keep_logs=args.keep_logs, retries=args.retries, connect_timeout=args.connect_timeout,
                             dashboard_port=None if args.no_dashboard else args.dashboard_port,
-                            progress=not args.quiet)
+                            progress=not args.quiet, record=args.record or ())
     except KeyboardInterrupt:
         print(f"interrupted: the finished flights are in {Path(args.out) / 'results.csv'}; "
               "run the same command again to fly the rest", file=sys.stderr)
@@ -83,6 +84,9 @@ def register_cli(sub) -> None:
     p.add_argument("--workers", type=int, default=None, help="workers of the local cluster (default: one per core)")
     p.add_argument("--keep-logs", action="store_true", help="keep each run's log.npz and summary.json in "
                                                             "OUT/runs/<run id>/ (on a cluster: a shared file system)")
+    p.add_argument("--record", default=None, metavar="FORMAT,...",
+                   help="recordings each run keeps in out/runs/<run id>/ beside its log: rerun, rosbag "
+                        "(e.g. --record rosbag)")
     p.add_argument("--retries", type=int, default=2,
                    help="reruns of a task that fails outside its flight (default 2)")
     p.add_argument("--connect-timeout", type=float, default=10.0, help="seconds to reach --scheduler (10)")

@@ -11,7 +11,8 @@ cascade file it loads (``detector``, or the shipped default: a retrained or upda
 is a new run, so a study resumed after it never mixes the two). Canonical: keys sorted, no spaces, floats in
 Python's shortest round-trip form, tuples as lists, dataclasses as their fields plus their
 class name. So the same configuration has the same id in every process, on every machine and
-in every later run, and any change of any field - a new default included - gives a new id.
+in every later run, and any change of any field - a new default included - gives a new id;
+``record`` (the recordings a run writes: they change no result) is left out.
 """
 from __future__ import annotations
 
@@ -96,7 +97,9 @@ def cascade_sha256(detector: str | os.PathLike | None) -> str:
 def run_id(config: Any, blocks: Mapping[str, str] | None = None) -> str:
     """The run id of a :class:`~matfly_core.sim.FlightConfig` flown with the plug-in
     ``blocks`` (kind -> spec text; None or empty: the book's blocks): 16 hex digits."""
-    doc: dict[str, Any] = {"flight": config.as_dict(), "scenario": resolved_scenario_params(config)}
+    flight = config.as_dict()
+    flight.pop("record", None)              # what the run writes, not what it flies
+    doc: dict[str, Any] = {"flight": flight, "scenario": resolved_scenario_params(config)}
     if config.vision == "cascade" and not (blocks or {}).get("vision"):
         doc["detector_sha256"] = cascade_sha256(config.detector)
     if blocks:

@@ -20,6 +20,7 @@ the Dask dashboard's address is printed.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import logging
 import os
 import re
@@ -148,20 +149,26 @@ def _attempts(client: Any, token: str) -> Counter:
 def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None, n_workers: int | None = None,
               keep_logs: bool = False, retries: int = 2, connect_timeout: float = 10.0,
               dashboard_port: int | None = 8787, progress: bool = True, flush_s: float = 2.0,
-              log: Callable[[str], Any] = print) -> SweepOutcome:
+              log: Callable[[str], Any] = print, record: Any = ()) -> SweepOutcome:
     """Fly every run of ``grid`` (a :class:`Grid` or ``--grid`` text) that is not yet in
     the results of folder ``out``, on Dask; returns the :class:`SweepOutcome`.
 
     keep_logs: each run's ``log.npz`` and ``summary.json`` under ``out/runs/<run id>/``
     (written by the workers: on a cluster ``out`` must be on a file system they share, at
-    the same path). Bad input (grid, folder, scheduler) raises ValueError before anything
+    the same path). record: recordings every run writes there too, beside its log
+    (:data:`matfly_core.recordings.FORMATS`, e.g. ``("rosbag",)``; a run whose configuration
+    has ``record`` keeps its folder as well; the run id leaves recordings out). Bad input (grid, folder, scheduler) raises ValueError before anything
     is written."""
     t_start = time.perf_counter()
     if isinstance(grid, str):
         grid = Grid.parse(grid)
     if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
         raise ValueError(f"retries must be an integer >= 0, got {retries!r}")
+    from ..recordings import check_formats
+    record = check_formats(record)
     runs = grid.runs()
+    if record:
+        runs = [dataclasses.replace(r, config=r.config.with_(record=record)) for r in runs]
     check_resolvable(runs)
     ids = {r.run_id for r in runs}
     folder = StudyFolder(out, grid)
@@ -194,7 +201,8 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
             by_key: dict[str, Any] = {}
             futures = []
             for r in todo:
-                task = FlightTask(r.run_id, r.config, str(runs_dir / r.run_id) if keep_logs else None, token,
+                keep = keep_logs or bool(r.config.record)
+                task = FlightTask(r.run_id, r.config, str(runs_dir / r.run_id) if keep else None, token,
                                   blocks=r.blocks)
                 fut = client.submit(run_flight, task, key=f"matfly-flight-{r.run_id}", retries=retries, pure=False)
                 by_key[fut.key] = r

@@ -434,6 +434,23 @@ def block_parser(kind: str) -> Parser:
     return parse
 
 
+def _record_parser() -> Parser:
+    from ..recordings import FORMATS, check_formats
+
+    def parse(raw: Any) -> list[Value]:
+        if raw is None or (isinstance(raw, str) and _bare(raw).lower() in _NONE):
+            return [Value("none", ())]
+        if not isinstance(raw, str):
+            raise GridValueError(f"record takes format names joined by '+' ({', '.join(FORMATS)}), got {raw!r}")
+        text = _bare(raw)
+        try:
+            formats = check_formats(text.replace("+", ","))
+        except ValueError as exc:
+            raise GridValueError(f"{exc} (join several with '+': rerun+rosbag)") from None
+        return [Value("+".join(formats), formats)]
+    return parse
+
+
 #: keys with a parser of their own (else the field's annotation decides): key -> factory.
 #: The block keys (vision, reference, controller: ``sweep.plugins``) take a user's block as
 #: "package.module:Class".
@@ -442,6 +459,7 @@ KEY_PARSERS: dict[str, Callable[[], Parser]] = {
     "flight_gains": _flight_gains_parser,
     "car_color": _car_color_parser,
     "effects": _effects_parser,
+    "record": _record_parser,
     "vision": lambda: block_parser("vision"),
     "reference": lambda: block_parser("reference"),
     "controller": lambda: block_parser("controller"),
