@@ -521,5 +521,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
             raise
         if sink is not None:
             sink.close()
+        if recorders:                               # each writer thread's CPU time [s]
+            res.summary["recordings_cpu_s"] = {r.name: r.cpu_s for r in recorders}
         write_files(res, tmp, video_s=sink.elapsed if sink else 0.0, plot=plot, replay=replay)
     return res

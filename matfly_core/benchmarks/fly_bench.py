@@ -14,15 +14,30 @@ files (video, replay and plot are written after the flight and timed apart by
 - one row per block (scene update, render, detect, track, reference, control, dynamics):
   milliseconds per 20 Hz frame (the 200 Hz control and 1 kHz dynamics summed per frame).
 - the same flight with ground-truth vision (no detector, no CAMShift), for comparison.
+- every output on, paired: the flight written with every output (log, summary, onboard.mp4,
+  replay.html, trajectory.png and the recordings ``rerun`` + ``rosbag``, written beside the
+  loop by :mod:`matfly_core.recordings`) against the same flight with none, flown
+  alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
+  quarter of the flight, so a study or a chapter keeps them on). Also the recordings
+  alone (video, replay and plot off) and each writer thread's CPU time per frame.
+- the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
+  files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
+  400 x 300 (6.6 s for the 33 s flight) and 2x at 800 x 600 (16.5 s), so that a flight with
+  its recordings is quicker than watching it.
 Quick mode flies 8 s instead of 33 s.
 """
 from __future__ import annotations
 
+import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 from . import Row
 from ..flight_outputs import BLOCK_NAMES
-from ..sim import FlightConfig, default_blocks, fly
+from ..sim import FlightConfig, default_blocks, fly, write_flight
 from ..vision import DEFAULT_CASCADE
 
 
@@ -59,4 +74,74 @@ def run(quick: bool = False) -> list[Row]:
         for name in BLOCK_NAMES:
             rows.append(Row("fly", case, f"{name} per frame", s["timings_ms_per_frame"][name], "ms",
                             extra={"total_s": s["timings_s"][name]}))
+    rows += outputs_rows(modes[0], duration)
+    rows += command_rows(modes[0], duration)
+    return rows
+
+
+def _timed_write(cfg: FlightConfig, folder: Path, every: bool) -> tuple[float, dict]:
+    """(wall s, summary) of ``write_flight`` of ``cfg`` into ``folder``: with every output
+    (``every``) or with the recordings only."""
+    from ..recordings import FORMATS
+    t0 = time.perf_counter()
+    res = write_flight(cfg.with_(record=FORMATS), folder, video=every, replay=every, plot=every)
+    return time.perf_counter() - t0, res.summary
+
+
+def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
+    """The paired rows: the flight with none of its outputs (``fly``) against the same
+    flight written with every output, and with the recordings only, flown in turns."""
+    cfg = FlightConfig(vision=vision, duration=duration, width=400, height=300)
+    blocks = default_blocks(cfg)                     # the scenario and detector cached for all
+    none, every, recs = [], [], []
+    cpu: dict = {}
+    with tempfile.TemporaryDirectory(prefix="matfly-bench-") as tmp:
+        for i in range(pairs):
+            t0 = time.perf_counter()
+            fly(cfg, default_blocks(cfg, blocks))
+            none.append(time.perf_counter() - t0)
+            w, s = _timed_write(cfg, Path(tmp) / f"every{i}", every=True)
+            every.append(w)
+            w, s = _timed_write(cfg, Path(tmp) / f"rec{i}", every=False)
+            recs.append(w)
+            cpu = s.get("recordings_cpu_s", {})
+            frames = s["frames"]
+    base = statistics.median(none)
+    case = f"object_tracking_{vision}_{duration:g}s_400x300"
+    rows = []
+    for what, walls in (("every output", every), ("recordings only", recs)):
+        w = statistics.median(walls)
+        rows.append(Row("fly", case, f"{what} / none", w / base, "x", "no outputs", 1.0, None,
+                        "<= 1.25x" if what == "every output" else None,
+                        (w / base <= 1.25) if what == "every output" else None,
+                        {"wall_s": w, "none_wall_s": base, "walls": walls, "none_walls": none}))
+    for name, c in cpu.items():
+        rows.append(Row("fly", case, f"{name} writer CPU per frame", 1000 * c / max(frames, 1), "ms",
+                        extra={"cpu_s": c, "frames": frames}))
+    return rows
+
+
+def command_rows(vision: str, duration: float) -> list[Row]:
+    """The whole ``fly`` command with every output, in a fresh process, at 400 x 300 and 800 x 600."""
+    rows = []
+    for (w, h), factor in (((400, 300), 5.0), ((800, 600), 2.0)):
+        with tempfile.TemporaryDirectory(prefix="matfly-bench-") as tmp:
+            cmd = [sys.executable, "-m", "matfly_core", "fly", "--vision", vision, "--duration", f"{duration:g}",
+                   "--width", str(w), "--height", str(h), "--record", "rerun,rosbag", "--quiet",
+                   "--out", str(Path(tmp) / "f")]
+            t0 = time.perf_counter()
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            wall = time.perf_counter() - t0
+            sizes = {p.name: p.stat().st_size for p in (Path(tmp) / "f").iterdir() if p.is_file()} \
+                if r.returncode == 0 else {}
+            bag = Path(tmp) / "f" / "rosbag"
+            if bag.is_dir():
+                sizes["rosbag/"] = sum(p.stat().st_size for p in bag.iterdir())
+        target = duration / factor
+        rows.append(Row("fly", f"fly command {w}x{h} {vision} {duration:g}s, every output", "wall time", wall, "s",
+                        "real time", duration, duration / wall, f"< {target:.3g} s ({factor:g}x real time)",
+                        r.returncode == 0 and wall < target,
+                        {"returncode": r.returncode, "bytes": sizes,
+                         "mb_per_flight_minute": {k: v / 1e6 * 60.0 / duration for k, v in sizes.items()},
+                         "stderr": r.stderr[-500:] if r.returncode else ""}))
     return rows

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import queue
 import threading
+import time
 from typing import Any, Iterable
 
 __all__ = ["BackgroundWriter", "RecordingError", "close_all", "QUEUE_FRAMES"]
@@ -36,6 +37,7 @@ class BackgroundWriter:
         self.path = getattr(recorder, "path", None)
         self._queue: queue.Queue = queue.Queue(maxsize=maxsize)
         self.error: BaseException | None = None
+        self.cpu_s = 0.0                 # CPU time of the writer's thread [s], known once closed
         self._closed = False
         self._thread = threading.Thread(target=self._run, name=f"matfly-{name}-writer", daemon=True)
         self._thread.start()
@@ -45,6 +47,7 @@ class BackgroundWriter:
             self.error = exc
 
     def _run(self) -> None:
+        c0 = time.thread_time()
         while True:
             item = self._queue.get()
             if item is _STOP:
@@ -58,6 +61,7 @@ class BackgroundWriter:
             self.recorder.close()
         except BaseException as exc:  # noqa: BLE001
             self._fail(exc)
+        self.cpu_s = time.thread_time() - c0
 
     def _raise(self) -> None:
         exc = self.error
