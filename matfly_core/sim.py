@@ -39,11 +39,12 @@ from .blocks import (ControllerBlock, ReferenceBlock, RendererBlock, ScenarioBlo
 from .camera import Camera, CameraMount
 from .control import FlightController, FlightGains, Reference
 from .drone import DragQuadrotor, Quadrotor, body_pose
-from .flight_outputs import BLOCK_NAMES, FlightResult, VideoSink, log_arrays, summarise, write_files
+from .flight_outputs import BLOCK_NAMES, FlightResult, log_arrays, summarise, write_files
 from .io import replace_dir, staged_dir
 from .recordings import open_recorders
-from .recordings.background import close_all
+from .recordings.background import BackgroundWriter, close_all
 from .recordings.stream import flight_info, sample_from_loop
+from .recordings.video import OnboardVideo
 from .reference import ReferenceGains, ReferenceGenerator, ReferenceOutput
 from .render_effects import Effects, EffectsRenderer
 from .track import iou as box_iou
@@ -509,19 +510,18 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
         raise ValueError(f"flight output {str(out)!r} exists and is not a folder")
     b = default_blocks(config, blocks)              # all bad input fails here
     with staged_dir(out) as tmp:
-        sink = VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
-        recorders = open_recorders(config.record, tmp, flight_info(config, b)) if config.record else []
+        writers = open_recorders(config.record, tmp, flight_info(config, b)) if config.record else []
+        if video:                                   # encoded beside the loop too
+            writers.append(BackgroundWriter(OnboardVideo(tmp / "onboard.mp4", 1.0 / config.vision_dt), "video"))
         try:
-            res = fly(config, b, on_frame=sink, progress=progress, sinks=recorders)
+            res = fly(config, b, progress=progress, sinks=writers)
         except BaseException:
-            if sink is not None:
-                sink.close()
-            if recorders:                           # the recordings stay, whole up to the last frame
+            if config.record:                       # the recordings stay, whole up to the last frame
                 replace_dir(tmp, out)
             raise
-        if sink is not None:
-            sink.close()
-        if recorders:                               # each writer thread's CPU time [s]
-            res.summary["recordings_cpu_s"] = {r.name: r.cpu_s for r in recorders}
-        write_files(res, tmp, video_s=sink.elapsed if sink else 0.0, plot=plot, replay=replay)
+        cpu = {w.name: w.cpu_s for w in writers if w.name != "video"}    # each writer thread's CPU [s]
+        video_s = sum(w.recorder.elapsed for w in writers if w.name == "video")
+        if cpu:
+            res.summary["recordings_cpu_s"] = cpu
+        write_files(res, tmp, video_s=video_s, plot=plot, replay=replay)
     return res
