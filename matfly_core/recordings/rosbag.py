@@ -115,6 +115,7 @@ class _Msgs:
         self.Vector3, self.Point, self.Quaternion = (T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Point"],
                                                      T["geometry_msgs/msg/Quaternion"])
         self.T = T
+        self._no_pose = None
 
     def header(self, t_ns: int, frame: str) -> Any:
         return self.Header(stamp=self.Time(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000), frame_id=frame)
@@ -139,16 +140,24 @@ class _Msgs:
         T = self.T
         x, y, w, h = box
         center = T["vision_msgs/msg/Pose2D"](position=T["vision_msgs/msg/Point2D"](x=x + w / 2, y=y + h / 2), theta=0.0)
-        pose = T["geometry_msgs/msg/PoseWithCovariance"](pose=self.pose(np.eye(4)), covariance=np.zeros(36))
+        if self._no_pose is None:               # a 2-D detection has no 3-D pose: identity, zero covariance
+            self._no_pose = T["geometry_msgs/msg/PoseWithCovariance"](pose=self.pose(np.eye(4)),
+                                                                      covariance=np.zeros(36))
         hyp = T["vision_msgs/msg/ObjectHypothesisWithPose"](
-            hypothesis=T["vision_msgs/msg/ObjectHypothesis"](class_id=class_id, score=score), pose=pose)
+            hypothesis=T["vision_msgs/msg/ObjectHypothesis"](class_id=class_id, score=score), pose=self._no_pose)
         return T["vision_msgs/msg/Detection2D"](header=self.header(t_ns, CAMERA_FRAME), results=[hyp],
                                                 bbox=T["vision_msgs/msg/BoundingBox2D"](center=center, size_x=w,
                                                                                        size_y=h), id=ident)
 
 
+_COLORS: dict = {}
+
+
 def _color(ts: Any, rgb: tuple) -> Any:
-    return ts.types["std_msgs/msg/ColorRGBA"](r=rgb[0] / 255, g=rgb[1] / 255, b=rgb[2] / 255, a=1.0)
+    c = _COLORS.get(rgb)
+    if c is None:
+        c = _COLORS[rgb] = ts.types["std_msgs/msg/ColorRGBA"](r=rgb[0] / 255, g=rgb[1] / 255, b=rgb[2] / 255, a=1.0)
+    return c
 
 
 class RosbagRecorder:
