@@ -393,3 +393,13 @@ def test_a_sweep_keeps_a_bag_per_run_under_its_run_id(tmp_path):
         assert bag["info"]["config"]["seed"] == run.config.seed
         assert np.allclose(bag["t"], log["t"], atol=1e-12) and np.abs(bag["drone_state"] - log["drone_state"]).max() < 1e-9
         assert not (folder / "flight.rrd").exists()
+
+
+def test_same_flight_same_bag_bytes(tmp_path):
+    """The bag is a function of the flight: two runs of one configuration write the same
+    bytes (the .rrd is not: Rerun stamps its chunks with time-based ids)."""
+    cfg = FlightConfig(vision="ground_truth", duration=1.0, record=("rosbag",))
+    for name in ("a", "b"):
+        write_flight(cfg, tmp_path / name, video=False, replay=False, plot=False)
+    for f in ("rosbag/rosbag.mcap", "rosbag/metadata.yaml", "foxglove_layout.json"):
+        assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
