@@ -403,3 +403,25 @@ def test_same_flight_same_bag_bytes(tmp_path):
         write_flight(cfg, tmp_path / name, video=False, replay=False, plot=False)
     for f in ("rosbag/rosbag.mcap", "rosbag/metadata.yaml", "foxglove_layout.json"):
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
+
+
+def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkeypatch):
+    from matfly_core import cli
+    from matfly_core.recordings import rosbag
+    out = tmp_path / "f"
+    args = ["fly", "--vision", "ground_truth", "--duration", "1", "--no-replay", "--no-video", "--quiet",
+            "--record", "rerun,rosbag", "--out", str(out)]
+    assert cli.main(args) == 0
+    assert recordings.read(out / "flight.rrd")["format"] == "rerun" and (out / "foxglove_layout.json").is_file()
+    assert cli.main(args[:-4] + ["--record", "rerun,mp4", "--out", str(tmp_path / "g")]) == 2
+    assert "unknown recording format 'mp4'; allowed: rerun, rosbag" in capsys.readouterr().err
+    assert not (tmp_path / "g").exists()
+
+    def full_disk(self, sample):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(rosbag.RosbagRecorder, "__call__", full_disk)
+    assert cli.main(args[:-1] + [str(tmp_path / "h")]) == 1
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("error: the rosbag recording") and "No space left" in err
+    assert recordings.read(tmp_path / "h" / "flight.rrd")["format"] == "rerun"      # the other one stays whole
