@@ -425,3 +425,20 @@ def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkey
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and err.startswith("error: the rosbag recording") and "No space left" in err
     assert recordings.read(tmp_path / "h" / "flight.rrd")["format"] == "rerun"      # the other one stays whole
+
+
+def test_image_markers_outline_both_boxes(flight):
+    """/camera/image_markers: one LINE_LIST a frame, 4 segments a box and the distance
+    vector from the principal point to the estimate's centre."""
+    out, res, log = flight
+    msgs = _bag_messages(out / "rosbag")
+    K = res.blocks.camera.K
+    for k, (_, m) in enumerate(msgs["/camera/image_markers"]):
+        assert m.type == 2 and m.header.frame_id == "camera_optical_frame"             # LINE_LIST
+        pts = np.array([(p.x, p.y) for p in m.points])
+        n_boxes = int(np.isfinite(log["box_truth"][k, 0])) + int(np.isfinite(log["box_estimate"][k, 0]))
+        has_vec = bool(np.isfinite(log["box_estimate"][k, 0]))
+        assert len(pts) == 8 * n_boxes + 2 * has_vec and len(m.outline_colors) == len(pts)
+        if has_vec:
+            x, y, w, h = log["box_estimate"][k]
+            assert np.allclose(pts[-2:], [(K[0, 2], K[1, 2]), (x + w / 2, y + h / 2)])

@@ -26,6 +26,7 @@ Rerun's own threads batch and write the file; this recorder runs in a
 """
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 from typing import Any
@@ -79,7 +80,9 @@ class RerunRecorder:
         import rerun as rr
         self.rr, self.path, self.info = rr, Path(path), info
         name = f"{info.scenario}-{info.vision}-seed{info.config.get('seed', 0)}"
-        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=name, send_properties=False)
+        # the recording id names this flight's configuration: the viewer merges recordings that share one
+        digest = hashlib.sha256(json.dumps(info.config, sort_keys=True, default=json_default).encode()).hexdigest()
+        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=f"{name}-{digest[:12]}", send_properties=False)
         self.rec.save(self.path)
         self.rec.send_recording_name(name)
         self.paths: dict[str, list] = {"drone": []} | {n: [] for n in info.car_names}

@@ -219,8 +219,9 @@ class RosbagRecorder:
             seg((self.info.K[0, 2], self.info.K[1, 2]), (x + w / 2, y + h / 2), (0, 230, 255))
         white = _color(self.ts, (255, 255, 255))
         dur = T["builtin_interfaces/msg/Duration"](sec=0, nanosec=int(round(self.info.vision_dt * 1e9)))
-        return T["visualization_msgs/msg/ImageMarker"](
-            header=self.m.header(t_ns, CAMERA_FRAME), ns="matfly", id=0, type=5, action=0,  # 5 = LINE_LIST
+        M = T["visualization_msgs/msg/ImageMarker"]
+        return M(
+            header=self.m.header(t_ns, CAMERA_FRAME), ns="matfly", id=0, type=M.LINE_LIST, action=M.ADD,
             position=T["geometry_msgs/msg/Point"](x=0.0, y=0.0, z=0.0), scale=2.0, outline_color=white,
             filled=0, fill_color=white, lifetime=dur, points=pts, outline_colors=cols)
 
