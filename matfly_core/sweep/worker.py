@@ -45,10 +45,10 @@ BLOCK_INPUTS = {
     "renderer": frozenset({"effects"}),
 }
 #: FlightConfig fields known to shape none of the cached blocks (the loop, the reference
-#: generator, the controller and the vehicle read them)
+#: generator, the controller and the vehicle read them; ``record``: what write_flight writes)
 LOOP_ONLY_FIELDS = frozenset({"dt", "control_dt", "vision_dt", "standoff", "start_height", "area_ref",
                               "reference_gains", "flight_gains", "unstable_tilt_deg", "lost_timeout_s",
-                              "air_drag_cda"})
+                              "air_drag_cda", "record"})
 _KNOWN_FIELDS = LOOP_ONLY_FIELDS.union(*BLOCK_INPUTS.values())
 
 
