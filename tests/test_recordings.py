@@ -391,7 +391,8 @@ def test_a_sweep_keeps_a_bag_per_run_under_its_run_id(tmp_path):
         log = np.load(folder / "log.npz")
         bag = recordings.read(folder / "rosbag")
         assert bag["info"]["config"]["seed"] == run.config.seed
-        assert np.allclose(bag["t"], log["t"], atol=1e-12) and np.abs(bag["drone_state"] - log["drone_state"]).max() < 1e-9
+        assert np.allclose(bag["t"], log["t"], atol=1e-12)
+        assert np.abs(bag["drone_state"] - log["drone_state"]).max() < 1e-9
         assert not (folder / "flight.rrd").exists()
 
 

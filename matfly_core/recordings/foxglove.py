@@ -41,8 +41,10 @@ def layout(info: Any) -> dict:
             "Image!matfly": image,
             "3D!matfly": view3d,
             "Plot!position": _plot("drone x, car x, reference x (m)", [
-                "/drone/odometry.pose.pose.position.x", f"{followed}.pose.position.x", "/control/reference.pose.position.x"]),
-            "Plot!errors": _plot("image error (px)", ["/vision/distance_vector.vector.x", "/vision/distance_vector.vector.y"]),
+                "/drone/odometry.pose.pose.position.x", f"{followed}.pose.position.x",
+                "/control/reference.pose.position.x"]),
+            "Plot!errors": _plot("image error (px)", ["/vision/distance_vector.vector.x",
+                                                      "/vision/distance_vector.vector.y"]),
             "Plot!rotors": _plot("rotor speeds (rad/s)", [f"/drone/rotor_speeds.velocity[{i}]" for i in range(4)]),
         },
         "globalVariables": {},

@@ -127,7 +127,10 @@ def read_rerun(path: str | Path, images: bool = False) -> dict:
     drone = temporal["/world/drone"]
     frame = np.asarray(drone["frame"], int)
     t = np.asarray(drone["flight_time"], np.int64) / 1e9
-    P = lambda e: np.array([list(v) for v in temporal[e]["Scalars:scalars"]], float)  # noqa: E731
+
+    def P(entity: str) -> np.ndarray:             # a plot's values, (n, lines)
+        return np.array([list(v) for v in temporal[entity]["Scalars:scalars"]], float)
+
     state = np.hstack([P("/plots/drone_position_m"), P("/plots/drone_velocity_m_s"), P("/plots/drone_attitude_rad"),
                        P("/plots/drone_rates_rad_s")])
     img = temporal["/world/drone/camera/image"]
@@ -217,7 +220,8 @@ def read_rosbag(path: str | Path, images: bool = False) -> dict:
     ref = [(m.pose.position.x, m.pose.position.y, m.pose.position.z, matrix_to_euler_zyx(_pose(m.pose)[:3, :3])[2])
            for m in msgs["/control/reference"]]
     vel = [(m.twist.linear.x, m.twist.linear.y) for m in msgs["/control/reference_velocity"]]
-    tf_static = {(tf.header.frame_id, tf.child_frame_id): _tf(tf) for m in msgs.get("/tf_static", []) for tf in m.transforms}
+    tf_static = {(tf.header.frame_id, tf.child_frame_id): _tf(tf)
+                 for m in msgs.get("/tf_static", []) for tf in m.transforms}
     cam_info = msgs["/camera/camera_info"]
     out = {
         "format": "rosbag", "t": t_ns / 1e9, "frame": np.arange(len(odom)), "drone_state": state,
