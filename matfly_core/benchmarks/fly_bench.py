@@ -19,7 +19,9 @@ files (video, replay and plot are written after the flight and timed apart by
   loop by :mod:`matfly_core.recordings`) against the same flight with none, flown
   alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
   quarter of the flight, so a study or a chapter keeps them on). Also the recordings
-  alone (video, replay and plot off) and each writer thread's CPU time per frame.
+  alone (video, replay and plot off), the same two as CPU time of this process (every
+  thread: it tells the outputs' cost when the machine is shared, where wall time does not),
+  and each writer thread's CPU time per frame.
 - the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
   files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
   400 x 300 (6.6 s for the 33 s flight) and 2x at 800 x 600 (16.5 s), so that a flight with
@@ -94,16 +96,22 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
     cfg = FlightConfig(vision=vision, duration=duration, width=400, height=300)
     blocks = default_blocks(cfg)                     # the scenario and detector cached for all
     none, every, recs = [], [], []
+    cpu_none, cpu_every, cpu_recs = [], [], []          # this process's CPU time (every thread) [s]
     cpu: dict = {}
     with tempfile.TemporaryDirectory(prefix="matfly-bench-") as tmp:
         for i in range(pairs):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             fly(cfg, default_blocks(cfg, blocks))
             none.append(time.perf_counter() - t0)
+            cpu_none.append(time.process_time() - c0)
+            c0 = time.process_time()
             w, s = _timed_write(cfg, Path(tmp) / f"every{i}", every=True)
             every.append(w)
+            cpu_every.append(time.process_time() - c0)
+            c0 = time.process_time()
             w, s = _timed_write(cfg, Path(tmp) / f"rec{i}", every=False)
             recs.append(w)
+            cpu_recs.append(time.process_time() - c0)
             cpu = s.get("recordings_cpu_s", {})
             frames = s["frames"]
     base = statistics.median(none)
@@ -115,6 +123,12 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
                         "<= 1.25x" if what == "every output" else None,
                         (w / base <= 1.25) if what == "every output" else None,
                         {"wall_s": w, "none_wall_s": base, "walls": walls, "none_walls": none}))
+    c_base = statistics.median(cpu_none)
+    for what, cpus in (("every output", cpu_every), ("recordings only", cpu_recs)):
+        c = statistics.median(cpus)
+        rows.append(Row("fly", case, f"CPU time, {what} / none", c / c_base, "x",
+                        "no outputs", 1.0, extra={"cpu_s": c, "none_cpu_s": c_base, "cpus": cpus,
+                                                  "none_cpus": cpu_none, "note": "ffmpeg's own process not counted"}))
     for name, c in cpu.items():
         rows.append(Row("fly", case, f"{name} writer CPU per frame", 1000 * c / max(frames, 1), "ms",
                         extra={"cpu_s": c, "frames": frames}))
