@@ -349,6 +349,17 @@ def test_a_failing_writer_stops_the_flight_with_one_line(tmp_path):
     assert bad.closed and bad.n == 3
 
 
+def test_a_writer_process_that_fails_stops_the_flight_with_one_line():
+    """The bag's writer runs in a process of its own (rosbags encodes in Python): its
+    failure reaches the loop the same way, one line naming it."""
+    from matfly_core.recordings.process import ProcessWriter
+    cfg = FlightConfig(vision="ground_truth", duration=DURATION)
+    with pytest.raises(RecordingError) as err:
+        fly(cfg, default_blocks(cfg), sinks=[ProcessWriter(_FailsAt, (3,), "disk", "somewhere.bin")])
+    msg = str(err.value)
+    assert "\n" not in msg and "the disk recording (somewhere.bin) failed: OSError" in msg and "No space left" in msg
+
+
 def test_sinks_see_every_frame_in_order():
     cfg = FlightConfig(vision="ground_truth", duration=1.0)
     seen = []
@@ -408,7 +419,7 @@ def test_same_flight_same_bag_bytes(tmp_path):
 
 def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkeypatch):
     from matfly_core import cli
-    from matfly_core.recordings import rosbag
+    from matfly_core.recordings import rerun as rerun_recorder
     out = tmp_path / "f"
     args = ["fly", "--vision", "ground_truth", "--duration", "1", "--no-replay", "--no-video", "--quiet",
             "--record", "rerun,rosbag", "--out", str(out)]
@@ -421,11 +432,11 @@ def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkey
     def full_disk(self, sample):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(rosbag.RosbagRecorder, "__call__", full_disk)
+    monkeypatch.setattr(rerun_recorder.RerunRecorder, "__call__", full_disk)     # its thread, this process
     assert cli.main(args[:-1] + [str(tmp_path / "h")]) == 1
     err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0 and err.startswith("error: the rosbag recording") and "No space left" in err
-    assert recordings.read(tmp_path / "h" / "flight.rrd")["format"] == "rerun"      # the other one stays whole
+    assert err.count("\n") == 0 and err.startswith("error: the rerun recording") and "No space left" in err
+    assert recordings.read(tmp_path / "h" / "rosbag")["format"] == "rosbag"      # the other one stays whole
 
 
 def test_image_markers_outline_both_boxes(flight):

@@ -45,7 +45,8 @@ def check_formats(formats: Any) -> tuple:
 
 def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
     """One recorder a format, writing into ``folder`` (:data:`FILE_NAMES`), each in its
-    own :class:`~.background.BackgroundWriter` unless ``background`` is False. ``info``:
+    own :class:`~.background.BackgroundWriter` thread (the bag: in a process of its own,
+    :mod:`.process`, where one may be started) unless ``background`` is False. ``info``:
     the flight's :class:`~.stream.FlightInfo`. Close them with :func:`.background.close_all`."""
     from .background import BackgroundWriter, close_all
     folder = Path(folder)
@@ -56,12 +57,19 @@ def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, backgr
             if name == "rerun":
                 from .rerun import RerunRecorder
                 rec: Any = RerunRecorder(path, info)
+                out.append(BackgroundWriter(rec, name) if background else rec)
             else:
+                import dataclasses
+
                 from .foxglove import write_layout
+                from .process import writer_for
                 from .rosbag import RosbagRecorder
-                rec = RosbagRecorder(path, info)
                 write_layout(folder / "foxglove_layout.json", info)
-            out.append(BackgroundWriter(rec, name) if background else rec)
+                if background:        # rosbags encodes in Python: its own process, off the loop's core
+                    out.append(writer_for(name, RosbagRecorder, (path, dataclasses.replace(info, world=None)), path,
+                                          in_process=True))
+                else:
+                    out.append(RosbagRecorder(path, info))
     except BaseException:
         close_all(out)
         raise
