@@ -20,7 +20,8 @@ files (video, replay and plot are written after the flight and timed apart by
   alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
   quarter of the flight, so a study or a chapter keeps them on). Also the recordings
   alone (video, replay and plot off), the same two as CPU time of this process (every
-  thread: it tells the outputs' cost when the machine is shared, where wall time does not),
+  thread, not the ffmpeg and bag-writer processes: it tells the outputs' cost when the
+  machine is shared, where wall time does not),
   and each writer thread's CPU time per frame.
 - the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
   files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
@@ -128,7 +129,7 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
         c = statistics.median(cpus)
         rows.append(Row("fly", case, f"CPU time, {what} / none", c / c_base, "x",
                         "no outputs", 1.0, extra={"cpu_s": c, "none_cpu_s": c_base, "cpus": cpus,
-                                                  "none_cpus": cpu_none, "note": "ffmpeg's own process not counted"}))
+                                                  "none_cpus": cpu_none, "note": "the ffmpeg and bag-writer processes not counted (the bag's is its own row)"}))
     for name, c in cpu.items():
         rows.append(Row("fly", case, f"{name} writer CPU per frame", 1000 * c / max(frames, 1), "ms",
                         extra={"cpu_s": c, "frames": frames}))
