@@ -194,8 +194,6 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
     following camera, optionally with a crossing car (added to ``world`` on first use)
     and camera ``effects`` (:class:`matfly_core.render_effects.Effects`; its noise seed is
     advanced by the frame index, so every frame has its own noise)."""
-    from dataclasses import replace
-
     from .render import render
     t = np.atleast_1d(np.asarray(times, dtype=float))
     cams = follow_cameras(traj, t, camera, follow)
@@ -211,7 +209,7 @@ def render_sequence(world, traj, times: ArrayLike, camera: Camera,
         world.set_pose(car_name, traj.pose(float(tk)))
         if crossing is not None:
             world.set_pose(crossing.name, crossing_pose(traj, float(tk), crossing))
-        fx = None if effects is None else replace(effects, seed=int(effects.seed) + k)
+        fx = None if effects is None else effects.for_frame(k)
         frame = render(world, cam, fx)
         rgb.append(frame.rgb)
         truth.append(frame.bbox(car_id))
@@ -239,6 +237,9 @@ class TruthDetector:
     def show(self, box, visible: float) -> None:
         """What the next :meth:`detect` call will see."""
         self.box, self.visible = box, float(visible)
+
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
 
     def detect(self, image: np.ndarray) -> list:
         self.calls += 1
@@ -338,6 +339,10 @@ class _Recorder:
 
     def __init__(self, tracker: CamShiftTracker) -> None:
         self.tracker, self.last = tracker, None
+
+    def reset(self):
+        self.tracker.reset()
+        self.last = None
 
     def init(self, image, box):
         return self.tracker.init(image, box)

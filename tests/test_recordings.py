@@ -18,6 +18,7 @@ import pytest
 
 from matfly_core import recordings
 from matfly_core.drone import body_pose
+from matfly_core.recordings import RecordingSink
 from matfly_core.recordings.background import BackgroundWriter, RecordingError
 from matfly_core.recordings.poses import matrix_from_quat, quat_from_matrix
 from matfly_core.recordings.rosbag import TOPICS, typestore
@@ -343,7 +344,8 @@ def test_a_failing_writer_stops_the_flight_with_one_line(tmp_path):
     cfg = FlightConfig(vision="ground_truth", duration=DURATION)
     bad = _FailsAt(3)
     with pytest.raises(RecordingError) as err:
-        fly(cfg, default_blocks(cfg), sinks=[BackgroundWriter(bad, "disk")])
+        with RecordingSink([BackgroundWriter(bad, "disk")]) as sink:
+            fly(cfg, default_blocks(cfg), sinks=[sink])
     msg = str(err.value)
     assert "\n" not in msg and "the disk recording (somewhere.bin) failed" in msg and "No space left" in msg
     assert bad.closed and bad.n == 3
@@ -355,12 +357,15 @@ def test_a_writer_process_that_fails_stops_the_flight_with_one_line():
     from matfly_core.recordings.process import ProcessWriter
     cfg = FlightConfig(vision="ground_truth", duration=DURATION)
     with pytest.raises(RecordingError) as err:
-        fly(cfg, default_blocks(cfg), sinks=[ProcessWriter(_FailsAt, (3,), "disk", "somewhere.bin")])
+        with RecordingSink([ProcessWriter(_FailsAt, (3,), "disk", "somewhere.bin")]) as sink:
+            fly(cfg, default_blocks(cfg), sinks=[sink])
     msg = str(err.value)
     assert "\n" not in msg and "the disk recording (somewhere.bin) failed: OSError" in msg and "No space left" in msg
 
 
 def test_sinks_see_every_frame_in_order():
+    """The writers get one sample a frame of the loop (sample_from_record of its FrameRecord),
+    checked against the log and the camera mount of the same flight."""
     cfg = FlightConfig(vision="ground_truth", duration=1.0)
     seen = []
 
@@ -371,7 +376,8 @@ def test_sinks_see_every_frame_in_order():
         def close(self):
             seen.append("closed")
 
-    res = fly(cfg, default_blocks(cfg), sinks=[Collect()])
+    with RecordingSink([Collect()]) as sink:
+        res = fly(cfg, default_blocks(cfg), sinks=[sink])
     assert seen[-1] == "closed"
     frames = seen[:-1]
     assert [s.k for s in frames] == list(range(len(res.log["t"])))
@@ -379,6 +385,12 @@ def test_sinks_see_every_frame_in_order():
     assert s.image.dtype == np.uint8 and s.image.shape == (cfg.height, cfg.width, 3)
     assert np.allclose(s.T_world_camera, s.T_world_body @ res.blocks.mount.T_body_camera)
     assert math.isclose(s.t, res.log["t"][5]) and s.drone_state == tuple(res.log["drone_state"][5])
+    assert np.allclose(s.T_world_body, body_pose(res.log["drone_state"][5]))
+    assert np.allclose(s.K, res.blocks.camera.K)
+    assert np.allclose(s.car_poses[:, :3, 3], res.log["cars_position"][5])
+    assert np.allclose(s.reference, res.log["reference"][5])
+    assert all(math.isnan(w) for w in frames[0].rotor_speeds)          # no command before the first frame
+    assert all(w > 0 for w in s.rotor_speeds)
 
 
 # ----------------------------------------------------------------------------- sweeps

@@ -39,7 +39,7 @@ import time
 from pathlib import Path
 
 from . import Row
-from ..flight_outputs import BLOCK_NAMES
+from ..flight_log import BLOCK_NAMES
 from ..sim import FlightConfig, default_blocks, fly, write_flight
 from ..vision import DEFAULT_CASCADE
 

@@ -28,25 +28,16 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
-from typing import Protocol
-
 import numpy as np
 
 from .model import Cascade, run_cascade
 from .windows import ImageWindows
 
-__all__ = ["Box", "Detector", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
+__all__ = ["Box", "CascadeDetector", "Cv2CascadeDetector", "fuse_boxes", "to_gray",
            "opencv_scales", "clip_boxes", "FUSIONS"]
 
 Box = tuple[int, int, int, int]
 FUSIONS = ("max", "average", "matfly", "strongest")
-
-
-class Detector(Protocol):
-    name: str
-
-    def detect(self, image: np.ndarray) -> list[Box]:
-        """Raw (or grouped) boxes (x, y, w, h) in pixels of ``image``."""
 
 
 def to_gray(image: np.ndarray) -> np.ndarray:
@@ -149,6 +140,9 @@ class CascadeDetector:
                 boxes.append((int(_cv_round(np.float32(x) * f)), int(_cv_round(np.float32(y) * f)), ww, hh))
         return boxes
 
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
+
     def detect(self, image: np.ndarray) -> list[Box]:
         """Boxes grouped (min_neighbors > 0) and clipped to the image, as cv2 returns them."""
         boxes = self.raw(image)
@@ -201,6 +195,9 @@ class Cv2CascadeDetector:
         if self.max_size:
             kw["maxSize"] = tuple(int(v) for v in self.max_size)
         return kw
+
+    def reset(self) -> None:
+        """Nothing to forget between flights (a detector sees one image at a time)."""
 
     def detect(self, image: np.ndarray) -> list[Box]:
         r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,

@@ -1,7 +1,9 @@
 """Recordings of a flight in the tools robotics people open: Rerun (``.rrd``) and ROS 2 bags
 (MCAP storage, with a Foxglove layout), each written from the same per-frame stream
-(:mod:`.stream`) by a writer thread beside the loop (:mod:`.background`), and read back into
-the flight's arrays by :func:`read`.
+(:mod:`.stream`, one sample a :class:`~matfly_core.flight_log.FrameRecord` of the loop) by a
+writer beside the loop (:mod:`.background`, :mod:`.process`) that :class:`RecordingSink`
+feeds (with the onboard video, :mod:`.video`), and read back into the flight's arrays by
+:func:`read`.
 
 In a flight folder (``sim.write_flight`` with ``FlightConfig.record``, ``fly --record``)::
 
@@ -16,9 +18,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Iterable
 
-__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "open_recorders", "read", "RecordingError"]
+__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "open_recorders", "read", "RecordingError",
+           "RecordingSink"]
 
 from .background import RecordingError
+from .sink import RecordingSink
 
 #: the recording formats, and the name each one takes in a flight folder
 FILE_NAMES = {"rerun": "flight.rrd", "rosbag": "rosbag"}

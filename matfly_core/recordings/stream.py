@@ -16,7 +16,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["FrameSample", "FlightInfo", "sample_from_loop", "flight_info", "info_json", "encode_jpeg",
+__all__ = ["FrameSample", "FlightInfo", "sample_from_record", "flight_info", "info_json", "encode_jpeg",
            "JPEG_QUALITY"]
 
 #: JPEG quality of the onboard image in the recordings (cv2 scale 0-100)
@@ -113,23 +113,25 @@ def _box(b: Any) -> Optional[tuple]:
     return None if b is None else tuple(float(v) for v in b)
 
 
-def sample_from_loop(k: int, t: float, state: Sequence[float], frame: Any, camera: Any, obs: Any,
-                     truth_all: Sequence[Any], followed_index: int, rout: Any, car_poses: Sequence[np.ndarray],
-                     rotor_speeds: Optional[Sequence[float]], T_world_body: np.ndarray) -> FrameSample:
-    """The :class:`FrameSample` of the loop's frame ``k`` (called by ``sim.fly`` with its
-    locals: the state the frame was taken in, the rendered ``frame``, the posed ``camera``,
-    the vision ``obs``, every car's true box, the reference generator's output ``rout``,
-    the cars' poses and the last rotor command)."""
+def sample_from_record(record: Any) -> FrameSample:
+    """The :class:`FrameSample` of the loop's frame ``record`` (a
+    :class:`~matfly_core.flight_log.FrameRecord`: the state the frame was taken in, the
+    rendered frame, the placed camera, the vision's observation, every car's true box, the
+    reference generator's output, the cars' poses and the last rotor command). The image is
+    copied: the writers read it on their own threads."""
+    from ..drone import body_pose
+    obs, rout, cam = record.observation, record.reference, record.camera
     ref = rout.reference
+    command = record.rotor_command
     return FrameSample(
-        k=int(k), t=float(t), image=np.array(frame.rgb, dtype=np.uint8, copy=True),
-        box_estimate=_box(obs.box), box_truth=_box(truth_all[followed_index]),
-        boxes_truth=tuple(_box(b) for b in truth_all), source=str(obs.source), reason=str(obs.reason),
+        k=int(record.k), t=float(record.t), image=np.array(record.frame.rgb, dtype=np.uint8, copy=True),
+        box_estimate=_box(obs.box), box_truth=_box(record.truth),
+        boxes_truth=tuple(_box(b) for b in record.truth_boxes), source=str(obs.source), reason=str(obs.reason),
         flags=tuple(sorted(obs.flags)), e_u=float(rout.e_u), e_v=float(rout.e_v),
-        range_m=float(rout.range_m), lost=bool(rout.lost), drone_state=tuple(float(v) for v in state),
-        rotor_speeds=(math.nan,) * 4 if rotor_speeds is None else tuple(float(v) for v in rotor_speeds),
-        K=np.asarray(camera.K, float), T_world_body=np.array(T_world_body, float),
-        T_world_camera=np.array(camera.pose, float), car_poses=np.array(car_poses, float).reshape(-1, 4, 4),
+        range_m=float(rout.range_m), lost=bool(rout.lost), drone_state=tuple(float(v) for v in record.state),
+        rotor_speeds=(math.nan,) * 4 if command is None else tuple(float(v) for v in command),
+        K=np.asarray(cam.K, float), T_world_body=np.array(body_pose(record.state), float),
+        T_world_camera=np.array(cam.pose, float), car_poses=np.array(record.car_poses, float).reshape(-1, 4, 4),
         reference=(ref.x, ref.y, ref.z, ref.yaw, ref.vx, ref.vy))
 
 
