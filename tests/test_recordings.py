@@ -312,6 +312,11 @@ def test_a_block_that_raises_leaves_readable_recordings(tmp_path, exc):
     for path in (tmp_path / "f" / "rosbag", tmp_path / "f" / "flight.rrd"):
         r = recordings.read(path)
         assert len(r["t"]) == 7 and np.allclose(r["t"], np.arange(7) * cfg.vision_dt), path
+    from matfly_core.io import read_marker
+    assert read_marker(tmp_path / "f")["command"] == "fly"          # the next flight there may replace it
+    short = cfg.with_(duration=0.5, record=("rerun",))
+    write_flight(short, tmp_path / "f", video=False, replay=False, plot=False)
+    assert not (tmp_path / "f" / "rosbag").exists() and len(recordings.read(tmp_path / "f" / "flight.rrd")["t"]) == 11
 
 
 def test_a_lost_target_ends_the_recordings_with_the_flight(tmp_path):

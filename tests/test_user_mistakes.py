@@ -146,6 +146,8 @@ MISTAKES = [
     ("fly --out afile", "afile"),
     ("fly --out NEW --detector nowhere.xml", "nowhere.xml"),
     ("fly --out NEW --car-model nb.ipynb", "nb.ipynb"),
+    ("fly --out NEW --record mp4", "'mp4'; allowed: rerun, rosbag"),
+    ("fly --out mine --record rerun", "'mine' holds files"),
     # sweep, sweep-report
     ("sweep --grid scenario=nowhere --out NEW --dry-run", "nowhere"),
     ("sweep --grid scenario=chase --out NEW", "object_tracking"),
@@ -158,6 +160,8 @@ MISTAKES = [
     ("sweep --grid seed=0..1 --out .", "current folder"),
     ("sweep --grid seed=0..1 --out mine", "'mine' holds files"),
     ("sweep --grid colour=red --out NEW", "colour"),
+    ("sweep --grid seed=0..1 --out NEW --record bag", "'bag'; allowed: rerun, rosbag"),
+    ("sweep --grid record=mp4 --out NEW --dry-run", "'mp4'"),
     ("sweep --grid seed=0..1 --out ds", "acquire"),
     ("sweep-report mine", "mine"),
     ("sweep-report study", "study/report"),
