@@ -18,7 +18,8 @@ from .cli import int_at_least
 __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_METHODS", "VIEW_CONDITIONS",
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
            "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS", "BENCH_SUITES",
-           "CROP_CAR_WIDTH_PX", "CROP_FILLS", "BACKGROUND_MODELS", "TRACKER_NAMES"]
+           "CROP_CAR_WIDTH_PX", "CROP_FILLS", "BACKGROUND_MODELS", "TRACKER_NAMES",
+           "RECORD_FORMATS"]
 
 #: ``demo.DemoParams``'s defaults
 DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
@@ -50,6 +51,8 @@ CROP_CAR_WIDTH_PX = 96
 CROP_FILLS = ("blur", "flat", "reflect")
 BACKGROUND_MODELS = ("mog2", "knn")
 TRACKER_NAMES = ("camshift",)
+#: ``recordings.FORMATS`` (and the file each one writes: ``recordings.FILE_NAMES``)
+RECORD_FORMATS = ("rerun", "rosbag")
 #: ``benchmarks.SUITES`` (names, in run order)
 BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "sweep", "cli")
 
@@ -298,6 +301,10 @@ def _fly(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("fly", help="the closed loop: fly a scenario, write log, summary, video, replay",
                        description="``python -m matfly_core fly``: fly a scenario with the closed loop and write the flight's folder.")
     _flight_options(p)
+    p.add_argument("--record", default=None, metavar="FORMAT,...",
+                   help=f"recordings written while the drone flies, comma-separated: {', '.join(RECORD_FORMATS)} "
+                        "(rerun: flight.rrd; rosbag: a ROS 2 bag, MCAP, with foxglove_layout.json); "
+                        "e.g. --record rerun,rosbag")
     p.set_defaults(func=lazy("matfly_core.flight_cli", "_cmd"))
 
 
@@ -323,6 +330,9 @@ def _sweep(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--workers", type=int, default=None, help="workers of the local cluster (default: one per core)")
     p.add_argument("--keep-logs", action="store_true", help="keep each run's log.npz and summary.json in "
                                                             "OUT/runs/<run id>/ (on a cluster: a shared file system)")
+    p.add_argument("--record", default=None, metavar="FORMAT,...",
+                   help=f"recordings each run keeps in OUT/runs/<run id>/ beside its log, comma-separated: "
+                        f"{', '.join(RECORD_FORMATS)} (e.g. --record rosbag)")
     p.add_argument("--retries", type=int, default=2,
                    help="reruns of a task that fails outside its flight (default 2)")
     p.add_argument("--connect-timeout", type=float, default=10.0, help="seconds to reach --scheduler (10)")

@@ -33,7 +33,10 @@ class FrameRecord:
     truth_boxes: every car's true box (x, y, w, h) px or None, in ``car_names`` order;
     truth: the followed car's; visible_fraction: its share in view (0..1); state: the
     drone's 12 floats when the frame was taken; reference: the reference generator's
-    :class:`~matfly_core.blocks.ReferenceOutput`; car_poses: world-from-car (4, 4) poses [m]."""
+    :class:`~matfly_core.blocks.ReferenceOutput`; car_poses: world-from-car (4, 4) poses [m];
+    camera: the onboard :class:`~matfly_core.camera.Camera` as placed for the frame (``K``
+    [px], ``pose`` world-from-camera, OpenCV axes [m]); rotor_command: the 4 rotor speeds
+    [rad/s] the controller last commanded (held until the frame), None before the first."""
 
     k: int
     t: float
@@ -45,6 +48,8 @@ class FrameRecord:
     state: list
     reference: ReferenceOutput
     car_poses: list
+    camera: Any
+    rotor_command: Optional[tuple]
 
 
 def _column(dtype: type, doc: str) -> Any:

@@ -6,7 +6,8 @@ A flight folder (:func:`write_files`, called by :func:`matfly_core.sim.write_fli
     log.npz         the time series (:class:`~matfly_core.flight_log.LoopLog`; one row per
                     20 Hz frame, *_fine at 200 Hz)
     summary.json    the figures of the flight (:func:`summarise`)
-    onboard.mp4     the onboard frames with the boxes drawn (:class:`VideoSink`, :func:`draw_overlay`)
+    onboard.mp4     the onboard frames with the boxes drawn (:func:`draw_overlay`, encoded beside
+                    the loop by :class:`matfly_core.recordings.video.OnboardVideo`)
     trajectory.png  car and drone seen from above, stand-off and heights (:func:`plot_trajectory`)
     replay.html     MeshCat replay, a page that needs no server (:func:`save_replay`)
 """
@@ -23,10 +24,10 @@ import numpy as np
 from .blocks import Observation
 from .boxes import iou as box_iou
 from .drone import body_pose
-from .flight_log import LoopLog, FrameRecord
+from .flight_log import LoopLog
 
 __all__ = ["FlightResult", "summarise", "json_default", "draw_overlay",
-           "VideoSink", "plot_trajectory", "save_replay", "write_files"]
+           "plot_trajectory", "save_replay", "write_files"]
 
 @dataclass
 class FlightResult:
@@ -151,29 +152,6 @@ def draw_overlay(rgb: np.ndarray, obs: Observation, truth: Optional[tuple], t: f
     cv2.putText(img, f"t={t:5.2f}s {obs.source}", (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4,
                 (255, 255, 255), 1, cv2.LINE_AA)
     return img
-
-
-class VideoSink:
-    """Writes overlay frames to an H.264 (yuv420p) MP4 as they come: the loop's
-    a sink of the loop (called with each :class:`~matfly_core.flight_log.FrameRecord`);
-    ``fps`` [1/s] is the vision rate.
-    ``elapsed``: the time spent drawing and encoding [s]."""
-
-    def __init__(self, path: Path, fps: float) -> None:
-        import imageio.v2 as imageio
-        self.path, self.dt = path, 1.0 / fps
-        self.writer = imageio.get_writer(path, fps=fps, codec="libx264", pixelformat="yuv420p",
-                                         macro_block_size=2, quality=7, ffmpeg_log_level="error")
-        self.elapsed = 0.0
-
-    def __call__(self, record: FrameRecord) -> None:
-        t0 = time.perf_counter()
-        self.writer.append_data(draw_overlay(record.frame.rgb, record.observation, record.truth,
-                                             record.k * self.dt))
-        self.elapsed += time.perf_counter() - t0
-
-    def close(self) -> None:
-        self.writer.close()
 
 
 # ----------------------------------------------------------------------------- plot, replay

@@ -12,7 +12,8 @@ reset between frames)::
 by the stepping core (:class:`matfly_core.stepping.Stepper`, the same as chapter 07's
 ``simulate``). Each frame is one :class:`~matfly_core.flight_log.FrameRecord` (image,
 boxes, state, reference): the log (:class:`~matfly_core.flight_log.LoopLog`) is built
-from the records, and every sink given to ``fly`` gets them as they come (the onboard video).
+from the records, and every sink given to ``fly`` gets them as they come (the onboard video
+and the recordings: :class:`matfly_core.recordings.RecordingSink`).
 
 The loop talks to its blocks only through the interfaces of :mod:`matfly_core.blocks`
 (scenario, renderer, vision, reference, controller, vehicle); :class:`Blocks` holds them and
@@ -26,8 +27,8 @@ A flight ends early with ``status`` (:class:`~matfly_core.stepping.RunStatus`) "
 "lost_target" (no box for more than ``lost_timeout_s``: :func:`frame_end`); ``ended_at_s``
 says when. :func:`write_flight` flies and writes the
 folder (:mod:`matfly_core.flight_outputs`: ``log.npz``, ``summary.json``, ``replay.html``,
-``onboard.mp4``, ``trajectory.png``) into a temporary folder beside it that replaces the old
-one at the end. Command line: :mod:`matfly_core.flight_cli` (``python -m matfly_core fly``).
+``onboard.mp4``, ``trajectory.png``, and the recordings of ``FlightConfig.record``) into a
+temporary folder beside it that replaces the old one at the end. Command line: :mod:`matfly_core.flight_cli` (``python -m matfly_core fly``).
 """
 from __future__ import annotations
 
@@ -46,8 +47,8 @@ from .checks import check_number
 from .control import FlightController, FlightGains
 from .drone import DragQuadrotor, Quadrotor, body_pose
 from .flight_log import BLOCK_NAMES, FrameRecord, LogBuilder
-from .flight_outputs import FlightResult, VideoSink, summarise, write_files
-from .io import staged_dir
+from .flight_outputs import FlightResult, summarise, write_files
+from .io import replace_dir, staged_dir, write_marker
 from .reference import ReferenceGains, ReferenceGenerator
 from .render_effects import Effects, EffectsRenderer
 from .stepping import RunEnd, RunStatus, Stepper, whole_steps
@@ -115,7 +116,8 @@ class FlightConfig:
     car_model: a glTF/OBJ file drawn as the followed car, scaled to the sedan's length
     (None: the sedan; a bare file name may name a model shipped in ``data/models``);
     effects: the onboard camera's :class:`~matfly_core.render_effects.Effects` (fresh noise
-    every frame), None for clean frames.
+    every frame), None for clean frames; record: the recordings :func:`write_flight` writes
+    beside the log, a tuple of :data:`matfly_core.recordings.FORMATS` ("rerun", "rosbag").
     """
 
     scenario: str = "object_tracking"
@@ -140,6 +142,7 @@ class FlightConfig:
     car_color: Optional[tuple] = None
     car_model: Optional[str] = None
     effects: Optional[Effects] = None
+    record: tuple = ()
 
     def __post_init__(self) -> None:
         from .scenarios import scenario_names
@@ -177,6 +180,8 @@ class FlightConfig:
             object.__setattr__(self, "car_model", str(self.car_model))
         if self.effects is not None and not isinstance(self.effects, Effects):
             raise ValueError(f"effects must be None or an Effects, got {type(self.effects).__name__}")
+        from .recordings import check_formats
+        object.__setattr__(self, "record", check_formats(self.record))
 
     def with_(self, **changes) -> "FlightConfig":
         return replace(self, **changes)
@@ -211,6 +216,8 @@ class FlightConfig:
         d["reference_gains"] = asdict(self.reference_gains)
         d["flight_gains"] = asdict(self.flight_gains)
         d["effects"] = None if self.effects is None else asdict(self.effects)
+        if not self.record:
+            del d["record"]         # a flight without recordings: the dict (and run ids) as before
         return d
 
 
@@ -301,7 +308,7 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
     for slot in _SLOTS:
         getattr(b, slot).reset()
     state = start_state(config, b.scenario)
-    log, no_box, end = LogBuilder(cars.names, cars.followed), 0, None
+    log, no_box, end, command = LogBuilder(cars.names, cars.followed), 0, None, None
     wall0 = time.perf_counter()
     for k in range(clock.n_frames + 1):
         t = k * clock.dt_frame
@@ -317,7 +324,7 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
         with _timed(tm, "reference"):
             rout = b.reference.step(state, obs.box)
         record = FrameRecord(k, t, frame, obs, truth_boxes, truth_boxes[cars.i_followed], visible, state, rout,
-                             [b.scenario.car_pose(n, t) for n in cars.names])
+                             [b.scenario.car_pose(n, t) for n in cars.names], camera, command)
         log.add_frame(record)
         for sink in sinks:
             sink(record)
@@ -331,6 +338,8 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
         tm["control"], tm["dynamics"] = run.control_s, run.vehicle_s
         log.add_control(tm, run.samples)
         state, end = run.state, run.end
+        if run.samples:
+            command = tuple(float(w) for w in run.samples[-1].command)
         if progress and k % 100 == 0:
             print(f"[fly] t = {t:5.1f} s  source {obs.source:8s}  box {obs.box}")
         if end is not None:
@@ -422,19 +431,31 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     """Fly and write the flight's folder ``out`` (replaced whole at the end; new, empty or an
     earlier flight's, any other with ``force``: :func:`.io.check_output_dir`): ``log.npz``,
     ``summary.json``, and unless switched off ``onboard.mp4``, ``replay.html``,
-    ``trajectory.png``. Bad input raises ValueError before anything is flown or written."""
+    ``trajectory.png``; the recordings of ``config.record`` (:mod:`matfly_core.recordings`:
+    ``flight.rrd``, ``rosbag/``, ``foxglove_layout.json``) and the video are written while it
+    flies, each by a writer beside the loop. Bad input raises ValueError before anything is
+    flown or written. A flight that raises (Ctrl-C, a block's exception, a recording's writer
+    failing) with recordings asked for still leaves the folder (with its marker), its
+    recordings closed and readable up to the last frame (no log.npz, no summary.json);
+    without recordings nothing is left."""
     from .io import check_output_dir
     from .limits import check_frames_fit
+    from .recordings import RecordingSink
     out = check_output_dir(out, "fly", force=force, what="flight folder",
                            inputs=(config.detector, config.car_model))
     check_frames_fit(config.width, config.height)
     b = default_blocks(config, blocks)              # all bad input fails here
     with staged_dir(out, "fly", force=force) as tmp:
-        sink = VideoSink(tmp / "onboard.mp4", 1.0 / config.vision_dt) if video else None
         try:
-            res = fly(config, b, sinks=[sink] if sink else [], progress=progress)
-        finally:
-            if sink is not None:
-                sink.close()
-        write_files(res, tmp, video_s=sink.elapsed if sink else 0.0, plot=plot, replay=replay)
+            with RecordingSink.open(config, b, tmp, video=video) as sink:
+                res = fly(config, b, sinks=[sink], progress=progress)
+        except BaseException:
+            if config.record:                       # the recordings stay, whole up to the last frame
+                write_marker(tmp, "fly")
+                replace_dir(tmp, out)
+            raise
+        cpu = {w.name: w.cpu_s for w in sink.writers if w.name != "video"}    # each writer's CPU [s]
+        if cpu:
+            res.summary["recordings_cpu_s"] = cpu
+        write_files(res, tmp, video_s=sink.video_s, plot=plot, replay=replay)
     return res

@@ -90,3 +90,5 @@ def test_the_parser_shows_the_library_defaults():
     from matfly_core.realdata.tracking import TRACKERS
     assert (C.CROP_CAR_WIDTH_PX, C.CROP_FILLS) == (CROP_CAR_WIDTH_PX, FILLS)
     assert C.BACKGROUND_MODELS[0] == BackgroundParams().method and C.TRACKER_NAMES == tuple(TRACKERS)
+    from matfly_core.recordings import FORMATS
+    assert C.RECORD_FORMATS == FORMATS
