@@ -26,7 +26,7 @@ cones, clutter or sky), with no car pixel: a pose whose view cone may hold the c
 bounding sphere is redrawn before rendering, and a rendered frame whose id image holds a
 car id is redrawn too.
 
-Two variations (``AcquireParams.variation``):
+Three variations (``AcquireParams.variation``):
 
 - ``"randomized"`` (the default): every frame, positive or negative, is rendered in its
   own seeded draw of :mod:`matfly_core.randomize`: the car's paint (at the market shares
@@ -38,6 +38,9 @@ Two variations (``AcquireParams.variation``):
   (the condition columns of ``labels_truth.csv`` and ``negatives.csv``).
 - ``"paper"``: the paper's set, one blue sedan in the default world of ``seed``, clean
   frames.
+- ``"realistic"``: the randomised set with the ground's look of a photograph on top
+  (:data:`matfly_core.randomize.REALISTIC`: the car's cast and contact shadows, textured
+  asphalt and grass; :mod:`matfly_core.ground_look`).
 
 On disk (:func:`acquire`), a folder a person can browse::
 
@@ -77,7 +80,7 @@ import numpy as np
 
 from .camera import Camera
 from .io import atomic_write_bytes, atomic_write_text, check_writable
-from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, ConditionedWorlds, RandomizeParams, draw_conditions, \
+from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, REALISTIC, ConditionedWorlds, RandomizeParams, draw_conditions, \
     paper_conditions
 from .workers import worker_pool
 
@@ -89,7 +92,7 @@ __all__ = [
 
 DATASET_FORMAT = "matfly-dataset/2"
 #: the training sets :func:`acquire` can render (see the module docstring)
-VARIATIONS = ("randomized", "paper")
+VARIATIONS = ("randomized", "paper", "realistic")
 CHUNK = 32                     # frames per chunk of work (and per resume record)
 #: PNG settings: zlib level 1 with the "sub" filter (a noisy randomised frame: 3.8 ms and 129 KB,
 #: against 5.5 ms and 141 KB with level 3 unfiltered; lossless either way)
@@ -118,7 +121,9 @@ class AcquireParams:
     neg_distance: range of horizontal distances from a negative camera to what it looks at, m.
     car_name: name of the car object in the world.
     variation: "randomized" (each frame its own draw of paint, body, light, clutter and
-        camera effects: :attr:`randomize`) or "paper" (one blue sedan, clean frames).
+        camera effects: :attr:`randomize`), "paper" (one blue sedan, clean frames) or
+        "realistic" (randomised, with :data:`~matfly_core.randomize.REALISTIC` as
+        ``randomize`` when that is left at its defaults).
     randomize: the ranges of the randomised draws (:class:`matfly_core.randomize.RandomizeParams`).
     """
 
@@ -142,6 +147,8 @@ class AcquireParams:
             raise ValueError(f"variation must be one of {', '.join(VARIATIONS)}, got {self.variation!r}")
         if not isinstance(self.randomize, RandomizeParams):
             raise ValueError(f"randomize must be a RandomizeParams, got {type(self.randomize).__name__}")
+        if self.variation == "realistic" and self.randomize == RandomizeParams():
+            object.__setattr__(self, "randomize", REALISTIC)
         if not (isinstance(self.radius, (int, float)) and np.isfinite(self.radius) and self.radius > 0):
             raise ValueError(f"radius must be a positive distance in metres, got {self.radius!r}")
         for name in ("alpha_steps", "beta_steps"):
@@ -391,7 +398,7 @@ def _code_sha(renderer) -> str:
     bodies, the camera effects, and the renderer's module."""
     import sys
     h = hashlib.sha256(Path(__file__).read_bytes())
-    for name in ("randomize.py", "car_bodies.py", "render_effects.py"):
+    for name in ("randomize.py", "car_bodies.py", "render_effects.py", "ground_look.py"):
         h.update((Path(__file__).parent / name).read_bytes())
     mod = sys.modules.get(getattr(renderer, "__module__", ""), None)
     f = getattr(mod, "__file__", None)
@@ -787,8 +794,9 @@ def register_cli(sub) -> None:
     p.add_argument("--fov", type=float, default=d.fov_deg, help="field of view across the short side, deg (45)")
     p.add_argument("--seed", type=int, default=d.seed, help="seed of the world and the negatives (0)")
     p.add_argument("--variation", default=d.variation, choices=list(VARIATIONS),
-                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects) "
-                        "or paper (one blue sedan, clean frames)")
+                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects), "
+                        "paper (one blue sedan, clean frames) or realistic (randomized plus shadows and "
+                        "textured ground)")
     p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     p.add_argument("--force", action="store_true", help="replace a different dataset in --out")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

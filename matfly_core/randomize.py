@@ -16,7 +16,11 @@ not "a car seen by a drone". Each randomised frame draws (:func:`draw_conditions
 - **the camera** (:class:`~matfly_core.render_effects.Effects`): sensor noise, blur,
   vignetting, exposure, gamma and JPEG compression in the ranges of a real onboard camera
   (each switched on for a share of the frames, see :class:`RandomizeParams`), with the
-  frame's own noise seed.
+  frame's own noise seed;
+- **the ground's look** (:class:`~matfly_core.ground_look.GroundLook`, off in
+  :class:`RandomizeParams`' defaults, on in :data:`REALISTIC`): the car's cast shadow from
+  the frame's sun, the dark contact shadow under it, and the grain of the asphalt and the
+  grass, each strength drawn per frame.
 
 Every draw depends only on the numpy Generator it is given, so a frame's conditions are
 a function of (seed, frame): the same seed gives the same frames whatever the number of
@@ -34,11 +38,12 @@ import numpy as np
 import trimesh
 
 from .car_bodies import BODIES, make_car
+from .ground_look import GroundLook
 from .render_effects import Effects
 from .world import Sky, World
 
 __all__ = ["Paint", "PAINTS", "PAINT_SOURCE", "paint_names", "draw_paint", "RandomizeParams", "Conditions",
-           "draw_conditions", "paper_conditions", "ConditionedWorlds", "CONDITION_COLUMNS"]
+           "draw_conditions", "paper_conditions", "ConditionedWorlds", "CONDITION_COLUMNS", "REALISTIC"]
 
 PAINT_SOURCE = ("Axalta Global Automotive Color Popularity Report 2022 (world production of new cars, "
                 "2022): white 35 %, black 19 %, grey 17 %, silver 10 %, blue 7 %, red 7 %, "
@@ -122,6 +127,16 @@ class RandomizeParams:
     gamma: tuple[float, float] = (0.8, 1.25)
     jpeg_quality: tuple[int, int] = (50, 95)
     jpeg_share: float = 0.5
+    shadows: bool = False
+    contact_shadow: tuple[float, float] = (0.0, 0.0)
+    asphalt_texture: tuple[float, float] = (0.0, 0.0)
+    grass_texture: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def ground_look_on(self) -> bool:
+        """True when any part of the ground's look is switched on."""
+        return bool(self.shadows or max(self.contact_shadow) > 0 or max(self.asphalt_texture) > 0
+                    or max(self.grass_texture) > 0)
 
     def __post_init__(self) -> None:
         for b in self.bodies:
@@ -133,6 +148,12 @@ class RandomizeParams:
             _paint(p)
         if not self.paints:
             raise ValueError("paints must name at least one paint family")
+        if not isinstance(self.shadows, bool):
+            raise ValueError(f"shadows must be True or False, got {self.shadows!r}")
+        for name in ("contact_shadow", "asphalt_texture", "grass_texture"):
+            lo, hi = getattr(self, name)
+            if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 <= lo <= hi <= 1.0):
+                raise ValueError(f"{name} must be a range 0 <= low <= high <= 1, got {(lo, hi)!r}")
         for name in ("sun_elevation_deg", "ambient", "noise_sigma", "blur_sigma", "vignetting", "exposure",
                      "gamma", "jpeg_quality"):
             lo, hi = getattr(self, name)
@@ -151,10 +172,16 @@ class RandomizeParams:
             raise ValueError(f"jpeg_quality must lie in 1..100, got {self.jpeg_quality!r}")
 
 
+#: the realistic randomised set: the defaults plus the ground's look (every car casts the
+#: sun's shadow; contact shadow 0.4-0.8; asphalt grain 0.04-0.16 and grass 0.05-0.25 of spread)
+REALISTIC = RandomizeParams(shadows=True, contact_shadow=(0.4, 0.8), asphalt_texture=(0.04, 0.16),
+                            grass_texture=(0.05, 0.25))
+
+
 #: the CSV columns of a frame's draw (:meth:`Conditions.row`)
 CONDITION_COLUMNS = ("body", "paint", "color_r", "color_g", "color_b", "sun_azimuth_deg", "sun_elevation_deg",
                      "ambient", "clutter_seed", "noise_sigma", "blur_sigma", "vignetting", "exposure", "gamma",
-                     "jpeg_quality")
+                     "jpeg_quality", "shadows", "contact_shadow", "asphalt_texture", "grass_texture")
 
 
 @dataclass(frozen=True)
@@ -174,6 +201,7 @@ class Conditions:
     horizon: tuple[int, int, int] | None = None
     zenith: tuple[int, int, int] | None = None
     sun_direction: tuple[float, float, float] | None = None
+    ground_look: GroundLook | None = None
 
     def sky(self) -> Sky:
         """The Sky of these conditions."""
@@ -194,12 +222,21 @@ class Conditions:
                 "sun_elevation_deg": f"{self.sun_elevation_deg:.2f}", "ambient": f"{self.ambient:.3f}",
                 "clutter_seed": self.clutter_seed, "noise_sigma": f"{e.noise_sigma:.3f}",
                 "blur_sigma": f"{e.blur_sigma:.3f}", "vignetting": f"{e.vignetting:.3f}",
-                "exposure": f"{e.exposure:.3f}", "gamma": f"{e.gamma:.3f}", "jpeg_quality": e.jpeg_quality}
+                "exposure": f"{e.exposure:.3f}", "gamma": f"{e.gamma:.3f}", "jpeg_quality": e.jpeg_quality,
+                **_look_row(self.ground_look)}
 
     def as_dict(self) -> dict:
         d = asdict(self)
         d["effects"] = asdict(self.effects)
         return d
+
+
+def _look_row(look: GroundLook | None) -> dict:
+    """The ground look's CSV columns (all off when None)."""
+    if look is None:
+        return {"shadows": 0, "contact_shadow": "0.000", "asphalt_texture": "0.000", "grass_texture": "0.000"}
+    return {"shadows": int(look.cast_shadows), "contact_shadow": f"{look.contact_shadow:.3f}",
+            "asphalt_texture": f"{look.asphalt_texture:.3f}", "grass_texture": f"{look.grass_texture:.3f}"}
 
 
 def _jitter(rgb: tuple[int, int, int], rng: np.random.Generator, k: int) -> tuple[int, int, int]:
@@ -227,8 +264,15 @@ def draw_conditions(rng: np.random.Generator, params: RandomizeParams = Randomiz
     jpeg = int(rng.integers(p.jpeg_quality[0], p.jpeg_quality[1] + 1)) if on[3] < p.jpeg_share else 0
     fx = Effects(noise_sigma=noise, blur_sigma=blur, vignetting=vig, exposure=expo, gamma=gam, jpeg_quality=jpeg,
                  seed=int(rng.integers(2 ** 31)))
+    look = None
+    if p.ground_look_on:      # drawn after everything else: the defaults' frames stay as they were
+        look = GroundLook(cast_shadows=p.shadows, contact_shadow=float(rng.uniform(*p.contact_shadow)),
+                          asphalt_texture=float(rng.uniform(*p.asphalt_texture)),
+                          grass_texture=float(rng.uniform(*p.grass_texture)),
+                          texture_seed=int(rng.integers(2 ** 31)))
     return Conditions(body=body, paint=paint, color=rgb, sun_azimuth_deg=az, sun_elevation_deg=el, ambient=amb,
-                      clutter_seed=int(base_seed) * 1000 + layout, effects=fx, horizon=horizon, zenith=zenith)
+                      clutter_seed=int(base_seed) * 1000 + layout, effects=fx, horizon=horizon, zenith=zenith,
+                      ground_look=look)
 
 
 def paper_conditions(seed: int = 0) -> Conditions:
@@ -298,4 +342,5 @@ class ConditionedWorlds:
             w.replace(self.car_name, self.car_mesh(c.body, c.color), closed=True)
             self._dressed[c.clutter_seed] = key
         w.sky = c.sky()
+        w.ground_look = c.ground_look
         return w

@@ -55,6 +55,8 @@ The pipeline, for one frame
     A sky pixel gets ``horizon + s (zenith - horizon)`` with ``s = max(0, sin(e))``,
     e the elevation of its ray in the world (so it is right for any camera tilt and
     roll; below the horizon it is the horizon colour).
+11. **Ground look** (when ``world.ground_look`` is set): the cars' cast and contact
+    shadows and the ground's texture, on the RGB only (:mod:`matfly_core.ground_look`).
 
 Use :func:`render` (a shared :class:`Renderer` that caches each world's arrays), or
 your own :class:`Renderer` (one per thread). Programs that render many frames go
@@ -570,6 +572,9 @@ class Renderer:
         np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
         ids = np.empty((H, W), dtype=np.int32)
         np.take(id_table, index, out=ids, mode="clip")
+        if world.ground_look is not None:           # shadows and texture on the ground (RGB only)
+            from .ground_look import apply_ground_look
+            rgb = apply_ground_look(rgb, depth, ids, camera, world, world.ground_look)
         if effects is not None and effects.active:
             rgb = effects.apply(rgb)
 

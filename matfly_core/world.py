@@ -112,6 +112,9 @@ class World:
         self.revision = 0
         self.pose_revision = 0
         self.meta: dict = {}
+        #: the ground's look around cars (shadows, texture; a
+        #: :class:`matfly_core.ground_look.GroundLook`), drawn on the RGB only; None: flat
+        self.ground_look = None
 
     # ---------------------------------------------------------------- building
     def add(self, name: str, mesh: trimesh.Trimesh, pose: ArrayLike | None = None, *,
@@ -286,6 +289,7 @@ class World:
             o.pose = o.pose.copy()
         w._next_id, w.revision, w.pose_revision = self._next_id, self.revision, self.pose_revision
         w.meta = _copy.deepcopy(self.meta)
+        w.ground_look = self.ground_look
         return w
 
     def __repr__(self) -> str:
