@@ -34,7 +34,7 @@ from .world import World
 from .scene import (_BLACK, _GLASS, _HEAD, _PLATE, _RIM, _TAIL, _TYRE, _Parts, _box, _check_rgb, _lathe,
                     _pick, _prism, _stack, make_sedan)
 
-__all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "body_size", "paint_body", "find_car_model",
+__all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "with_details", "body_size", "paint_body", "find_car_model",
            "load_car_model", "CAR_COLORS", "parse_car_color", "check_car_color"]
 
 #: the book's named car colours, RGB 0-255 (the scenarios' blue, red and yellow; a white,
@@ -198,6 +198,41 @@ def make_car(body: str = "sedan", color: ArrayLike = (30, 80, 200)) -> trimesh.T
     p.add(*_box((xf - 0.10, -0.26, zb + 0.07), (xf, 0.26, zb + 0.19))[:2], _PLATE)
     p.add(*_box((xr, -0.26, zb + 0.24), (xr + 0.05, 0.26, zb + 0.36))[:2], _PLATE)
     return p.mesh()
+
+
+#: colours of the under-car details: the underbody in the shadow and the plastic of the rear bumper
+_UNDERBODY = (14, 14, 16)
+_BUMPER = (38, 38, 42)
+
+
+def _outline(body: str) -> tuple[tuple[tuple[float, float], ...], float]:
+    """The lower body's side profile (x, z) and half width of a body style, m."""
+    if body == "sedan":
+        from .scene import _BODY_HALF_WIDTH, _BODY_PROFILE
+        return tuple(_BODY_PROFILE), _BODY_HALF_WIDTH
+    b = _spec(body)
+    return b.profile, b.half_width
+
+
+def with_details(mesh: trimesh.Trimesh, body: str) -> trimesh.Trimesh:
+    """The car ``mesh`` of body style ``body`` with what a photograph of a car shows under
+    and behind it: a dark underbody box (from 6 cm above the road to the body's floor,
+    inset 30 cm front and back and 15 cm each side: the gap under the car is dark seen
+    from behind or at an angle) and the dark plastic of the rear bumper (the lowest 12 cm
+    of the rear face, 1 cm proud of it). Both are closed boxes, so culling stays safe."""
+    profile, hw = _outline(body)
+    xs = [x for x, _ in profile]
+    zb = min(z for _, z in profile)
+    xr, xf = min(xs), max(xs)
+    p = _Parts()
+    p.add(*_box((xr + 0.30, -hw + 0.15, 0.06), (xf - 0.30, hw - 0.15, zb + 0.01))[:2], _UNDERBODY)
+    p.add(*_box((xr - 0.012, -hw + 0.02, zb), (xr + 0.10, hw - 0.02, zb + 0.12))[:2], _BUMPER)
+    extra = p.mesh()
+    fc = np.vstack([np.asarray(mesh.visual.face_colors), np.asarray(extra.visual.face_colors)])
+    m = trimesh.Trimesh(np.vstack([mesh.vertices, extra.vertices]),
+                        np.vstack([mesh.faces, extra.faces + len(mesh.vertices)]), process=False)
+    m.visual = trimesh.visual.ColorVisuals(m, face_colors=fc)
+    return m
 
 
 def paint_body(mesh: trimesh.Trimesh, color: ArrayLike) -> trimesh.Trimesh:

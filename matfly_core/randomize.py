@@ -37,7 +37,7 @@ from typing import Callable
 import numpy as np
 import trimesh
 
-from .car_bodies import BODIES, make_car
+from .car_bodies import BODIES, make_car, with_details
 from .ground_look import GroundLook
 from .render_effects import Effects
 from .world import Sky, World
@@ -131,6 +131,7 @@ class RandomizeParams:
     contact_shadow: tuple[float, float] = (0.0, 0.0)
     asphalt_texture: tuple[float, float] = (0.0, 0.0)
     grass_texture: tuple[float, float] = (0.0, 0.0)
+    car_details: bool = False
 
     @property
     def ground_look_on(self) -> bool:
@@ -148,8 +149,9 @@ class RandomizeParams:
             _paint(p)
         if not self.paints:
             raise ValueError("paints must name at least one paint family")
-        if not isinstance(self.shadows, bool):
-            raise ValueError(f"shadows must be True or False, got {self.shadows!r}")
+        for name in ("shadows", "car_details"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name} must be True or False, got {getattr(self, name)!r}")
         for name in ("contact_shadow", "asphalt_texture", "grass_texture"):
             lo, hi = getattr(self, name)
             if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 <= lo <= hi <= 1.0):
@@ -181,7 +183,7 @@ REALISTIC = RandomizeParams(shadows=True, contact_shadow=(0.4, 0.8), asphalt_tex
 #: the CSV columns of a frame's draw (:meth:`Conditions.row`)
 CONDITION_COLUMNS = ("body", "paint", "color_r", "color_g", "color_b", "sun_azimuth_deg", "sun_elevation_deg",
                      "ambient", "clutter_seed", "noise_sigma", "blur_sigma", "vignetting", "exposure", "gamma",
-                     "jpeg_quality", "shadows", "contact_shadow", "asphalt_texture", "grass_texture")
+                     "jpeg_quality", "shadows", "contact_shadow", "asphalt_texture", "grass_texture", "car_details")
 
 
 @dataclass(frozen=True)
@@ -202,6 +204,7 @@ class Conditions:
     zenith: tuple[int, int, int] | None = None
     sun_direction: tuple[float, float, float] | None = None
     ground_look: GroundLook | None = None
+    car_details: bool = False
 
     def sky(self) -> Sky:
         """The Sky of these conditions."""
@@ -223,7 +226,7 @@ class Conditions:
                 "clutter_seed": self.clutter_seed, "noise_sigma": f"{e.noise_sigma:.3f}",
                 "blur_sigma": f"{e.blur_sigma:.3f}", "vignetting": f"{e.vignetting:.3f}",
                 "exposure": f"{e.exposure:.3f}", "gamma": f"{e.gamma:.3f}", "jpeg_quality": e.jpeg_quality,
-                **_look_row(self.ground_look)}
+                **_look_row(self.ground_look), "car_details": int(self.car_details)}
 
     def as_dict(self) -> dict:
         d = asdict(self)
@@ -272,7 +275,7 @@ def draw_conditions(rng: np.random.Generator, params: RandomizeParams = Randomiz
                           texture_seed=int(rng.integers(2 ** 31)))
     return Conditions(body=body, paint=paint, color=rgb, sun_azimuth_deg=az, sun_elevation_deg=el, ambient=amb,
                       clutter_seed=int(base_seed) * 1000 + layout, effects=fx, horizon=horizon, zenith=zenith,
-                      ground_look=look)
+                      ground_look=look, car_details=p.car_details)
 
 
 def paper_conditions(seed: int = 0) -> Conditions:
@@ -326,20 +329,20 @@ class ConditionedWorlds:
             got = self._bodies[body] = (a, np.any(fa != fb, axis=1))
         return got
 
-    def car_mesh(self, body: str, color) -> trimesh.Trimesh:
-        """A copy of the body's mesh painted ``color``."""
+    def car_mesh(self, body: str, color, details: bool = False) -> trimesh.Trimesh:
+        """A copy of the body's mesh painted ``color`` (with the under-car details when asked)."""
         mesh, painted = self._body(body)
         fc = np.asarray(mesh.visual.face_colors).copy()
         fc[painted, :3] = np.asarray(color, dtype=np.uint8)
         m = mesh.copy()
         m.visual = trimesh.visual.ColorVisuals(m, face_colors=fc)
-        return m
+        return with_details(m, body) if details else m
 
     def world(self, c: Conditions) -> World:
         w = self.layout(c.clutter_seed)
-        key = (c.body, tuple(c.color))
+        key = (c.body, tuple(c.color), c.car_details)
         if self._dressed.get(c.clutter_seed) != key:
-            w.replace(self.car_name, self.car_mesh(c.body, c.color), closed=True)
+            w.replace(self.car_name, self.car_mesh(c.body, c.color, c.car_details), closed=True)
             self._dressed[c.clutter_seed] = key
         w.sky = c.sky()
         w.ground_look = c.ground_look
