@@ -271,6 +271,7 @@ def apply_ground_look(rgb: np.ndarray, depth: np.ndarray, ids: np.ndarray, camer
                       look: GroundLook) -> np.ndarray:
     """The frame's RGB (H, W, 3) uint8 with the cars' shadows and the ground's texture
     (a new array; ``rgb`` is not changed)."""
+    import cv2
     out = rgb
     sky = world.sky
     receivers, road = _receiver_tables(world)
@@ -299,6 +300,6 @@ def apply_ground_look(rgb: np.ndarray, depth: np.ndarray, ids: np.ndarray, camer
         table[road] = look.asphalt_texture
         table[receivers & ~road] = look.grass_texture
         strength = table[ids + 1]
-        gain = np.rint(256.0 * np.clip(1.0 + strength * noise, 0.0, 2.0)).astype(np.uint16)
-        out = np.minimum((out.astype(np.uint16) * gain[:, :, None]) >> 8, 255).astype(np.uint8)
+        gain = cv2.add(cv2.multiply(strength, noise), 1.0)          # 1 + strength N, float32
+        out = cv2.multiply(out, cv2.merge([gain, gain, gain]), dtype=cv2.CV_8U)   # rounded, saturated
     return out

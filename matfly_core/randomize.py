@@ -175,9 +175,10 @@ class RandomizeParams:
 
 
 #: the realistic randomised set: the defaults plus the ground's look (every car casts the
-#: sun's shadow; contact shadow 0.4-0.8; asphalt grain 0.04-0.16 and grass 0.05-0.25 of spread)
+#: sun's shadow; contact shadow 0.4-0.8; asphalt grain 0.04-0.16 and grass 0.05-0.25 of
+#: spread) and the under-car details (dark underbody, rear-bumper plastic)
 REALISTIC = RandomizeParams(shadows=True, contact_shadow=(0.4, 0.8), asphalt_texture=(0.04, 0.16),
-                            grass_texture=(0.05, 0.25))
+                            grass_texture=(0.05, 0.25), car_details=True)
 
 
 #: the CSV columns of a frame's draw (:meth:`Conditions.row`)
