@@ -83,3 +83,25 @@ def test_named_colours():
     for bad in ("mauve", "1,2", "1,2,300", "a,b,c"):
         with pytest.raises(ValueError, match="car colour"):
             parse_car_color(bad)
+
+
+def test_details_add_a_dark_underbody_and_bumper_below_the_rear_plate():
+    """with_details keeps the car's own faces and adds two closed boxes: the underbody
+    between 6 cm and the body's floor, and the bumper strip behind the rear face; checked
+    against the body's profile figures (BODY_SPECS) and the boxes' signed volume."""
+    from matfly_core.car_bodies import BODY_SPECS, make_car, with_details
+    for body in ("sedan", "hatchback", "pickup"):
+        base = make_car(body, (200, 30, 30))
+        m = with_details(base, body)
+        n = len(base.faces)
+        assert np.array_equal(np.asarray(m.faces[:n]), np.asarray(base.faces))
+        assert np.array_equal(np.asarray(m.visual.face_colors[:n]), np.asarray(base.visual.face_colors))
+        extra = trimesh.Trimesh(m.vertices, m.faces[n:], process=False)
+        assert len(m.faces) - n == 24                       # two boxes of 12 triangles
+        assert extra.volume > 0                             # outward wound: culling stays safe
+        used = np.unique(m.faces[n:])
+        z = np.asarray(m.vertices)[used, 2]
+        floor = 0.20 if body == "sedan" else min(zz for _, zz in BODY_SPECS[body].profile)
+        assert z.min() == pytest.approx(0.06) and z.max() <= floor + 0.12 + 1e-9
+        x = np.asarray(m.vertices)[used, 0]
+        assert x.min() < np.asarray(base.vertices)[:, 0].min()     # the bumper stands proud at the rear
