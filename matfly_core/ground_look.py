@@ -18,7 +18,9 @@ adds them to a rendered frame, on the RGB image only (depth and ids stay the ras
    linearly to nothing ``contact_reach_m`` outside it (a cheap ambient occlusion).
 3. **Texture.** Road pixels get a gain ``1 + asphalt_texture * N``, grass pixels
    ``1 + grass_texture * N``, N a fixed noise image of unit spread (fine grain plus patches
-   a few pixels to tens of pixels across), taken at an offset drawn from ``texture_seed``.
+   a few pixels to tens of pixels across), taken at an offset drawn from ``texture_seed``
+   and quantised to :data:`TEXTURE_LEVELS` levels, so that the renderer draws it as extra
+   rows of its colour table (:func:`textured_index`) instead of a pass over the RGB image.
    The noise lives in the image, not on the road: a detector sees one frame at a time.
 
 A ground pixel's world point comes from its depth: ``P = C + z R (x_n, y_n, 1)`` with
@@ -38,7 +40,7 @@ from functools import lru_cache
 import numpy as np
 
 __all__ = ["GroundLook", "shadow_polygon", "footprint", "in_convex_polygon", "apply_ground_look",
-           "RECEIVER_KINDS", "CASTER_KINDS", "texture_image"]
+           "RECEIVER_KINDS", "CASTER_KINDS", "texture_image", "textured_index", "TEXTURE_LEVELS"]
 
 #: object kinds that receive shadows and texture (the flat ground, the road, its paint)
 RECEIVER_KINDS = ("ground", "road", "marking")
@@ -99,10 +101,13 @@ def shadow_polygon(points_world: np.ndarray, sun_direction) -> np.ndarray | None
 
 
 def _ccw(poly: np.ndarray) -> np.ndarray:
-    """The polygon in counter-clockwise order (x right, y up)."""
-    x, y = poly[:, 0], poly[:, 1]
-    area2 = float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
-    return poly if area2 >= 0 else poly[::-1].copy()
+    """The convex polygon in counter-clockwise order (x right, y up): the turn at its
+    first corner tells (a hull has no collinear corners)."""
+    if len(poly) < 3:
+        return poly
+    (x0, y0), (x1, y1), (x2, y2) = poly[0], poly[1], poly[2]
+    turn = (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1)
+    return poly if turn >= 0 else poly[::-1].copy()
 
 
 def footprint(points_local: np.ndarray) -> tuple[float, float, float, float]:
@@ -114,14 +119,13 @@ def footprint(points_local: np.ndarray) -> tuple[float, float, float, float]:
 
 def in_convex_polygon(poly: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Boolean mask: the points (x, y) inside (or on the edge of) the counter-clockwise
-    convex polygon ``poly`` (M, 2): on the left of every edge."""
-    inside = np.ones(np.shape(x), dtype=bool)
-    m = len(poly)
-    for k in range(m):
-        ax, ay = poly[k]
-        bx, by = poly[(k + 1) % m]
-        inside &= (bx - ax) * (y - ay) - (by - ay) * (x - ax) >= 0
-    return inside
+    convex polygon ``poly`` (M, 2): on the left of every edge (all edges at once)."""
+    a = np.asarray(poly, dtype=np.float64)
+    b = np.concatenate([a[1:], a[:1]])
+    ex, ey = (b[:, 0] - a[:, 0])[:, None], (b[:, 1] - a[:, 1])[:, None]
+    x, y = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
+    flat = ex * (y.reshape(1, -1) - a[:, 1:2]) >= ey * (x.reshape(1, -1) - a[:, 0:1])
+    return flat.all(axis=0).reshape(np.shape(x))
 
 
 @lru_cache(maxsize=4)
@@ -140,12 +144,6 @@ def texture_image(seed: int = 0) -> np.ndarray:
             z = cv2.GaussianBlur(np.pad(z, pad, mode="wrap"), (0, 0), sigma)[pad:-pad, pad:-pad]
         out += math.sqrt(weight) * (z - z.mean()) / z.std()
     return (out / out.std()).astype(np.float32)
-
-
-@lru_cache(maxsize=4)
-def _tiled_texture(ny: int, nx: int) -> np.ndarray:
-    """:func:`texture_image` repeated ny x nx times (a frame is a slice of it, no copy)."""
-    return np.tile(texture_image(0), (ny, nx))
 
 
 def _kind_table(world, kinds) -> np.ndarray:
@@ -223,22 +221,22 @@ def _casters(look: GroundLook, world) -> list[_Caster]:
 def shade_factors(look: GroundLook, sky, casters: list[_Caster], x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """The shadows' colour factor (0-1) at ground points (x, y), m, under ``sky``."""
     factor = np.ones(np.shape(x), dtype=np.float64)
-    s = np.asarray(sky.sun_direction, dtype=np.float64)
-    s = s / np.linalg.norm(s)
-    lit = sky.ambient + (1.0 - sky.ambient) * max(0.0, float(s[2]))
+    sx, sy, sz = (float(v) for v in sky.sun_direction)
+    sz /= math.sqrt(sx * sx + sy * sy + sz * sz)
+    lit = sky.ambient + (1.0 - sky.ambient) * max(0.0, sz)
     in_shadow = sky.ambient / lit if lit > 0 else 1.0
     for c in casters:
         if c.shadow is not None:
-            factor[in_convex_polygon(c.shadow, x, y)] *= in_shadow
+            factor[in_convex_polygon(c.shadow, x, y)] = in_shadow
         if look.contact_shadow > 0:
             x0, x1, y0, y1 = c.rect
             dx_w, dy_w = x - c.t[0], y - c.t[1]
-            qx = c.R[0, 0] * dx_w + c.R[1, 0] * dy_w     # R^T (P - t), x and y rows
-            qy = c.R[0, 1] * dx_w + c.R[1, 1] * dy_w
-            ox = np.maximum(np.maximum(x0 - qx, qx - x1), 0.0)
-            oy = np.maximum(np.maximum(y0 - qy, qy - y1), 0.0)
-            occl = look.contact_shadow * np.clip(1.0 - np.hypot(ox, oy) / look.contact_reach_m, 0.0, 1.0)
-            factor *= 1.0 - occl
+            # R^T (P - t), then the distance outside the footprint rectangle (0 inside)
+            ox = np.abs(c.R[0, 0] * dx_w + c.R[1, 0] * dy_w - 0.5 * (x0 + x1)) - 0.5 * (x1 - x0)
+            oy = np.abs(c.R[0, 1] * dx_w + c.R[1, 1] * dy_w - 0.5 * (y0 + y1)) - 0.5 * (y1 - y0)
+            d = np.hypot(np.maximum(ox, 0.0), np.maximum(oy, 0.0))
+            d *= look.contact_shadow / look.contact_reach_m
+            factor *= np.clip(d + (1.0 - look.contact_shadow), None, 1.0)    # 1 - contact (1 - d / reach)^+
     return factor
 
 
@@ -267,11 +265,94 @@ def _receiver_tables(world) -> tuple[np.ndarray, np.ndarray]:
     return got[1], got[2]
 
 
+#: grey levels of the texture: the noise is quantised to this many levels (bin centres
+#: from -2.5 to +2.5 standard deviations), so a textured pixel is one row of a colour table
+TEXTURE_LEVELS = 24
+_LEVEL_VALUES = np.linspace(-2.5, 2.5, TEXTURE_LEVELS)
+_LEVEL_VALUES32 = _LEVEL_VALUES.astype(np.float32)
+
+
+@lru_cache(maxsize=2)
+def _tiled_levels(ny: int, nx: int) -> np.ndarray:
+    """:func:`texture_image` quantised to :data:`TEXTURE_LEVELS` levels (uint8), tiled."""
+    step = _LEVEL_VALUES[1] - _LEVEL_VALUES[0]
+    q = np.clip(np.rint((texture_image(0) - _LEVEL_VALUES[0]) / step), 0, TEXTURE_LEVELS - 1).astype(np.int32)
+    return np.tile(q, (ny, nx))
+
+
+@lru_cache(maxsize=1024)
+def _texture_offset(seed: int) -> tuple[int, int]:
+    """Row and column (px) where a frame's texture starts in the tiled noise image."""
+    oy, ox = np.random.default_rng([seed, 5923]).integers(0, _TEXTURE_SIZE, size=2)
+    return int(oy), int(ox)
+
+
+_SLOTS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _row_slots(world, face_object: np.ndarray, n_rows: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For a colour table of ``n_rows`` rows whose first ``len(face_object)`` are faces:
+    (the row of each row's first textured copy, -1 for rows that take no texture; the rows
+    of the receivers; True where a receiver is road or paint), cached per world revision."""
+    got = _SLOTS.get(world)
+    if got is None or got[0] != (world.revision, n_rows):
+        receivers, road = _receiver_tables(world)
+        recv_face = receivers[face_object + 1]
+        rows = np.flatnonzero(recv_face)
+        slot = np.full(n_rows, -1, np.int32)
+        slot[rows] = np.arange(len(rows)) * TEXTURE_LEVELS + n_rows   # first copy's row
+        got = _SLOTS[world] = ((world.revision, n_rows), slot, rows, road[face_object[rows] + 1])
+    return got[1], got[2], got[3]
+
+
+#: the last textured colour table (a flight's frames share one look and one table)
+_COPIES: dict = {}
+
+
+def _textured_table(table: np.ndarray, rows: np.ndarray, road: np.ndarray, look: GroundLook) -> np.ndarray:
+    """``table`` followed by :data:`TEXTURE_LEVELS` shaded copies of each receiver row."""
+    strength = np.where(road, np.float32(look.asphalt_texture), np.float32(look.grass_texture))
+    gains = np.maximum(strength[:, None] * _LEVEL_VALUES32[None, :] + np.float32(1.0), 0.0)    # (R, K)
+    copies = table[rows].astype(np.float32)[:, None, :] * gains[:, :, None]
+    copies += np.float32(0.5)                                   # rounded to the nearest whole level
+    np.minimum(copies, np.float32(255.0), out=copies)
+    return np.concatenate([table, copies.astype(np.uint8).reshape(-1, 3)])
+
+
+def textured_index(index: np.ndarray, table: np.ndarray, face_object: np.ndarray, world,
+                   look: GroundLook) -> tuple[np.ndarray, np.ndarray]:
+    """The ground's texture as colour-table rows: for every receiver face (ground, road,
+    paint) :data:`TEXTURE_LEVELS` copies of its colour times ``1 + strength * n`` (n the
+    level's noise value; strength ``asphalt_texture`` on road and paint,
+    ``grass_texture`` on the ground) are appended to ``table`` (rows, 3) uint8, and every
+    receiver pixel of ``index`` (H, W) is sent to the copy of its noise level at its pixel
+    (:func:`texture_image` at the offset drawn from ``texture_seed``), in place. Returns
+    (index, new table); with no texture, the inputs."""
+    if look.asphalt_texture <= 0 and look.grass_texture <= 0:
+        return index, table
+    H, W = index.shape
+    slot, rows, road = _row_slots(world, face_object, len(table))
+    if len(rows) == 0:
+        return index, table
+    key = (id(table), len(table), look.asphalt_texture, look.grass_texture)
+    if _COPIES.get("key") == key and _COPIES.get("table") is table:
+        new_table = _COPIES["new"]
+    else:
+        new_table = _textured_table(table, rows, road, look)
+        _COPIES.update(key=key, table=table, new=new_table)
+    oy, ox = _texture_offset(int(look.texture_seed))
+    levels = _tiled_levels(H // _TEXTURE_SIZE + 2, W // _TEXTURE_SIZE + 2)[oy:oy + H, ox:ox + W]
+    first = slot[index]                      # int32: the pixel's first copy, or -1
+    textured = first >= 0
+    first += levels
+    np.copyto(index, first, where=textured)
+    return index, new_table
+
+
 def apply_ground_look(rgb: np.ndarray, depth: np.ndarray, ids: np.ndarray, camera, world,
                       look: GroundLook) -> np.ndarray:
-    """The frame's RGB (H, W, 3) uint8 with the cars' shadows and the ground's texture
-    (a new array; ``rgb`` is not changed)."""
-    import cv2
+    """The frame's RGB (H, W, 3) uint8 with the cars' shadows, drawn into ``rgb`` itself
+    (returned). The texture is put in before, by :func:`textured_index`."""
     out = rgb
     sky = world.sky
     receivers, road = _receiver_tables(world)
@@ -288,18 +369,6 @@ def apply_ground_look(rgb: np.ndarray, depth: np.ndarray, ids: np.ndarray, camer
                 factor = shade_factors(look, sky, casters, x, y)
                 dark = factor < 1.0
                 if dark.any():
-                    out = rgb.copy()
                     rr, cc = rows[dark], cols[dark]
                     out[rr, cc] = np.rint(out[rr, cc] * factor[dark, None]).astype(np.uint8)
-    if look.asphalt_texture > 0 or look.grass_texture > 0:
-        H, W = ids.shape
-        rng = np.random.default_rng([int(look.texture_seed), 5923])
-        oy, ox = (int(v) for v in rng.integers(0, _TEXTURE_SIZE, size=2))
-        noise = _tiled_texture(H // _TEXTURE_SIZE + 2, W // _TEXTURE_SIZE + 2)[oy:oy + H, ox:ox + W]
-        table = np.zeros(len(receivers), np.float32)
-        table[road] = look.asphalt_texture
-        table[receivers & ~road] = look.grass_texture
-        strength = table[ids + 1]
-        gain = cv2.add(cv2.multiply(strength, noise), 1.0)          # 1 + strength N, float32
-        out = cv2.multiply(out, cv2.merge([gain, gain, gain]), dtype=cv2.CV_8U)   # rounded, saturated
     return out

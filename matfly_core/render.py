@@ -568,13 +568,17 @@ class Renderer:
             r0, r1 = sky_rows[0], sky_rows[-1] + 1
             levels = self._sky_levels(camera, r0, r1) + g.faces.shape[1]
             np.copyto(index[r0:r1], levels, where=sky[r0:r1])
-        rgb = np.empty((H, W, 3), dtype=np.uint8)
-        np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
         ids = np.empty((H, W), dtype=np.int32)
         np.take(id_table, index, out=ids, mode="clip")
-        if world.ground_look is not None:           # shadows and texture on the ground (RGB only)
+        look = world.ground_look
+        if look is not None:                         # the ground's texture: extra colour rows
+            from .ground_look import textured_index
+            index, rgb_table = textured_index(index, rgb_table, g.face_object, world, look)
+        rgb = np.empty((H, W, 3), dtype=np.uint8)
+        np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
+        if look is not None:                         # the cars' shadows on the ground (RGB only)
             from .ground_look import apply_ground_look
-            rgb = apply_ground_look(rgb, depth, ids, camera, world, world.ground_look)
+            rgb = apply_ground_look(rgb, depth, ids, camera, world, look)
         if effects is not None and effects.active:
             rgb = effects.apply(rgb)
 

@@ -154,6 +154,36 @@ def _best_fps(fn, frames: int, batches: int) -> float:
     return best
 
 
+#: the realistic set's look may cost at most this factor on the plain frame's time (the
+#: dataset of the realistic variation renders within 1.3x of the randomised one's time)
+LOOK_MAX_SLOWDOWN = 1.3
+
+
+def realistic_look_row(world: World, renderer: Renderer, mount: CameraMount, rounds: int, quick: bool) -> Row:
+    """The 400 x 300 frame with the realistic set's look (the car's cast and contact shadows,
+    textured asphalt and grass, the under-car details) against the same frame plain, in
+    alternating batches of one process (peer: the plain frame)."""
+    from ..car_bodies import with_details
+    from ..ground_look import GroundLook
+    look_world = world.copy()
+    if "car" in look_world:
+        look_world.replace("car", with_details(look_world.mesh("car"), "sedan"), closed=True)
+    look_world.ground_look = GroundLook(contact_shadow=0.6, asphalt_texture=0.1, grass_texture=0.15, texture_seed=1)
+    camera = mount.place(Camera(400, 300), START_POSE)
+    renderer.render(world, camera)
+    renderer.render(look_world, camera)
+    frames = 12 if quick else 40
+    plain = look = 0.0
+    for _ in range(rounds):
+        plain = max(plain, _best_fps(lambda: renderer.render(world, camera), frames, 1))
+        look = max(look, _best_fps(lambda: renderer.render(look_world, camera), frames, 1))
+    ratio = look / plain
+    return Row("render", "400x300 realistic look", "fps", look, "frames/s", peer="the same frame plain",
+               peer_value=plain, ratio=ratio, target=f">= {1 / LOOK_MAX_SLOWDOWN:.2f}x (within {LOOK_MAX_SLOWDOWN:g}x its time)",
+               ok=bool(ratio >= 1 / LOOK_MAX_SLOWDOWN),
+               extra={"time_factor": round(plain / look, 3)})
+
+
 def run(quick: bool = False) -> list[Row]:
     world, world_name = bench_world()
     renderer = Renderer()
@@ -221,6 +251,7 @@ def run(quick: bool = False) -> list[Row]:
                         target=">= 0.8 (same image)", ok=bool(iou >= 0.8),
                         extra={"pixels_with_same_object": round(same, 3)}))
         tiny.close()
+    rows.append(realistic_look_row(world, renderer, mount, rounds, quick))
     maxrss_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     rows.append(Row("render", "peak memory", "tracemalloc peak of one render (800x600)",
                     peak_traced / 2**20, "MB", extra={"process_maxrss_MB": round(maxrss_kb / 1024, 1)}))
