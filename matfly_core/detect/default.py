@@ -35,10 +35,13 @@ from .refine import RefineParams, refine_box
 DEFAULT_REFINE = RefineParams()
 
 __all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", "default_detector",
-           "TRAINING", "following_positives", "train_default_cascade"]
+           "TRAINING", "following_positives", "train_default_cascade", "REALISTIC_DETECTOR_FILE",
+           "REALISTIC_ACQUIRE", "REALISTIC_TRAINING", "realistic_detector"]
 
 #: the shipped cascade of the default detector (inside the package's data folder)
 DEFAULT_DETECTOR_FILE = "cascades/car_following_400x300.xml"
+#: the cascade of the realistic renders (:data:`REALISTIC_TRAINING`), shipped beside it
+REALISTIC_DETECTOR_FILE = "cascades/car_following_realistic_400x300.xml"
 
 
 @dataclass(frozen=True)
@@ -133,6 +136,26 @@ def default_detector(params: DefaultDetectorParams = DefaultDetectorParams(),
 TRAINING = dict(feature="haar", labels="truth", window=(28, 24), max_offset_deg=60.0, min_beta=45.0, mirror=True,
                 stages=6, min_hit_rate=0.995, max_false_alarm=0.1, max_weak_count=200, pool=20000, max_pos=2000,
                 max_neg=4000, fit="pad", seed=0)
+
+
+#: the realistic recipe's training set: ``acquire --variation realistic`` (the randomised
+#: draws plus the car's shadows, the under-car details and the ground's texture:
+#: :data:`matfly_core.randomize.REALISTIC`) on a smaller hemisphere (61 x 20 poses, of which
+#: the 410 following views are trained on, mirrored) with one negative per pose
+REALISTIC_ACQUIRE = dict(variation="realistic", alpha_steps=61, beta_steps=20, negatives_ratio=1)
+#: the realistic recipe's training: the default's (:data:`TRAINING`) with 4 stages of 2,000
+#: mined negatives and 10,000 features drawn (the smaller set that the ablation of the
+#: renders' realism measured; README, "What makes a render look real to the detector")
+REALISTIC_TRAINING = dict(TRAINING, stages=4, max_neg=2000, pool=10000)
+
+
+def realistic_detector(params: DefaultDetectorParams = DefaultDetectorParams()) -> DefaultDetector:
+    """The default detector's pipeline (cascade, fusion, refinement) on the cascade trained on
+    the realistic renders (:data:`REALISTIC_DETECTOR_FILE`; renders only, no real pixel)."""
+    from ..resources import data_file
+    d = default_detector(params, data_file(REALISTIC_DETECTOR_FILE))
+    d.name = "realistic"
+    return d
 
 
 def following_positives(root: str | Path, max_offset_deg: float) -> set[str]:
