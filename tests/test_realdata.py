@@ -61,9 +61,9 @@ def crops(tmp_path):
         c = np.full((64, 64, 3), 120, np.uint8)
         c[10:54, 6:58] = 30 + 10 * i
         c[14:20, 8:16] = c[14:20, 48:56] = (230, 40, 30)
-        _write(tmp_path / "pos" / f"car{i}.png", c)
+        _write(tmp_path / "cars" / f"car{i}.png", c)
     for i in range(5):
-        _write(tmp_path / "neg" / f"road{i}.png", rng.integers(118, 123, (64, 64, 3), dtype=np.uint8))
+        _write(tmp_path / "road" / f"road{i}.png", rng.integers(118, 123, (64, 64, 3), dtype=np.uint8))
     return tmp_path
 
 
@@ -132,25 +132,31 @@ def test_tally_counts_found_off_and_car_free():
 
 def test_score_real_crops_with_plugins(crops, plugin, tmp_path, capsys):
     out = tmp_path / "out"
-    rc = main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
+    rc = main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
                "--detector", f"{plugin}:Truthful", "--detector", f"{plugin}:Blind",
                "--detector", f"{plugin}:Corner(size=12)", "--out", str(out), "--quiet"])
     assert rc == 0
     res = json.loads((out / "score_real.json").read_text())
     d = res["detectors"]
-    assert d[f"{plugin}:Truthful"]["pos"]["found"]["k"] == 6
-    assert d[f"{plugin}:Truthful"]["neg"]["car_free_with_box"]["k"] == 0
-    assert d[f"{plugin}:Blind"]["pos"]["found"]["k"] == 0
+    assert d[f"{plugin}:Truthful"]["cars"]["found"]["k"] == 6
+    assert d[f"{plugin}:Truthful"]["road"]["car_free_with_box"]["k"] == 0
+    assert d[f"{plugin}:Blind"]["cars"]["found"]["k"] == 0
     corner = d[f"{plugin}:Corner(size=12)"]
-    assert corner["pos"]["boxes_off_car_per_frame"] == 1.0 and corner["neg"]["car_free_with_box"]["k"] == 5
+    assert corner["cars"]["boxes_off_car_per_frame"] == 1.0 and corner["road"]["car_free_with_box"]["k"] == 5
     assert res["settings"]["fill"] == "blur"
 
 
-def test_score_real_built_in_detectors_run_on_crops(crops, capsys):
-    assert main(["score-real", "--positives", str(crops / "pos"), "--negatives", str(crops / "neg"),
-                 "--detector", "default", "--detector", "paper-boxes"]) == 0
+def test_score_real_built_in_detectors_run_on_crops(crops, tmp_path, capsys):
+    """The default pipeline on the paper-set cascade file gives the figures of ``paper``."""
+    from matfly_core.resources import data_file
+    paper_xml = data_file("cascades/car_following_paper_400x300.xml")
+    assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
+                 "--detector", "default", "--detector", "paper-boxes", "--detector", "paper",
+                 "--detector", f"default:{paper_xml}", "--out", str(tmp_path / "o")]) == 0
     table = capsys.readouterr().out
-    assert "| default | pos | all |" in table and "| paper-boxes | neg | all |" in table
+    assert "| default | cars | all |" in table and "| paper-boxes | road | all |" in table
+    res = json.loads((tmp_path / "o" / "score_real.json").read_text())["detectors"]
+    assert res[f"default:{paper_xml.name}"] == res["paper"]
 
 
 @pytest.mark.parametrize("make, args, named", [
@@ -163,6 +169,9 @@ def test_score_real_built_in_detectors_run_on_crops(crops, capsys):
     ("badclip", ["--video", "{t}/clip.avi"], "clip.avi"),
     (None, ["--positives", "{t}", "--detector", "nosuch"], "nosuch"),
     (None, ["--positives", "{t}", "--cascade", "{t}/none.xml"], "none.xml"),
+    (None, ["--dashcam", "--track", "kcf-nope"], "kcf-nope"),
+    (None, ["--dashcam", "--track", "camshift"], "--video"),
+    ("clip", ["--video", "{t}/clip.avi", "--roi", "1,2,3"], "1,2,3"),
 ])
 def test_bad_input_exits_2_naming_the_file(tmp_path, capsys, make, args, named):
     img = np.zeros((40, 60, 3), np.uint8)
@@ -177,9 +186,116 @@ def test_bad_input_exits_2_naming_the_file(tmp_path, capsys, make, args, named):
             (tmp_path / "img" / "a.xml").write_text("<annotation><object>")
     if make == "badclip":
         (tmp_path / "clip.avi").write_bytes(b"\0" * 1000)
+    if make == "clip":
+        _synthetic_clip(tmp_path / "clip.avi", 5)
     out = tmp_path / "out"
     argv = ["score-real"] + [a.format(t=tmp_path) for a in args] + ["--out", str(out)]
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and named in err[0], err
     assert not out.exists()
+
+
+def _synthetic_clip(path: Path, n: int = 150) -> list[list[tuple]]:
+    """A fixed camera over a textured road: a red and a blue rectangle drive across (the
+    red one enters from the left edge, the blue one later), then the road stays empty (a
+    background model takes whatever covers a pixel often for background: here a car covers
+    one for about 10 of the 150 frames); returns the drawn boxes."""
+    rng = np.random.default_rng(3)
+    road = cv2.GaussianBlur(rng.integers(90, 140, (120, 160, 3), dtype=np.uint8), (5, 5), 0)
+    vw = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"FFV1"), 25, (160, 120))
+    drawn = []
+    for i in range(n):
+        img, boxes = road.copy(), []
+        for (x0, y, w, h, v, colour, start) in ((-30, 30, 30, 20, 3, (220, 30, 30), 0),
+                                                 (-28, 75, 28, 22, 4, (30, 60, 220), 15)):
+            x = x0 + v * (i - start)
+            if i >= start and x + w > 0 and x < 160:
+                cv2.rectangle(img, (x, y), (x + w - 1, y + h - 1), colour, -1)
+                bx0, bx1 = max(x, 0), min(x + w, 160)
+                boxes.append((bx0, y, bx1 - bx0, h))
+        vw.write(cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+        drawn.append(boxes)
+    vw.release()
+    return drawn
+
+
+def test_background_model_finds_the_moving_rectangles(tmp_path):
+    from matfly_core.realdata.clip_truth import moving_boxes
+    from matfly_core.track import iou
+    clip = tmp_path / "clip.avi"
+    drawn = _synthetic_clip(clip)
+    from matfly_core.realdata.clip_truth import BackgroundParams
+    for method in ("mog2",):     # KNN keeps learning at rate 0: see clip_truth's doc
+        found = moving_boxes(clip, BackgroundParams(method=method, min_area_px=60))
+        assert len(found) == len(drawn)
+        whole = [[d for d in ds if d[0] >= 2 and d[0] + d[2] <= 158] for ds in drawn]   # not cut by the edge
+        good = sum(1 for ds, fs in zip(whole, found) for d in ds if any(iou(d, f) >= 0.8 for f in fs))
+        total = sum(len(ds) for ds in whole)
+        assert total > 50 and good >= 0.95 * total, (method, good, total)
+
+
+def test_score_real_clip_with_tracker_and_contact_sheet(tmp_path, plugin, capsys):
+    clip = tmp_path / "clip.avi"
+    drawn = _synthetic_clip(clip)
+    out = tmp_path / "out"
+    assert main(["score-real", "--video", str(clip), "--detector", f"{plugin}:Blind", "--min-car-px", "20",
+                 "--track", "camshift", "--out", str(out)]) == 0
+    res = json.loads((out / "score_real.json").read_text())
+    blind = res["detectors"][f"{plugin}:Blind"]["clip.avi"]
+    inside = sum(1 for ds in drawn for x, y, w, h in ds if x >= 2 and x + w <= 158)
+    assert blind["found"]["k"] == 0 and 0.9 * inside <= blind["found"]["n"] <= inside, (blind["found"], inside)
+    tr = res["tracking"]["clip.avi"]
+    assert tr["cars"] == 2 and tr["frames_on_car"]["rate"] >= 0.9 and tr["identity_switches"] == 0
+    sheet = cv2.imread(res["contact_sheets"]["clip.avi"])
+    assert sheet is not None and sheet.shape[1] == 4 * 160
+    assert "| clip.avi | camshift | 2 |" in capsys.readouterr().out
+
+
+def test_tracker_by_name_names_the_allowed():
+    from matfly_core.realdata.tracking import TRACKERS, tracker_by_name
+    from matfly_core.blocks import check_block
+    for name in TRACKERS:
+        check_block(tracker_by_name(name), "tracker")
+    with pytest.raises(ValueError, match="allowed: camshift"):
+        tracker_by_name("kcf-nope")
+
+
+def test_a_generic_folder_is_named_with_its_parent(tmp_path):
+    from matfly_core.realdata.cli import source_name
+    assert source_name(tmp_path / "drone_set" / "images") == "drone_set/images"
+    assert source_name(tmp_path / "kitti_crops") == "kitti_crops"
+
+
+def test_scale_samples_scales_frames_and_boxes():
+    from matfly_core.realdata.sources import scale_samples
+    s = Sample(np.zeros((600, 800, 3), np.uint8), [(100, 100, 200, 100)], "x", [(10, 10, 20, 20)])
+    (t,) = scale_samples(iter([s]), 400)
+    assert t.rgb.shape == (300, 400, 3) and t.cars == [(50, 50, 100, 50)] and t.ignore == [(5, 5, 10, 10)]
+
+
+def test_the_shipped_dashcam_material_and_its_boxes(capsys, tmp_path):
+    """The MIT photos ship with the package, with their licence; every car boxed in the
+    label files (counted in their text) is scored; difficult ones are not."""
+    import re
+    from matfly_core.realdata.shipped import dashcam_clip, dashcam_labels, dashcam_license, dashcam_photos
+    assert "MIT" in dashcam_license().read_text() or "Permission is hereby granted" in dashcam_license().read_text()
+    assert len(list(dashcam_photos().glob("test*.jpg"))) == 6 and dashcam_clip().is_file()
+    texts = [p.read_text() for p in sorted(dashcam_labels().glob("*.xml"))]
+    n_cars = sum(len(re.findall(r"<difficult>0</difficult>", t)) for t in texts)
+    assert len(texts) == 6 and n_cars == 9
+    assert main(["score-real", "--dashcam", "--frame-width", "400", "--detector", "default",
+                 "--out", str(tmp_path), "--quiet"]) == 0
+    res = json.loads((tmp_path / "score_real.json").read_text())
+    s = res["detectors"]["default"]["udacity_dashcam"]
+    assert s["frames"] == 6 and s["found"]["n"] == n_cars
+
+
+def test_same_files_same_bytes(crops, tmp_path):
+    outs = []
+    for k in range(2):
+        out = tmp_path / f"out{k}"
+        assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
+                     "--detector", "default", "--out", str(out), "--quiet"]) == 0
+        outs.append((out / "score_real.json").read_bytes())
+    assert outs[0] == outs[1]
