@@ -2,7 +2,7 @@
 cascade`` and ``make demo`` on a fresh clone, so no training happens on first use; they ship
 with the library and are found through :func:`matfly_core.resources.data_file`).
 
-    .venv/bin/python assets/build_cascade.py                      # every cascade
+    .venv/bin/python assets/build_cascade.py                      # the two shipped cascades
     .venv/bin/python assets/build_cascade.py --variation paper    # one of them
 
 1. Training data: for each variation a dataset folder (``runs/data/default`` for the
@@ -16,9 +16,12 @@ with the library and are found through :func:`matfly_core.resources.data_file`).
 3. Writes the OpenCV XML and ``<name>.report.json`` (per-stage figures, data fingerprint):
    ``car_following_400x300.xml`` (randomised set: the default detector's cascade),
    ``car_following_paper_400x300.xml`` (the paper's set, the same recipe: the reality-gap
-   comparison of chapter 04) and ``car_following_realistic_400x300.xml`` (the realistic
-   renders: shadows, under-car details, textured ground; a smaller set and 4 stages,
-   :data:`matfly_core.detect.default.REALISTIC_ACQUIRE` / ``REALISTIC_TRAINING``; renders only).
+   comparison of chapter 04). ``--variation realistic`` builds
+   ``car_following_realistic_400x300.xml`` (the realistic renders: shadows, under-car
+   details, textured ground; a smaller set and 4 stages,
+   :data:`matfly_core.detect.default.REALISTIC_ACQUIRE` / ``REALISTIC_TRAINING``; renders
+   only). It is not shipped: on the real material it did not beat the default (README,
+   "What makes a render look real to the detector").
 """
 from __future__ import annotations
 
@@ -30,6 +33,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+#: the cascades shipped in the package (built when no --variation is given)
+SHIPPED = ("randomized", "paper")
 #: variation -> (default dataset folder, cascade file name in matfly_core/data/cascades)
 TARGETS = {"randomized": ("runs/data/default", "car_following_400x300.xml"),
            "paper": ("runs/data/paper", "car_following_paper_400x300.xml"),
@@ -67,7 +72,8 @@ def _same_set(params, meta: dict) -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--variation", choices=list(TARGETS), default=None, help="build only this one (default: all)")
+    ap.add_argument("--variation", choices=list(TARGETS), default=None,
+                    help=f"build only this one (default: the shipped ones, {', '.join(SHIPPED)})")
     ap.add_argument("--data", default=None, help="dataset folder (with --variation)")
     ap.add_argument("--out", default=None, help="XML to write (with --variation)")
     ap.add_argument("--workers", type=int, default=None, help="acquisition processes")
@@ -75,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     if (args.data or args.out) and args.variation is None:
         ap.error("--data and --out need --variation")
     cascades = ROOT / "matfly_core" / "data" / "cascades"
-    for variation in ([args.variation] if args.variation else list(TARGETS)):
+    for variation in ([args.variation] if args.variation else list(SHIPPED)):
         folder, name = TARGETS[variation]
         build(variation, Path(args.data or ROOT / folder), Path(args.out or cascades / name), args.workers)
     return 0

@@ -210,3 +210,13 @@ def test_bad_randomize_ranges():
         RandomizeParams(contact_shadow=(0.5, 1.2))
     with pytest.raises(ValueError, match="shadows"):
         RandomizeParams(shadows=1)
+
+
+def test_realistic_variation_draws_the_realistic_look():
+    from matfly_core.dataset import AcquireParams, frame_conditions
+    p = AcquireParams(variation="realistic")
+    assert p.randomize == REALISTIC
+    r = frame_conditions(AcquireParams(), "pos", 3)
+    c = frame_conditions(p, "pos", 3)
+    assert c.ground_look is not None and c.car_details and r.ground_look is None and not r.car_details
+    assert (c.body, c.paint, c.color, c.sun_azimuth_deg) == (r.body, r.paint, r.color, r.sun_azimuth_deg)

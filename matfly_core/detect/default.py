@@ -35,13 +35,10 @@ from .refine import RefineParams, refine_box
 DEFAULT_REFINE = RefineParams()
 
 __all__ = ["DEFAULT_DETECTOR_FILE", "DefaultDetectorParams", "DefaultDetector", "default_detector",
-           "TRAINING", "following_positives", "train_default_cascade", "REALISTIC_DETECTOR_FILE",
-           "REALISTIC_ACQUIRE", "REALISTIC_TRAINING", "realistic_detector"]
+           "TRAINING", "following_positives", "train_default_cascade", "REALISTIC_ACQUIRE", "REALISTIC_TRAINING"]
 
 #: the shipped cascade of the default detector (inside the package's data folder)
 DEFAULT_DETECTOR_FILE = "cascades/car_following_400x300.xml"
-#: the cascade of the realistic renders (:data:`REALISTIC_TRAINING`), shipped beside it
-REALISTIC_DETECTOR_FILE = "cascades/car_following_realistic_400x300.xml"
 
 
 @dataclass(frozen=True)
@@ -147,15 +144,6 @@ REALISTIC_ACQUIRE = dict(variation="realistic", alpha_steps=61, beta_steps=20, n
 #: mined negatives and 10,000 features drawn (the smaller set that the ablation of the
 #: renders' realism measured; README, "What makes a render look real to the detector")
 REALISTIC_TRAINING = dict(TRAINING, stages=4, max_neg=2000, pool=10000)
-
-
-def realistic_detector(params: DefaultDetectorParams = DefaultDetectorParams()) -> DefaultDetector:
-    """The default detector's pipeline (cascade, fusion, refinement) on the cascade trained on
-    the realistic renders (:data:`REALISTIC_DETECTOR_FILE`; renders only, no real pixel)."""
-    from ..resources import data_file
-    d = default_detector(params, data_file(REALISTIC_DETECTOR_FILE))
-    d.name = "realistic"
-    return d
 
 
 def following_positives(root: str | Path, max_offset_deg: float) -> set[str]:
