@@ -27,7 +27,7 @@ DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
 ACQUIRE = {"alpha_steps": 101, "beta_steps": 26, "radius": 15.0, "negatives_ratio": 4, "width": 400,
            "height": 300, "fov_deg": 45.0, "seed": 0, "variation": "randomized"}
 #: ``dataset.VARIATIONS``
-VARIATIONS = ("randomized", "paper")
+VARIATIONS = ("randomized", "paper", "realistic")
 #: ``labelling.LabelParams().method`` and ``labelling.METHODS``
 LABEL_METHOD = "otsu"
 LABEL_METHODS = ("bth", "otsu", "fixed")
@@ -104,8 +104,9 @@ def _acquire(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fov", type=float, default=ACQUIRE['fov_deg'], help="field of view across the short side, deg (45)")
     p.add_argument("--seed", type=int, default=ACQUIRE['seed'], help="seed of the world and the negatives (0)")
     p.add_argument("--variation", default=ACQUIRE['variation'], choices=list(VARIATIONS),
-                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects) "
-                        "or paper (one blue sedan, clean frames)")
+                   help="randomized (default: every frame its own paint, body, light, clutter, camera effects), "
+                        "paper (one blue sedan, clean frames) or realistic (randomized plus shadows and "
+                        "textured ground)")
     p.add_argument("--workers", type=int_at_least(1), default=None, help="processes, >= 1 (default: all cores)")
     p.add_argument("--force", action="store_true",
                    help="replace a different dataset in --out (it stays until the new one is complete)")

@@ -55,6 +55,8 @@ The pipeline, for one frame
     A sky pixel gets ``horizon + s (zenith - horizon)`` with ``s = max(0, sin(e))``,
     e the elevation of its ray in the world (so it is right for any camera tilt and
     roll; below the horizon it is the horizon colour).
+11. **Ground look** (when ``world.ground_look`` is set): the cars' cast and contact
+    shadows and the ground's texture, on the RGB only (:mod:`matfly_core.ground_look`).
 
 Use :func:`render` (a shared :class:`Renderer` that caches each world's arrays), or
 your own :class:`Renderer` (one per thread). Programs that render many frames go
@@ -569,10 +571,17 @@ class Renderer:
             r0, r1 = sky_rows[0], sky_rows[-1] + 1
             levels = self._sky_levels(camera, r0, r1) + g.faces.shape[1]
             np.copyto(index[r0:r1], levels, where=sky[r0:r1])
-        rgb = np.empty((H, W, 3), dtype=np.uint8)
-        np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
         ids = np.empty((H, W), dtype=np.int32)
         np.take(id_table, index, out=ids, mode="clip")
+        look = world.ground_look
+        if look is not None:                         # the ground's texture: extra colour rows
+            from .ground_look import textured_index
+            index, rgb_table = textured_index(index, rgb_table, g.face_object, world, look)
+        rgb = np.empty((H, W, 3), dtype=np.uint8)
+        np.take(rgb_table, index.reshape(-1), axis=0, out=rgb.reshape(-1, 3), mode="clip")
+        if look is not None:                         # the cars' shadows on the ground (RGB only)
+            from .ground_look import apply_ground_look
+            rgb = apply_ground_look(rgb, depth, ids, camera, world, look)
         if effects is not None and effects.active:
             rgb = effects.apply(rgb)
 
