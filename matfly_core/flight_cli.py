@@ -4,6 +4,7 @@
     python -m matfly_core fly --vision ground_truth --out runs/gt         # the renderer's true boxes
     python -m matfly_core fly --car-color 240,240,240 --effects noise=6,blur=1 --out runs/white_noisy
     python -m matfly_core fly --car-model my_car.glb --out runs/mine      # any car, scaled to the sedan's length
+    python -m matfly_core fly --tracker camshift --out runs/paper         # the paper's CAMShift tracker
 
 The flight is :func:`matfly_core.sim.write_flight` of the scenario's configuration
 (:meth:`matfly_core.sim.FlightConfig.for_scenario`); the folder's files are described in
@@ -30,6 +31,10 @@ def _add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--vision", default="cascade",
                    help=f"{' | '.join(VISION_MODES)} (default cascade: the shipped cascade + CAMShift, "
                         "the paper's system; ground_truth: the renderer's true boxes)")
+    from .trackers import DEFAULT_TRACKER, PAPER_TRACKER, tracker_names
+    p.add_argument("--tracker", default=DEFAULT_TRACKER, choices=tracker_names(), metavar="NAME",
+                   help=f"the tracker of --vision cascade, one of {', '.join(tracker_names())} "
+                        f"(default {DEFAULT_TRACKER}; {PAPER_TRACKER} is the paper's)")
     p.add_argument("--detector", default=None,
                    help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE.name})")
     p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
@@ -75,7 +80,8 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
     return FlightConfig.for_scenario(args.scenario, vision=args.vision, detector=args.detector,
                                      duration=args.duration, seed=args.seed, width=args.width,
                                      height=args.height, reference_gains=gains, scenario_params=sp,
-                                     car_color=color, car_model=args.car_model, effects=effects)
+                                     car_color=color, car_model=args.car_model, effects=effects,
+                                     tracker=args.tracker)
 
 
 def _cmd(args: argparse.Namespace) -> int:

@@ -56,6 +56,11 @@ SPEED_CHANGE_CDA = 0.0065
 
 
 # ----------------------------------------------------------------------------- config
+def _default_tracker() -> str:
+    from .trackers import DEFAULT_TRACKER
+    return DEFAULT_TRACKER
+
+
 def default_reference_gains(vision: str) -> ReferenceGains:
     """The book's reference gains for a vision mode: the same loops, the range read from
     the box height with ground-truth boxes and from the box area with CAMShift windows.
@@ -108,7 +113,9 @@ class FlightConfig:
     car_model: a glTF/OBJ file drawn as the followed car, scaled to the sedan's length
     (None: the sedan; a bare file name may name a model shipped in ``data/models``);
     effects: the onboard camera's :class:`~matfly_core.render_effects.Effects` (fresh noise
-    every frame), None for clean frames.
+    every frame), None for clean frames; tracker: the cascade vision's tracker by name
+    (:func:`matfly_core.trackers.tracker_names`; default
+    :data:`matfly_core.trackers.DEFAULT_TRACKER`, "camshift" is the paper's).
     """
 
     scenario: str = "object_tracking"
@@ -134,9 +141,12 @@ class FlightConfig:
     car_color: Optional[tuple] = None
     car_model: Optional[str] = None
     effects: Optional[Effects] = None
+    tracker: str = field(default_factory=lambda: _default_tracker())
 
     def __post_init__(self) -> None:
         from .scenarios import scenario_names
+        from .trackers import check_tracker_name
+        check_tracker_name(self.tracker)
         if self.scenario not in scenario_names():
             raise ValueError(f"unknown scenario {self.scenario!r}; allowed: {', '.join(scenario_names())}")
         if self.vision not in VISION_MODES:
@@ -280,7 +290,7 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
             b.vision = GroundTruthVision()
         else:
             b.vision = SelectorVision(load_cascade_detector(config.detector, config.width, config.height),
-                                      fusion=config.fusion)
+                                      fusion=config.fusion, tracker=config.tracker)
     if b.reference is None:
         b.reference = ReferenceGenerator(b.camera, b.mount, config.reference_gains, config.standoff,
                                          config.area_ref, config.vision_dt)

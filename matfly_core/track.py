@@ -662,12 +662,17 @@ class TrackResult:
     mass: back-projection mass in ``box``, ``sum(P) / 255`` (pixels at full probability).
     flags: quality flags: ``"no_mass"`` (nothing target-coloured near the window: the
         rotated rect is empty), ``"touches_border"`` (the window reaches the image edge).
+    confidence: how much the tracker trusts this box, 0..1 (the selector compares it with
+        the tracker's ``confidence_floor``). CAMShift: the mean back-projection in the
+        window, ``mass / area`` (1: every pixel of the window has the target's colour);
+        the other trackers of :mod:`matfly_core.trackers` say what theirs is.
     """
 
     box: Box
     rotated_rect: RotatedRect
     mass: float
     flags: frozenset = field(default_factory=frozenset)
+    confidence: float = 1.0
 
 
 class CamShiftTracker:
@@ -676,7 +681,12 @@ class CamShiftTracker:
     backend: ``"cv2"`` (``cv2.CamShift``, fast, used in the loop) or ``"numpy"``
     (:func:`camshift`, the chapter's version; same windows). smooth_px: a median filter of
     this size on every frame before the colour conversion (0: none).
+
+    ``confidence_floor`` 0: the paper's selector judges CAMShift by its mass, area and
+    aspect alone, not by :attr:`TrackResult.confidence`.
     """
+
+    confidence_floor = 0.0
 
     def __init__(self, histogram: HueHistogramParams = HueHistogramParams(),
                  camshift: CamShiftParams = CamShiftParams(), backend: str = "cv2", smooth_px: int = 0) -> None:
@@ -755,7 +765,8 @@ class CamShiftTracker:
         self.last_prob = prob
         wx, wy, ww, wh = win
         mass = float(prob[wy:wy + wh, wx:wx + ww].sum(dtype=np.int64)) / 255.0
-        return TrackResult(box=win, rotated_rect=rr, mass=mass, flags=frozenset(flags))
+        confidence = min(1.0, mass / max(1, ww * wh))
+        return TrackResult(box=win, rotated_rect=rr, mass=mass, flags=frozenset(flags), confidence=confidence)
 
 
 # ----------------------------------------------------------------------------------------
@@ -815,6 +826,22 @@ class SelectorCriteria:
         disables). Default 6: CAMShift's window never gets smaller than 2-3 px even on a
         single stray pixel, while the car seen from 15 m is ~48 x 45 px at 400 x 300
         and the cascade's smallest window is ~20 px.
+    min_area_fraction: lost when the box has shrunk below this fraction of its area at
+        (re)initialisation (``0`` disables, the paper's selector). A tracker that drifts
+        off the car onto a patch of road or a lane line shrinks slowly, frame by frame,
+        past what ``max_area_ratio`` sees in one frame.
+    verify_every: every this many tracked frames the detector runs as well, and the
+        tracker's box must overlap its detection (``0``: never, the paper's selector).
+    min_verify_iou: drift when that detection's IoU with the tracker's box is below this.
+        Default 0.3: a box on the car and the cascade's box of it overlap by 0.5-0.9, a
+        box that slid off the car by half its width by 0.33 or less.
+    max_verify_area_ratio: drift, too, when that detection's area and the box's differ by a
+        ratio outside ``[1/k, k]`` (``inf`` disables). Default 1.3: a fixed-size tracker
+        (KCF, MOSSE) keeps the box it started with while the car's image grows or shrinks
+        with the range, and the reference generator reads the range from the box's area.
+
+    The tracker's own confidence (:attr:`TrackResult.confidence`, 0..1) is the last
+    criterion: below the tracker's ``confidence_floor`` the selector re-detects.
     """
 
     min_mass_fraction: float = 0.5
@@ -823,12 +850,23 @@ class SelectorCriteria:
     max_aspect_ratio: float = 1.5
     border_margin_px: Optional[int] = 0
     min_window_px: int = 6
+    min_area_fraction: float = 0.0
+    verify_every: int = 0
+    min_verify_iou: float = 0.3
+    max_verify_area_ratio: float = 1.3
 
     def __post_init__(self) -> None:
+        for name in ("min_area_fraction", "min_verify_iou"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not (isinstance(v, (int, float)) and 0.0 <= v <= 1.0):
+                raise ValueError(f"{name} must be a share in [0, 1], got {v!r}")
+        v = self.verify_every
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"verify_every must be a whole number of frames >= 0 (0: never), got {v!r}")
         f = self.min_mass_fraction
         if not (isinstance(f, (int, float)) and 0.0 <= f <= 1.0):
             raise ValueError(f"min_mass_fraction must be in [0, 1], got {f!r}")
-        for name in ("max_mass_ratio", "max_area_ratio", "max_aspect_ratio"):
+        for name in ("max_mass_ratio", "max_area_ratio", "max_aspect_ratio", "max_verify_area_ratio"):
             k = getattr(self, name)
             if not (isinstance(k, (int, float)) and k > 1.0) or math.isnan(k):
                 raise ValueError(f"{name} must be a number > 1 (inf disables), got {k!r}")
@@ -840,12 +878,34 @@ class SelectorCriteria:
             raise ValueError(f"min_window_px must be an integer >= 0, got {n!r}")
 
     def check(self, result: TrackResult, previous: Box, reference_mass: float,
-              image_shape: Sequence[int]) -> dict[str, str]:
-        """The criteria ``result`` fails, as ``{flag: explanation}`` (empty: keep tracking).
+              image_shape: Sequence[int], reference_area: float = 0.0,
+              confidence_floor: float = 0.0, detection: Optional[Box] = None) -> dict[str, str]:
+        """The selector's rule, one frame: the criteria ``result`` fails, as
+        ``{flag: explanation}``; empty: keep the tracker's box, otherwise the detector runs.
+
+        previous: the tracker's box on the previous frame; reference_mass, reference_area:
+        its mass and box area (px^2) at the last (re)initialisation (0 disables the
+        criteria that use them); confidence_floor: the tracker's own floor for its
+        :attr:`TrackResult.confidence`; detection: the detector's fused box on a
+        verification frame (``verify_every``), None otherwise.
 
         Flags: ``no_mass``, ``low_mass``, ``high_mass``, ``area_jump``, ``aspect_jump``, ``border``,
-        ``collapsed``."""
+        ``collapsed``, ``shrunk``, ``low_confidence``, ``drift``."""
         out: dict[str, str] = {}
+        if result.confidence < confidence_floor:
+            out["low_confidence"] = (f"tracker confidence {result.confidence:.2f} < its floor "
+                                     f"{confidence_floor:g}")
+        if self.min_area_fraction > 0 and reference_area > 0 \
+                and box_area(result.box) < self.min_area_fraction * reference_area:
+            out["shrunk"] = (f"box area {box_area(result.box):.0f} px^2 < {self.min_area_fraction:g} x "
+                             f"{reference_area:.0f} at initialisation")
+        if detection is not None and iou(detection, result.box) < self.min_verify_iou:
+            out["drift"] = (f"detection {tuple(detection)} overlaps the box by IoU "
+                            f"{iou(detection, result.box):.2f} < {self.min_verify_iou:g}")
+        elif detection is not None and box_area(result.box) > 0:
+            r, k = box_area(detection) / box_area(result.box), self.max_verify_area_ratio
+            if not (1.0 / k <= r <= k):
+                out["drift"] = f"detection's area x{r:.2f} the box's (allowed 1/{k:g}..{k:g})"
         x, y, w, h = result.box
         H, W = int(image_shape[0]), int(image_shape[1])
         if "no_mass" in result.flags:
@@ -949,13 +1009,16 @@ class TargetSelector:
         self.state = "search"
         self.window: Optional[Box] = None
         self.reference_mass = 0.0
+        self.reference_area = 0.0
         self.frames = 0
+        self.tracked = 0
 
     def _detect(self, image: np.ndarray) -> list:
         det = self.detector.detect if hasattr(self.detector, "detect") else self.detector
         return list(det(image))
 
-    def _acquire(self, image: np.ndarray, why: str, flags: set) -> Selection:
+    def _fused(self, image: np.ndarray) -> tuple[Optional[Box], str]:
+        """The detector's fused box on ``image`` (clipped to it) or None, and why not."""
         boxes = self._detect(image)
         box = self.fuse(boxes) if boxes else None
         miss = "detector found nothing"
@@ -964,6 +1027,11 @@ class TargetSelector:
                 box = clip_box(_round_box(box), image.shape, name="fused detection")
             except ValueError as err:
                 box, miss = None, f"unusable detection: {err}"
+        return box, miss
+
+    def _acquire(self, image: np.ndarray, why: str, flags: set,
+                 found: Optional[tuple[Optional[Box], str]] = None) -> Selection:
+        box, miss = found if found is not None else self._fused(image)
         if box is None:
             self.state, self.window = "search", None
             flags.add("detector_miss")
@@ -976,6 +1044,7 @@ class TargetSelector:
             return Selection(None, "none", f"lost ({why}): detected box {box} has no trackable colour",
                              frozenset(flags))
         self.state, self.window, self.reference_mass = "track", res.box, res.mass
+        self.reference_area, self.tracked = box_area(res.box), 0
         out = res.box if self.report == "window" else box
         return Selection(out, "detector", f"{why}: detector, tracker initialised",
                          frozenset(flags), mass=res.mass, track=res, detection=box)
@@ -990,11 +1059,19 @@ class TargetSelector:
                 return self._acquire(img, "first frame", {"first_frame"})
             return self._acquire(img, "retry after loss", {"retry"})
         res = self.tracker.update(img)
-        failed = self.criteria.check(res, self.window, self.reference_mass, img.shape)
+        self.tracked += 1
+        found = None
+        every = self.criteria.verify_every
+        if every and self.tracked % every == 0:
+            found = self._fused(img)
+        failed = self.criteria.check(res, self.window, self.reference_mass, img.shape,
+                                     self.reference_area, float(getattr(self.tracker, "confidence_floor", 0.0)),
+                                     None if found is None else found[0])
         if not failed:
             self.window = res.box
-            return Selection(res.box, "tracker", "tracking", frozenset(), mass=res.mass, track=res)
+            return Selection(res.box, "tracker", "tracking", frozenset(), mass=res.mass, track=res,
+                             detection=None if found is None else found[0])
         why = "re-detect: " + "; ".join(failed.values())
-        sel = self._acquire(img, why, set(failed))
+        sel = self._acquire(img, why, set(failed), found)
         return Selection(sel.box, sel.source, sel.reason, sel.flags, sel.mass,
                          res if sel.track is None else sel.track, sel.detection)

@@ -99,8 +99,9 @@ class SelectorVision:
     detector: a :class:`~matfly_core.blocks.DetectorBlock` (``detect(rgb)``) or a plain
     callable; fusion: the many-boxes-to-one rule of ``detect.detector.fuse_boxes``
     ("max" | "average" | "matfly"); criteria: the selector's
-    :class:`~matfly_core.track.SelectorCriteria` (default: the book's); tracker: a
-    :class:`~matfly_core.blocks.TrackerBlock` (default: :func:`flight_tracker`)."""
+    :class:`~matfly_core.track.SelectorCriteria` (default: the book's, or the named
+    tracker's); tracker: a :class:`~matfly_core.blocks.TrackerBlock`, or a tracker's name of
+    :mod:`matfly_core.trackers` (default: :func:`flight_tracker`, the paper's CAMShift)."""
 
     name = "cascade"
 
@@ -109,6 +110,10 @@ class SelectorVision:
         from .detect.detector import fuse_boxes
         from .track import SelectorCriteria, TargetSelector
         self.timed = _TimedDetector(detector)
+        if isinstance(tracker, str):
+            from .trackers import tracker_spec
+            spec = tracker_spec(tracker)
+            tracker, criteria = spec.build(self.timed), criteria or spec.criteria
         self.selector = TargetSelector(self.timed, tracker=tracker or flight_tracker(),
                                        criteria=criteria or SelectorCriteria(),
                                        fuse=lambda boxes: fuse_boxes(boxes, fusion))

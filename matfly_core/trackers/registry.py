@@ -1,0 +1,118 @@
+"""The trackers by name: what ``fly --tracker NAME``, ``FlightConfig.tracker`` and the sweep key
+``tracker`` choose from.
+
+Each name gives a :class:`TrackerSpec`: a line about it, how to build the tracker block
+(some need the flight's detector) and the selector's criteria it is judged by
+(:class:`~matfly_core.track.SelectorCriteria`; the rule itself is
+:meth:`SelectorCriteria.check`). The colour trackers keep the paper's criteria (mass, area,
+aspect, border, size); OpenCV's trackers have no colour mass, so they are judged by their
+confidence, by shrinking, and every ``verify_every`` frames by the detector's box.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable
+
+from ..track import SelectorCriteria
+
+__all__ = ["TrackerSpec", "TRACKERS", "tracker_names", "tracker_spec", "make_tracker", "check_tracker_name",
+           "DEFAULT_TRACKER", "PAPER_TRACKER"]
+
+#: the paper's tracker (chapter 05)
+PAPER_TRACKER = "camshift"
+#: the flights' default tracker, chosen by the sweep in the README ("Choosing the flight's tracker")
+DEFAULT_TRACKER = "camshift"
+
+
+@dataclass(frozen=True)
+class TrackerSpec:
+    """A tracker by name: ``build(detector)`` makes a fresh tracker block; ``criteria``: the
+    selector's criteria for it; ``about``: one line for people."""
+
+    name: str
+    about: str
+    build: Callable[[Any], Any]
+    criteria: SelectorCriteria
+
+
+#: OpenCV trackers: re-detect when the box shrank to 40 % of its first area, and check the
+#: box against the detector every 20 frames (1 s at 20 Hz): a fixed-size box (KCF, MIL,
+#: MOSSE) has to take the car's new size from a detection
+_OPENCV_CRITERIA = SelectorCriteria(min_mass_fraction=0.0, min_area_fraction=0.4, verify_every=20)
+
+
+def _camshift(_detector: Any) -> Any:
+    from ..vision import flight_tracker
+    return flight_tracker()
+
+
+def _joint(_detector: Any) -> Any:
+    from .colour_camshift import JointCamShiftTracker
+    return JointCamShiftTracker()
+
+
+def _opencv(kind: str) -> Callable[[Any], Any]:
+    def build(_detector: Any) -> Any:
+        from .opencv_trackers import OpenCVTracker
+        return OpenCVTracker(kind)
+    return build
+
+
+def _by_detection(every: int, max_coast: int) -> Callable[[Any], Any]:
+    def build(detector: Any) -> Any:
+        from .by_detection import DetectionTracker
+        if detector is None:
+            raise ValueError("tracking by detection needs the flight's detector")
+        return DetectionTracker(detector, every=every, max_coast=max_coast)
+    return build
+
+
+def _specs() -> dict[str, TrackerSpec]:
+    from .opencv_trackers import OPENCV_TRACKERS
+    out = {
+        "camshift": TrackerSpec("camshift", "the paper's CAMShift on the hue back-projection (32 hue bins, "
+                                "brightness bins for a colourless car, 5 px median)", _camshift, SelectorCriteria()),
+        "camshift_hsv": TrackerSpec("camshift_hsv", "CAMShift on a joint hue-saturation-value model against the "
+                                    "box's surroundings (holds white, silver and black cars)", _joint,
+                                    SelectorCriteria()),
+    }
+    about = {"csrt": "OpenCV's CSRT (correlation filter, channel and spatial reliability)",
+             "kcf": "OpenCV's KCF (kernelised correlation filter, fixed size)",
+             "mil": "OpenCV's MIL (multiple-instance learning, fixed size)",
+             "mosse": "OpenCV's legacy MOSSE (correlation filter, fixed size, fastest)",
+             "medianflow": "OpenCV's legacy MedianFlow (forward-backward optical flow)"}
+    for kind in OPENCV_TRACKERS:
+        out[kind] = TrackerSpec(kind, about[kind], _opencv(kind), _OPENCV_CRITERIA)
+    out["detection"] = TrackerSpec("detection", "tracking by detection: the detector every frame, a "
+                                   "constant-velocity Kalman filter, IoU gating, coasting", _by_detection(1, 10),
+                                   SelectorCriteria(min_mass_fraction=0.0))
+    out["detection_k3"] = TrackerSpec("detection_k3", "tracking by detection on every 3rd frame, the Kalman "
+                                      "filter's prediction between", _by_detection(3, 4),
+                                      SelectorCriteria(min_mass_fraction=0.0))
+    return out
+
+
+#: every tracker by name
+TRACKERS: dict[str, TrackerSpec] = _specs()
+
+
+def tracker_names() -> tuple[str, ...]:
+    """The names a flight's ``tracker`` may take."""
+    return tuple(TRACKERS)
+
+
+def check_tracker_name(name: Any) -> str:
+    """``name`` if it names a tracker; ValueError naming it and the allowed names otherwise."""
+    if not isinstance(name, str) or name not in TRACKERS:
+        raise ValueError(f"unknown tracker {name!r}; allowed: {', '.join(TRACKERS)}")
+    return name
+
+
+def tracker_spec(name: str) -> TrackerSpec:
+    """The :class:`TrackerSpec` of ``name`` (ValueError for an unknown one)."""
+    return TRACKERS[check_tracker_name(name)]
+
+
+def make_tracker(name: str, detector: Any = None) -> Any:
+    """A fresh tracker block by name (``detector``: the flight's, for tracking by detection)."""
+    return tracker_spec(name).build(detector)

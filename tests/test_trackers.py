@@ -1,0 +1,245 @@
+"""trackers: the tracker blocks by name, the Kalman filter, tracking by detection, the selector's rule.
+
+References used:
+- the book's Kalman filter against ``cv2.KalmanFilter`` built with the same matrices, on
+  the same measurements (predict and correct, every step);
+- each OpenCV wrapper against the same OpenCV tracker driven directly on the same frames;
+- every tracker by name on a synthetic sequence whose true box is known (a white car on a
+  grey road with white lane lines, through sensor noise): IoU with the truth;
+- tracking by detection with a scripted detector (known misses, a second car): the box
+  coasts at the constant velocity it had, the confidence falls as documented;
+- the selector's rule on scripted tracker results, one criterion at a time.
+"""
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+import pytest
+
+from matfly_core.track import SelectorCriteria, TargetSelector, TrackResult, iou
+from matfly_core.trackers import TRACKERS, check_tracker_name, make_tracker, tracker_names
+from matfly_core.trackers.by_detection import DetectionTracker, associate
+from matfly_core.trackers.colour_camshift import JointCamShiftTracker
+from matfly_core.trackers.kalman import BoxKalman, cv2_kalman
+from matfly_core.trackers.opencv_trackers import OPENCV_TRACKERS, OpenCVTracker
+
+H, W = 240, 320
+ROAD, LANE, WHITE, GLASS = (110, 110, 112), (235, 235, 235), (240, 240, 240), (40, 45, 60)
+
+
+def road_frame(box, rng, noise=6.0):
+    """A grey road with two white lane lines and a white car (body, dark rear window) at
+    ``box``; Gaussian sensor noise of ``noise`` grey levels."""
+    img = np.empty((H, W, 3), np.float32)
+    img[:] = (150, 170, 200)                                 # sky
+    img[60:] = ROAD
+    for x0 in (60, 250):
+        img[60:, x0:x0 + 5] = LANE
+    x, y, w, h = box
+    img[y:y + h, x:x + w] = WHITE
+    img[y + 3:y + h // 3, x + 5:x + w - 5] = GLASS
+    img[y + h - 5:y + h, x + 2:x + 10] = (20, 20, 20)        # tyres
+    img[y + h - 5:y + h, x + w - 10:x + w - 2] = (20, 20, 20)
+    img += rng.normal(0, noise, img.shape)
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
+def sequence(n=40, seed=0):
+    """Frames and true boxes of a car moving right by 2 px and down by 1 px per frame."""
+    rng = np.random.default_rng(seed)
+    boxes = [(100 + 2 * k, 100 + k, 48, 40) for k in range(n)]
+    return [road_frame(b, rng) for b in boxes], boxes
+
+
+class TruthDetector:
+    """Returns the true box of frame ``k`` (set by the test before each frame) except on
+    the frames listed in ``miss``; ``calls`` counts its runs."""
+
+    def __init__(self, boxes, miss=()):
+        self.boxes, self.miss, self.k, self.calls = boxes, set(miss), 0, 0
+
+    def detect(self, image):
+        self.calls += 1
+        return [] if self.k in self.miss else [self.boxes[min(self.k, len(self.boxes) - 1)]]
+
+
+# ----------------------------------------------------------------------------- names
+def test_names_cover_the_trackers_asked_for():
+    for name in ("camshift", "camshift_hsv", "csrt", "kcf", "mil", "mosse", "medianflow", "detection"):
+        assert name in tracker_names()
+    with pytest.raises(ValueError, match="unknown tracker 'nope'; allowed: camshift"):
+        check_tracker_name("nope")
+
+
+@pytest.mark.parametrize("name", list(TRACKERS))
+def test_every_tracker_holds_a_white_car_through_noise(name):
+    frames, boxes = sequence()
+    det = TruthDetector(boxes)
+    tr = make_tracker(name, det)
+    first = tr.init(frames[0], boxes[0])
+    assert 0.0 <= first.confidence <= 1.0
+    ious = []
+    for k, (img, b) in enumerate(zip(frames[1:], boxes[1:]), start=1):
+        det.k = k
+        r = tr.update(img)
+        assert 0.0 <= r.confidence <= 1.0
+        ious.append(iou(r.box, b))
+    # the paper's hue CAMShift has only the brightness bins for a white car, which it
+    # shares with the lane lines: it is held to a lower bar than the others
+    floor = 0.3 if name == "camshift" else 0.5
+    assert min(ious) > floor, (name, min(ious))
+
+
+# ----------------------------------------------------------------------------- OpenCV
+@pytest.mark.parametrize("kind", list(OPENCV_TRACKERS))
+def test_wrapper_gives_opencvs_own_boxes(kind):
+    frames, boxes = sequence(20)
+    cv2.setRNGSeed(0)                      # MIL draws its samples from OpenCV's generator
+    mine = OpenCVTracker(kind)
+    mine.init(frames[0], boxes[0])
+    got = [mine.update(img).box for img in frames[1:]]
+    cv2.setRNGSeed(0)
+    theirs = OPENCV_TRACKERS[kind][1]()
+    b0 = boxes[0] if kind not in ("mosse", "medianflow") else tuple(float(v) for v in boxes[0])
+    theirs.init(cv2.cvtColor(frames[0], cv2.COLOR_RGB2BGR), b0)
+    for img, r in zip(frames[1:], got):
+        ok, bb = theirs.update(cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+        assert ok
+        x0, y0 = round(bb[0]), round(bb[1])
+        theirs_box = (x0, y0, round(bb[0] + bb[2]) - x0, round(bb[1] + bb[3]) - y0)
+        if kind == "mil":              # its sampling threads draw in no fixed order: near, not equal
+            assert iou(r, theirs_box) > 0.8
+        else:
+            assert r == theirs_box
+
+
+def test_wrapper_confidence_falls_off_the_car():
+    frames, boxes = sequence(2)
+    tr = OpenCVTracker("kcf")
+    tr.init(frames[0], boxes[0])
+    on = tr.update(frames[1]).confidence
+    # the same tracker's template compared with a patch of plain road
+    from matfly_core.trackers.opencv_trackers import grey_patch, patch_similarity
+    grey = cv2.cvtColor(frames[1], cv2.COLOR_RGB2GRAY)
+    off = patch_similarity(tr.template, grey_patch(grey, (150, 180, 48, 40), tr.template_px))
+    assert on > 0.8 and off < tr.confidence_floor
+
+
+# ----------------------------------------------------------------------------- Kalman
+def test_kalman_matches_opencv():
+    rng = np.random.default_rng(3)
+    mine = BoxKalman((100, 80, 40, 30), accel_px=0.7, measure_px=2.5)
+    cv = cv2_kalman((100, 80, 40, 30), accel_px=0.7, measure_px=2.5)
+    for k in range(30):
+        a = mine.predict()
+        b = cv.predict().ravel()
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9)
+        if k % 4 != 3:                                     # some frames without a measurement
+            z = (100 + 2 * k + rng.normal(0, 2), 80 + k + rng.normal(0, 2), 40 + rng.normal(0, 1), 30)
+            a = mine.correct(z)
+            cz = np.array([z[0] + z[2] / 2, z[1] + z[3] / 2, z[2], z[3]], float).reshape(4, 1)
+            b = cv.correct(cz).ravel()
+            np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9)
+            np.testing.assert_allclose(mine.P, cv.errorCovPost, rtol=1e-9, atol=1e-9)
+
+
+def test_kalman_learns_a_constant_velocity():
+    kf = BoxKalman((0, 0, 20, 20), measure_px=0.5)
+    for k in range(1, 40):
+        kf.predict()
+        kf.correct((3 * k, -k, 20, 20))
+    assert kf.x[4] == pytest.approx(3.0, abs=0.05) and kf.x[5] == pytest.approx(-1.0, abs=0.05)
+
+
+# ----------------------------------------------------------------------------- by detection
+def test_detection_tracker_coasts_and_its_confidence_falls():
+    boxes = [(50 + 3 * k, 60, 40, 30) for k in range(40)]
+    img = np.zeros((H, W, 3), np.uint8)
+    det = TruthDetector(boxes, miss=range(20, 40))
+    tr = DetectionTracker(det, max_coast=4)
+    tr.init(img, boxes[0])
+    for k in range(1, 20):
+        det.k = k
+        r = tr.update(img)
+    assert r.confidence == 1.0 and iou(r.box, boxes[19]) > 0.8
+    confs = []
+    for k in range(20, 25):
+        det.k = k
+        r = tr.update(img)
+        confs.append(r.confidence)
+        assert "coasting" in r.flags
+        assert abs(r.box[0] - boxes[k][0]) <= 2             # kept the car's 3 px per frame
+    assert confs == pytest.approx([0.8, 0.6, 0.4, 0.2, 0.0])
+
+
+def test_association_takes_the_overlapping_detection_and_gates_far_ones():
+    pred = (100, 100, 40, 30)
+    assert associate(pred, [(250, 100, 40, 30), (104, 101, 40, 30)], 0.2)[0] == (104, 101, 40, 30)
+    assert associate(pred, [(250, 100, 40, 30)], 0.2)[0] is None
+
+
+# ----------------------------------------------------------------------------- the rule
+def _res(box, conf=1.0, mass=0.0):
+    x, y, w, h = box
+    return TrackResult(box=box, rotated_rect=((x + w / 2, y + h / 2), (w, h), 0.0), mass=mass, confidence=conf)
+
+
+def test_rule_low_confidence_shrunk_and_drift():
+    c = SelectorCriteria(min_mass_fraction=0.0, min_area_fraction=0.4)
+    prev, shape = (100, 100, 40, 30), (H, W)
+    assert c.check(_res(prev), prev, 0.0, shape, 1200.0, 0.3) == {}
+    assert set(c.check(_res(prev, conf=0.2), prev, 0.0, shape, 1200.0, 0.3)) == {"low_confidence"}
+    assert set(c.check(_res((100, 100, 20, 20)), (100, 100, 22, 22), 0.0, shape, 1200.0)) == {"shrunk"}
+    assert set(c.check(_res(prev), prev, 0.0, shape, 1200.0, detection=(135, 100, 40, 30))) == {"drift"}
+    assert set(c.check(_res(prev), prev, 0.0, shape, 1200.0, detection=(95, 95, 50, 40))) == {"drift"}
+    assert c.check(_res(prev), prev, 0.0, shape, 1200.0, detection=(102, 101, 40, 30)) == {}
+    # the paper's criteria have none of these: the same results pass
+    assert SelectorCriteria().check(_res((100, 100, 20, 20)), (100, 100, 22, 22), 0.0, shape, 1200.0) == {}
+
+
+def test_selector_verifies_and_redetects_a_drifting_tracker():
+    class Stuck:
+        confidence_floor = 0.0
+
+        def init(self, image, box):
+            self.box = tuple(box)
+            return _res(self.box)
+
+        def update(self, image):
+            return _res(self.box)                  # never moves
+
+    boxes = [(50 + 4 * k, 60, 40, 30) for k in range(30)]
+    det = TruthDetector(boxes)
+    sel = TargetSelector(det, tracker=Stuck(),
+                         criteria=SelectorCriteria(min_mass_fraction=0.0, verify_every=5))
+    img = np.zeros((H, W, 3), np.uint8)
+    sources = []
+    for k in range(12):
+        det.k = k
+        sources.append(sel.step(img).source)
+    # the detector runs on the first frame and on every 5th tracked frame; the stuck box has
+    # slid 20 px off the 40 px car at frame 5 (IoU 0.33 >= 0.3: kept) and 40 px at frame 10
+    # (IoU 0: drift, the tracker starts again on that detection)
+    assert sources == ["detector"] + ["tracker"] * 9 + ["detector", "tracker"]
+    assert det.calls == 3
+
+
+def test_flight_config_and_sweep_key():
+    from matfly_core.sim import FlightConfig
+    from matfly_core.sweep.grid import Grid
+    assert FlightConfig(tracker="kcf").tracker == "kcf"
+    with pytest.raises(ValueError, match="unknown tracker 'nope'"):
+        FlightConfig(tracker="nope")
+    runs = Grid.parse("tracker=camshift,camshift_hsv seed=10").runs()
+    assert sorted(r.config.tracker for r in runs) == ["camshift", "camshift_hsv"]
+
+
+def test_cli_refuses_an_unknown_tracker(capsys):
+    from matfly_core.cli import main
+    with pytest.raises(SystemExit) as e:
+        main(["fly", "--tracker", "nope"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "--tracker" in err and "'nope'" in err and "camshift" in err
