@@ -43,11 +43,14 @@ class DetectionTracker:
     another car beside it overlaps by less); max_coast: detector frames without the target
     before the confidence reaches 0 (default 10, 0.5 s at 20 Hz with ``every=1``);
     confidence_floor: the selector re-detects below it (default 0.05: only when coasting
-    is over). ``accel_px``, ``measure_px``: the filter's noise (:class:`BoxKalman`).
+    is over). ``accel_px``, ``measure_px``: the filter's noise (:class:`BoxKalman`);
+    default 4 px / frame^2: the drone pitches and the car's image moves by up to ~10 px per
+    frame, a stiffer filter lags behind it and the gate then drops the car's own detections.
+    While coasting, the size's rates are set to 0 (the box keeps its size and moves on).
     """
 
     def __init__(self, detector: Any, every: int = 1, gate_iou: float = 0.2, max_coast: int = 10,
-                 confidence_floor: float = 0.05, accel_px: float = 1.0, measure_px: float = 3.0) -> None:
+                 confidence_floor: float = 0.05, accel_px: float = 4.0, measure_px: float = 3.0) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0)):
@@ -103,6 +106,7 @@ class DetectionTracker:
                 self.misses = 0
             else:
                 self.misses += 1
+                self.filter.x[6:8] = 0.0
                 flags.add("coasting")
         else:
             flags.add("predicted")

@@ -31,16 +31,19 @@ class JointHistogramParams:
     """The joint colour model.
 
     h_bins, s_bins, v_bins: bins of hue (over OpenCV's 0..180), saturation and value (0..256),
-        at most 256 in all (one 8-bit bin image). Defaults 16 x 2 x 8: hue as coarse as the
-        paper's demo; 2 saturation bins tell grey from paint; 8 value bins (32 grey levels
-        each) tell white paint from a light grey road and glass from tyres.
+        at most 256 in all (one 8-bit bin image). Defaults 8 x 4 x 8: 4 saturation bins tell
+        grey from pastel from paint, 8 value bins (32 grey levels each) white paint from a
+        light grey road and glass from tyres, and 8 hue bins (45 degrees each) keep the
+        hue of painted cars. On the white car of chapter 05 through noise 6 / blur 1 the
+        share of the back-projection's mass off the car was 0.64-0.67 with these bins,
+        0.80-0.88 with 16 x 2 x 8, and 0.72-0.76 with the paper's model.
     context: the surroundings the box is compared with, as a multiple of the box's width and
         height (centred on it, clipped to the image). Default 3: the lane lines either side of
         a car seen from behind lie within one car width of it.
     """
 
-    h_bins: int = 16
-    s_bins: int = 2
+    h_bins: int = 8
+    s_bins: int = 4
     v_bins: int = 8
     context: float = 3.0
 
