@@ -22,8 +22,10 @@ pixel column j covers [j, j+1), so a box's centre is ``(x + w/2, y + h/2)``):
    along each principal axis) and the next search window.
 4. **Selector** (:class:`TargetSelector`): detector on the first frame and whenever the
    tracker's result fails one of :class:`SelectorCriteria` (lost, partly hidden, merged,
-   at the border, collapsed), CAMShift otherwise; a detector miss reports "none" and
-   retries on the next frame.
+   at the border, collapsed; for the other trackers of :mod:`matfly_core.trackers` also
+   their own confidence, a shrunk box, or a box that drifted off the detector's on a
+   verification frame), the tracker otherwise; a detector miss reports "none" and retries
+   on the next frame. The rule is one function, :meth:`SelectorCriteria.check`.
 5. **Distance vector** ``e_u = u_img - u_bb``, ``e_v = v_img - v_bb`` (image centre minus
    box centre, pixels) and the box area, for the reference generator.
 
@@ -980,6 +982,10 @@ class TargetSelector:
         and the area loop of the reference generator would see that jump at every
         re-detection. ``"detection"``: the fused detection itself (``Selection.detection``
         holds it in both modes).
+
+    Every frame in ``"track"`` the tracker runs and :meth:`SelectorCriteria.check` decides
+    (the detector runs as well on every ``criteria.verify_every``-th tracked frame, and a
+    failed check then starts the tracker again on that detection).
 
     States: ``"search"`` (no target: the next frame runs the detector) and ``"track"``.
     On a detector miss the frame is reported as ``source="none"`` and the next frame

@@ -239,3 +239,35 @@ def test_cli_refuses_an_unknown_tracker(capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()[-1]
     assert "--tracker" in err and "'nope'" in err and "camshift" in err
+
+
+# ----------------------------------------------------------------------------- held, compare
+def test_held_criterion_and_its_interval():
+    from matfly_core.sweep.binomial import wilson_interval
+    from matfly_core.trackers.holding import format_held, held, held_rates
+    ok = {"status": "ok", "tracked_fraction": 1.0, "standoff_rms_m": 1.2, "tracker": "a"}
+    assert held(ok)
+    assert not held({**ok, "standoff_rms_m": 2.01}) and not held({**ok, "tracked_fraction": 0.97})
+    assert not held({**ok, "status": "lost_target"}) and not held({**ok, "standoff_rms_m": float("nan")})
+    rows = [ok] * 9 + [{**ok, "status": "unstable"}] + [{**ok, "status": "error"}]
+    (rate,) = held_rates(rows, ["tracker"])
+    assert (rate.k, rate.n) == (9, 10) and (rate.lo, rate.hi) == pytest.approx(wilson_interval(9, 10))
+    assert "| a | 9/10 | 0.90 |" in format_held([rate])
+
+
+def test_holding_command_refuses_a_missing_folder(tmp_path, capsys):
+    from matfly_core.trackers.holding import main
+    assert main([str(tmp_path / "nowhere")]) == 2
+    assert "nowhere" in capsys.readouterr().err
+
+
+def test_side_by_side_runs_record_every_frame():
+    from types import SimpleNamespace
+    from matfly_core.trackers.compare import run_trackers, summary_rows
+    frames, boxes = sequence(12)
+    seq = SimpleNamespace(rgb=frames, truth=boxes, times=np.arange(12) * 0.05)
+    runs = run_trackers(seq, ["camshift_hsv", "kcf"])
+    for r in runs.values():
+        assert r.boxes.shape == (12, 4) and r.iou[0] == pytest.approx(iou(r.boxes[0], boxes[0]))
+        assert np.all(r.ms > 0)
+    assert [row["tracker"] for row in summary_rows(runs)] == ["camshift_hsv", "kcf"]

@@ -21,7 +21,7 @@ __all__ = ["TrackerSpec", "TRACKERS", "tracker_names", "tracker_spec", "make_tra
 #: the paper's tracker (chapter 05)
 PAPER_TRACKER = "camshift"
 #: the flights' default tracker, chosen by the sweep in the README ("Choosing the flight's tracker")
-DEFAULT_TRACKER = "camshift"
+DEFAULT_TRACKER = "medianflow"
 
 
 @dataclass(frozen=True)
@@ -36,17 +36,16 @@ class TrackerSpec:
 
 
 #: OpenCV trackers: re-detect when the box shrank to 40 % of its first area, and check the
-#: box against the detector every 20 frames (1 s at 20 Hz): a fixed-size box (KCF, MIL,
-#: MOSSE) has to take the car's new size from a detection when it is off by 30 % in area
-_FIXED_SIZE_CRITERIA = SelectorCriteria(min_mass_fraction=0.0, min_area_fraction=0.4, verify_every=20)
-#: trackers that scale their box (CSRT, MedianFlow): the detection checks the place, and the
-#: size only when it is off by more than 1.6 in area. Through a noisy camera the cascade's
-#: box is itself 0.7-1.35 x the true area, and re-starting on it hands that error to the
-#: range the reference generator reads (MedianFlow, white car, noise 6 / blur 1, world 10:
-#: stand-off RMS 3.9 m at 1.3, 2.3 m without the size check); without it a box that keeps
-#: points of the road grows to 2-3 x the car (black car: lost at 22.7 s)
-_SCALING_CRITERIA = SelectorCriteria(min_mass_fraction=0.0, min_area_fraction=0.4, verify_every=20,
-                                     max_verify_area_ratio=1.6)
+#: box against the detector every 20 frames (1 s at 20 Hz): a drift when the two overlap by
+#: IoU < 0.3 or differ in area by more than 1.3. A fixed-size box (KCF, MIL, MOSSE) takes
+#: the car's new size from such a detection; a box that scales (CSRT, MedianFlow) and kept
+#: points of the road grows past the car without it. Measured with MedianFlow on world 10,
+#: noise 6 / blur 1 (white, silver, black, yellow; stand-off RMS): area check 1.3: all four
+#: "ok", 3.9 / 5.0 / 6.1 / 1.8 m; 1.6: 3.2 / 5.3 m, black lost at 31.9 s, 1.4 m; no area
+#: check: white 2.3 m, black lost at 22.7 s (its box grew to 3x the car's). The cascade's
+#: own box through that noise is 0.7-1.35 x the true area, which a re-start hands on to
+#: the range the reference generator reads.
+_OPENCV_CRITERIA = SelectorCriteria(min_mass_fraction=0.0, min_area_fraction=0.4, verify_every=20)
 
 
 def _camshift(_detector: Any) -> Any:
@@ -90,8 +89,7 @@ def _specs() -> dict[str, TrackerSpec]:
              "mosse": "OpenCV's legacy MOSSE (correlation filter, fixed size, fastest)",
              "medianflow": "OpenCV's legacy MedianFlow (forward-backward optical flow)"}
     for kind in OPENCV_TRACKERS:
-        crit = _SCALING_CRITERIA if kind in ("csrt", "medianflow") else _FIXED_SIZE_CRITERIA
-        out[kind] = TrackerSpec(kind, about[kind], _opencv(kind), crit)
+        out[kind] = TrackerSpec(kind, about[kind], _opencv(kind), _OPENCV_CRITERIA)
     out["detection"] = TrackerSpec("detection", "tracking by detection: the detector every frame, a "
                                    "constant-velocity Kalman filter, IoU gating, coasting", _by_detection(1, 10),
                                    SelectorCriteria(min_mass_fraction=0.0))
