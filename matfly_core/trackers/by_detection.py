@@ -43,14 +43,17 @@ class DetectionTracker:
     another car beside it overlaps by less); max_coast: detector frames without the target
     before the confidence reaches 0 (default 10, 0.5 s at 20 Hz with ``every=1``);
     confidence_floor: the selector re-detects below it (default 0.05: only when coasting
-    is over). ``accel_px``, ``measure_px``: the filter's noise (:class:`BoxKalman`);
-    default 4 px / frame^2: the drone pitches and the car's image moves by up to ~10 px per
-    frame, a stiffer filter lags behind it and the gate then drops the car's own detections.
+    is over). ``accel_px``, ``measure_px``: the filter's noise (:class:`BoxKalman`), defaults
+    1 px / frame^2 and 6 px: through noise 6 / blur 1 the cascade's box jumps by 10-25 px in
+    size from frame to frame, and a filter that trusts it (3 px) turns those jumps into
+    velocities; on chapter 05's white car through that noise (170 frames, the detector's
+    boxes replayed) every 3rd frame held IoU >= 0.5 on 96 % of the frames with 1 / 6 px and
+    on 10 % with 4 / 3 px (every frame: 96 and 97 %).
     While coasting, the size's rates are set to 0 (the box keeps its size and moves on).
     """
 
     def __init__(self, detector: Any, every: int = 1, gate_iou: float = 0.2, max_coast: int = 10,
-                 confidence_floor: float = 0.05, accel_px: float = 4.0, measure_px: float = 3.0) -> None:
+                 confidence_floor: float = 0.05, accel_px: float = 1.0, measure_px: float = 6.0) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0)):
