@@ -61,9 +61,11 @@ def _default_tracker() -> str:
     return DEFAULT_TRACKER
 
 
-def default_reference_gains(vision: str) -> ReferenceGains:
-    """The book's reference gains for a vision mode: the same loops, the range read from
-    the box height with ground-truth boxes and from the box area with CAMShift windows.
+def default_reference_gains(vision: str, tracker: Optional[str] = None) -> ReferenceGains:
+    """The book's reference gains for a vision mode and tracker (None: the paper's CAMShift):
+    the same loops, the range read from the box height with ground-truth boxes and with the
+    trackers whose box is as tight as the detector's, from the box area with CAMShift windows
+    (the tracker's ``range_cue``, :class:`matfly_core.trackers.TrackerSpec`).
 
     The tight box's height barely changes when the car is seen obliquely (its width takes
     the car's side in); a CAMShift window's height is the vertical spread of the body's
@@ -74,7 +76,10 @@ def default_reference_gains(vision: str) -> ReferenceGains:
     the height cue, 13.5..16.9 m with the area cue."""
     if vision not in VISION_MODES:
         raise ValueError(f"unknown vision mode {vision!r}; allowed: {', '.join(VISION_MODES)}")
-    return ReferenceGains() if vision == "ground_truth" else ReferenceGains(range_cue="area")
+    if vision == "ground_truth":
+        return ReferenceGains()
+    from .trackers import PAPER_TRACKER, tracker_spec
+    return ReferenceGains(range_cue=tracker_spec(tracker or PAPER_TRACKER).range_cue)
 
 
 def loop_flight_gains() -> FlightGains:
@@ -171,7 +176,7 @@ class FlightConfig:
             if abs(n - round(n)) > 1e-9 or round(n) < 1:
                 raise ValueError(f"{what} must be a whole number >= 1, got {n!r}")
         if self.reference_gains is None:
-            object.__setattr__(self, "reference_gains", default_reference_gains(self.vision))
+            object.__setattr__(self, "reference_gains", default_reference_gains(self.vision, self.tracker))
         if not isinstance(self.reference_gains, ReferenceGains):
             raise ValueError("reference_gains must be a ReferenceGains")
         if not isinstance(self.flight_gains, FlightGains):

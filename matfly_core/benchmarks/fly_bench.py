@@ -14,9 +14,11 @@ files (video, replay and plot are written after the flight and timed apart by
 - one row per block (scene update, render, detect, track, reference, control, dynamics):
   milliseconds per 20 Hz frame (the 200 Hz control and 1 kHz dynamics summed per frame).
 - the same flight with the default tracker (:data:`matfly_core.trackers.DEFAULT_TRACKER`)
-  when it is not CAMShift: wall time paired against the CAMShift flight of the same run
-  (peer), target at least 8x faster than real time (33 s / 8 = 4.1 s: the CAMShift flight's
-  8.2x on the idle machine, kept by the tracker that replaced it);
+  when it is not CAMShift, and with MedianFlow (the tracker that completed every noisy
+  flight of the choice study, README "Choosing the flight's tracker"): wall time paired
+  against the CAMShift flight of the same run (peer), target at least 8x faster than real
+  time (33 s / 8 = 4.1 s: the CAMShift flight's 8.2x on the idle machine, which a tracker
+  that replaces it must keep);
 - the same flight with ground-truth vision (no detector, no CAMShift), for comparison.
 Quick mode flies 8 s instead of 33 s.
 """
@@ -51,9 +53,7 @@ def run(quick: bool = False) -> list[Row]:
         pass
     duration = 8.0 if quick else 33.0
     rows: list[Row] = []
-    modes = [("cascade", PAPER_TRACKER)]
-    if DEFAULT_TRACKER != PAPER_TRACKER:
-        modes.append(("cascade", DEFAULT_TRACKER))
+    modes = [("cascade", t) for t in dict.fromkeys([PAPER_TRACKER, DEFAULT_TRACKER, "medianflow"])]
     modes = (modes if DEFAULT_CASCADE.is_file() else []) + [("ground_truth", PAPER_TRACKER)]
     camshift_wall = None
     for vision, tracker in modes:

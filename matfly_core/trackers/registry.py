@@ -21,18 +21,28 @@ __all__ = ["TrackerSpec", "TRACKERS", "tracker_names", "tracker_spec", "make_tra
 #: the paper's tracker (chapter 05)
 PAPER_TRACKER = "camshift"
 #: the flights' default tracker, chosen by the sweep in the README ("Choosing the flight's tracker")
-DEFAULT_TRACKER = "medianflow"
+DEFAULT_TRACKER = "camshift"
 
 
 @dataclass(frozen=True)
 class TrackerSpec:
     """A tracker by name: ``build(detector)`` makes a fresh tracker block; ``criteria``: the
-    selector's criteria for it; ``about``: one line for people."""
+    selector's criteria for it; ``about``: one line for people; ``range_cue``: what the
+    reference generator reads the range from with this tracker's boxes
+    (:attr:`matfly_core.reference.ReferenceGains.range_cue`): "area" for a CAMShift window
+    (its height is the colour blob's, view-dependent; its area 1.46 x the car's), "height"
+    for a box as tight as the detector's (its width takes the car's side in when the car is
+    seen obliquely in the lane change, its height does not).
+
+    Measured with MedianFlow (33 s object_tracking, stand-off RMS): white car, clean camera,
+    world 0: 4.85 m with the area cue, 4.53 m with the height cue; white car through noise
+    6 / blur 1, world 10: 3.88 m and 3.63 m."""
 
     name: str
     about: str
     build: Callable[[Any], Any]
     criteria: SelectorCriteria
+    range_cue: str = "height"
 
 
 #: OpenCV trackers: re-detect when the box shrank to 40 % of its first area, and check the
@@ -78,10 +88,10 @@ def _specs() -> dict[str, TrackerSpec]:
     from .opencv_trackers import OPENCV_TRACKERS
     out = {
         "camshift": TrackerSpec("camshift", "the paper's CAMShift on the hue back-projection (32 hue bins, "
-                                "brightness bins for a colourless car, 5 px median)", _camshift, SelectorCriteria()),
+                                "brightness bins for a colourless car, 5 px median)", _camshift, SelectorCriteria(), "area"),
         "camshift_hsv": TrackerSpec("camshift_hsv", "CAMShift on a joint hue-saturation-value model against the "
                                     "box's surroundings (holds white, silver and black cars)", _joint,
-                                    SelectorCriteria()),
+                                    SelectorCriteria(), "area"),
     }
     about = {"csrt": "OpenCV's CSRT (correlation filter, channel and spatial reliability)",
              "kcf": "OpenCV's KCF (kernelised correlation filter, fixed size)",
