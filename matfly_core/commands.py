@@ -19,7 +19,7 @@ __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_MET
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
            "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS", "BENCH_SUITES",
            "CROP_CAR_WIDTH_PX", "CROP_FILLS", "BACKGROUND_MODELS", "TRACKER_NAMES",
-           "RECORD_FORMATS"]
+           "DEFAULT_TRACKER", "PAPER_TRACKER", "RECORD_FORMATS"]
 
 #: ``demo.DemoParams``'s defaults
 DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
@@ -50,7 +50,11 @@ DEFAULT_MAX_RUNS = 5000
 CROP_CAR_WIDTH_PX = 96
 CROP_FILLS = ("blur", "flat", "reflect")
 BACKGROUND_MODELS = ("mog2", "knn")
-TRACKER_NAMES = ("camshift",)
+TRACKER_NAMES = ("camshift", "camshift_hsv", "csrt", "kcf", "mil", "mosse", "medianflow", "detection",
+                 "detection_k3")
+#: ``trackers.DEFAULT_TRACKER``, ``trackers.PAPER_TRACKER``
+DEFAULT_TRACKER = "camshift"
+PAPER_TRACKER = "camshift"
 #: ``recordings.FORMATS`` (and the file each one writes: ``recordings.FILE_NAMES``)
 RECORD_FORMATS = ("rerun", "rosbag")
 #: ``benchmarks.SUITES`` (names, in run order)
@@ -271,6 +275,9 @@ def _flight_options(p: argparse.ArgumentParser) -> None:
                         "the paper's system; ground_truth: the renderer's true boxes)")
     p.add_argument("--detector", default=None,
                    help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE_NAME})")
+    p.add_argument("--tracker", default=DEFAULT_TRACKER, choices=TRACKER_NAMES, metavar="NAME",
+                   help=f"the tracker of --vision cascade, one of {', '.join(TRACKER_NAMES)} "
+                        f"(default {DEFAULT_TRACKER}; {PAPER_TRACKER} is the paper's)")
     p.add_argument("--duration", type=float, default=None, help="seconds (default: the scenario's, 33)")
     p.add_argument("--seed", type=int, default=0, help="world clutter seed (0)")
     p.add_argument("--width", type=int_at_least(1), default=400, help="onboard image width, px (400)")

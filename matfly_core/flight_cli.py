@@ -5,6 +5,7 @@
     python -m matfly_core fly --car-color 240,240,240 --effects noise=6,blur=1 --out runs/white_noisy
     python -m matfly_core fly --car-model my_car.glb --out runs/mine      # any car, scaled to the sedan's length
     python -m matfly_core fly --record rerun,rosbag --out runs/rec        # + flight.rrd, a ROS 2 bag (MCAP)
+    python -m matfly_core fly --tracker camshift --out runs/paper         # the paper's CAMShift tracker
 
 The flight is :func:`matfly_core.sim.write_flight` of the scenario's configuration
 (:meth:`matfly_core.sim.FlightConfig.for_scenario`); the folder's files are described in
@@ -46,7 +47,8 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
                                      duration=args.duration, seed=args.seed, width=args.width,
                                      height=args.height, reference_gains=gains, scenario_params=sp,
                                      car_color=color, car_model=args.car_model, effects=effects,
-                                     record=getattr(args, "record", None) or ())
+                                     record=getattr(args, "record", None) or (),
+                                     tracker=args.tracker)
 
 
 def _cmd(args: argparse.Namespace) -> int:

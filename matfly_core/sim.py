@@ -64,9 +64,16 @@ SPEED_CHANGE_CDA = 0.0065
 
 
 # ----------------------------------------------------------------------------- config
-def default_reference_gains(vision: str) -> ReferenceGains:
-    """The book's reference gains for a vision mode: the same loops, the range read from
-    the box height with ground-truth boxes and from the box area with CAMShift windows.
+def _default_tracker() -> str:
+    from .trackers import DEFAULT_TRACKER
+    return DEFAULT_TRACKER
+
+
+def default_reference_gains(vision: str, tracker: Optional[str] = None) -> ReferenceGains:
+    """The book's reference gains for a vision mode and tracker (None: the paper's CAMShift):
+    the same loops, the range read from the box height with ground-truth boxes and with the
+    trackers whose box is as tight as the detector's, from the box area with CAMShift windows
+    (the tracker's ``range_cue``, :class:`matfly_core.trackers.TrackerSpec`).
 
     The tight box's height barely changes when the car is seen obliquely (its width takes
     the car's side in); a CAMShift window's height is the vertical spread of the body's
@@ -77,7 +84,10 @@ def default_reference_gains(vision: str) -> ReferenceGains:
     the height cue, 13.5..16.9 m with the area cue."""
     if vision not in VISION_MODES:
         raise ValueError(f"unknown vision mode {vision!r}; allowed: {', '.join(VISION_MODES)}")
-    return ReferenceGains() if vision == "ground_truth" else ReferenceGains(range_cue="area")
+    if vision == "ground_truth":
+        return ReferenceGains()
+    from .trackers import PAPER_TRACKER, tracker_spec
+    return ReferenceGains(range_cue=tracker_spec(tracker or PAPER_TRACKER).range_cue)
 
 
 def loop_flight_gains() -> FlightGains:
@@ -118,6 +128,9 @@ class FlightConfig:
     effects: the onboard camera's :class:`~matfly_core.render_effects.Effects` (fresh noise
     every frame), None for clean frames; record: the recordings :func:`write_flight` writes
     beside the log, a tuple of :data:`matfly_core.recordings.FORMATS` ("rerun", "rosbag").
+    tracker: the cascade vision's tracker by name
+    (:func:`matfly_core.trackers.tracker_names`; default
+    :data:`matfly_core.trackers.DEFAULT_TRACKER`, "camshift" is the paper's).
     """
 
     scenario: str = "object_tracking"
@@ -143,9 +156,12 @@ class FlightConfig:
     car_model: Optional[str] = None
     effects: Optional[Effects] = None
     record: tuple = ()
+    tracker: str = field(default_factory=lambda: _default_tracker())
 
     def __post_init__(self) -> None:
         from .scenarios import scenario_names
+        from .trackers import check_tracker_name
+        check_tracker_name(self.tracker)
         if self.scenario not in scenario_names():
             raise ValueError(f"unknown scenario {self.scenario!r}; allowed: {', '.join(scenario_names())}")
         if self.vision not in VISION_MODES:
@@ -161,7 +177,7 @@ class FlightConfig:
         whole_steps(self.control_dt, self.dt, "control_dt / dt")
         whole_steps(self.vision_dt, self.control_dt, "vision_dt / control_dt")
         if self.reference_gains is None:
-            object.__setattr__(self, "reference_gains", default_reference_gains(self.vision))
+            object.__setattr__(self, "reference_gains", default_reference_gains(self.vision, self.tracker))
         if not isinstance(self.reference_gains, ReferenceGains):
             raise ValueError("reference_gains must be a ReferenceGains")
         if not isinstance(self.flight_gains, FlightGains):
@@ -278,7 +294,7 @@ def default_blocks(config: FlightConfig, blocks: Blocks | None = None) -> Blocks
         if config.vision == "ground_truth":
             b.vision = GroundTruthVision()
         else:
-            b.vision = SelectorVision(load_cascade_detector(config.detector))
+            b.vision = SelectorVision(load_cascade_detector(config.detector), tracker=config.tracker)
     if b.reference is None:
         b.reference = ReferenceGenerator(b.camera, b.mount, config.reference_gains, config.standoff,
                                          config.area_ref, config.vision_dt)

@@ -87,8 +87,9 @@ def test_the_parser_shows_the_library_defaults():
     assert C.BENCH_SUITES == tuple(SUITES)
     from matfly_core.realdata.clip_truth import BackgroundParams
     from matfly_core.realdata.sources import CROP_CAR_WIDTH_PX, FILLS
-    from matfly_core.realdata.tracking import TRACKERS
+    from matfly_core.trackers import DEFAULT_TRACKER, PAPER_TRACKER, tracker_names
     assert (C.CROP_CAR_WIDTH_PX, C.CROP_FILLS) == (CROP_CAR_WIDTH_PX, FILLS)
-    assert C.BACKGROUND_MODELS[0] == BackgroundParams().method and C.TRACKER_NAMES == tuple(TRACKERS)
+    assert C.BACKGROUND_MODELS[0] == BackgroundParams().method and C.TRACKER_NAMES == tracker_names()
+    assert (C.DEFAULT_TRACKER, C.PAPER_TRACKER) == (DEFAULT_TRACKER, PAPER_TRACKER)
     from matfly_core.recordings import FORMATS
     assert C.RECORD_FORMATS == FORMATS

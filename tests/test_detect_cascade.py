@@ -181,7 +181,7 @@ def test_bad_training_input(dataset, tmp_path):
     with pytest.raises(ValueError, match="does not exist"):
         load_positives(tmp_path, "truth", WIN)
     (tmp_path / "labels_truth.csv").write_text("path,index,alpha,beta,x,y,w,h\n")
-    with pytest.raises(ValueError, match="no positives"):
+    with pytest.raises(ValueError, match="has a header but no rows"):   # the CSV reader names it
         load_positives(tmp_path, "truth", WIN)
     (tmp_path / "labels_truth.csv").write_text("path,index,alpha,beta,x,y,w,h\npositives/000000.png,0,0,1,150,100,40,30\n")
     (tmp_path / "positives").mkdir()

@@ -259,9 +259,10 @@ def test_score_real_clip_with_tracker_and_contact_sheet(tmp_path, plugin, capsys
 
 
 def test_tracker_by_name_names_the_allowed():
-    from matfly_core.realdata.tracking import TRACKERS, tracker_by_name
+    from matfly_core.realdata.tracking import tracker_by_name
     from matfly_core.blocks import check_block
-    for name in TRACKERS:
+    from matfly_core.trackers import tracker_names
+    for name in tracker_names():               # the flights' trackers, every one
         check_block(tracker_by_name(name), "tracker")
     with pytest.raises(ValueError, match="allowed: camshift"):
         tracker_by_name("kcf-nope")

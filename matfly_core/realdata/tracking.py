@@ -15,7 +15,8 @@ later frame until the car's last one. Figures:
   another car's box and not with its own).
 
 :func:`tracker_by_name` is where tracker names live: add a name and a factory to
-:data:`TRACKERS` and ``score-real --track NAME`` scores it.
+:func:`tracker_by_name` (the flights' trackers, :mod:`matfly_core.trackers`) and
+``score-real --track NAME`` scores it.
 """
 from __future__ import annotations
 
@@ -26,27 +27,22 @@ from ..track import iou
 from .clip_truth import Region, clip_frames, split_truth
 from .scoring import rate
 
-__all__ = ["TRACKERS", "tracker_by_name", "link_cars", "score_tracking", "format_tracking"]
+__all__ = ["tracker_by_name", "link_cars", "score_tracking", "format_tracking"]
 
 Box = tuple[int, int, int, int]
 
 
-def _camshift() -> Any:
-    from ..track import CamShiftTracker
-    return CamShiftTracker()
-
-
-#: tracker name -> a factory of a fresh tracker block (``init(image, box)``, ``update(image)``)
-TRACKERS: dict[str, Callable[[], Any]] = {
-    "camshift": _camshift,        # the book's hue-histogram CAMShift (chapter 05)
-}
-
-
 def tracker_by_name(name: str) -> Any:
-    """A fresh tracker block of ``name`` (:data:`TRACKERS`); ValueError for an unknown name."""
-    if name not in TRACKERS:
-        raise ValueError(f"unknown tracker {name!r}; allowed: {', '.join(TRACKERS)}")
-    return TRACKERS[name]()
+    """A fresh tracker block of ``name``, one of the flights' trackers
+    (:func:`matfly_core.trackers.tracker_names`; tracking by detection runs the default
+    detector); ValueError naming ``name`` and the allowed names for an unknown one."""
+    from ..trackers import make_tracker, tracker_spec
+    tracker_spec(name)                                  # a bad name fails before any detector loads
+    detector = None
+    if name.startswith("detection"):
+        from ..detect.default import default_detector
+        detector = default_detector()
+    return make_tracker(name, detector)
 
 
 def link_cars(truth: list[list[Box]], min_iou: float = 0.3) -> list[dict[int, Box]]:
