@@ -234,9 +234,7 @@ def test_flight_config_and_sweep_key():
 
 def test_cli_refuses_an_unknown_tracker(capsys):
     from matfly_core.cli import main
-    with pytest.raises(SystemExit) as e:
-        main(["fly", "--tracker", "nope"])
-    assert e.value.code == 2
+    assert main(["fly", "--tracker", "nope"]) == 2      # one line, exit 2 (the CLI's rule)
     err = capsys.readouterr().err.strip().splitlines()[-1]
     assert "--tracker" in err and "'nope'" in err and "camshift" in err
 

@@ -85,6 +85,13 @@ class DetectionTracker:
         rr = ((b[0] + b[2] / 2.0, b[1] + b[3] / 2.0), (float(b[2]), float(b[3])), 0.0)
         return TrackResult(box=b, rotated_rect=rr, mass=0.0, flags=flags, confidence=conf)
 
+    def reset(self) -> None:
+        """Forget the target and its filter (``init`` starts the next one); the detector is
+        reset too."""
+        self.filter = None
+        if hasattr(self.detector, "reset"):
+            self.detector.reset()
+
     def init(self, image: ArrayLike, box: ArrayLike) -> TrackResult:
         """Start the filter on ``box`` (x, y, w, h) px, at rest."""
         img = check_image(image)

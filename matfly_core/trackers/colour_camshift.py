@@ -151,6 +151,10 @@ class JointCamShiftTracker:
         """The back-projection of the target's model on ``image`` (for plots)."""
         return joint_back_projection(self._hsv(image), self.hist, self.histogram_params)
 
+    def reset(self) -> None:
+        """Forget the target and its model (``init`` starts the next one)."""
+        self.hist, self.window = None, None
+
     def init(self, image: ArrayLike, box: ArrayLike) -> TrackResult:
         """Take the joint model from ``box`` and run the first CAMShift step."""
         hsv = self._hsv(image)

@@ -92,6 +92,10 @@ class OpenCVTracker:
         rr = ((x + w / 2.0, y + h / 2.0), (float(w), float(h)), 0.0)
         return TrackResult(box=box, rotated_rect=rr, mass=0.0, flags=flags, confidence=confidence)
 
+    def reset(self) -> None:
+        """Forget the target (``init`` starts OpenCV's tracker afresh)."""
+        self._tracker, self.box = None, None
+
     def init(self, image: ArrayLike, box: ArrayLike) -> TrackResult:
         """Start OpenCV's tracker on ``box`` (x, y, w, h) px of ``image`` (RGB uint8)."""
         img = check_image(image)
