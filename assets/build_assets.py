@@ -3,7 +3,7 @@
     .venv/bin/python assets/build_assets.py [--out matfly_core/data]
 
 Writes (atomically, byte-for-byte reproducible) into ``matfly_core/data/``, which ships with
-the library (read through :func:`matfly_core.resources.data_file`):
+the library (read through :func:`matfly_core.common.resources.data_file`):
 - ``models/sedan.glb``      the followed car (default colour), glTF axes (+Y up, +Z forward)
 - ``models/quadrotor.glb`` the plus-configuration drone (rotor 1, red, at the front)
 - ``models/cone.glb``      one traffic cone
@@ -13,7 +13,7 @@ the library (read through :func:`matfly_core.resources.data_file`):
   body it never trained on", and examples of a user's own model for ``fly --car-model``
 - ``params/scene.json``    the gate table, the road figures, lane centres, car size
 
-The library builds every mesh by code (:mod:`matfly_core.scene`); these files are for other
+The library builds every mesh by code (:mod:`matfly_core.scenario.scene`); these files are for other
 tools (Blender, a glTF viewer) and as an example of a model that ``World.load_model`` reads.
 """
 from __future__ import annotations
@@ -26,8 +26,8 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from matfly_core.io import atomic_write_bytes, atomic_write_text
-from matfly_core.scene import export_model, make_cone, make_quadrotor, make_sedan, scene_params
+from matfly_core.common.io import atomic_write_bytes, atomic_write_text
+from matfly_core.scenario.scene import export_model, make_cone, make_quadrotor, make_sedan, scene_params
 
 #: the package's data folder in this checkout (the scripts write the sources, not an installed copy)
 DATA = Path(__file__).resolve().parent.parent / "matfly_core" / "data"

@@ -1,6 +1,6 @@
 """Build the car cascades shipped in ``matfly_core/data/cascades/`` (used by ``--vision
 cascade`` and ``make demo`` on a fresh clone, so no training happens on first use; they ship
-with the library and are found through :func:`matfly_core.resources.data_file`).
+with the library and are found through :func:`matfly_core.common.resources.data_file`).
 
     .venv/bin/python assets/build_cascade.py                      # the two shipped cascades
     .venv/bin/python assets/build_cascade.py --variation paper    # one of them
@@ -43,7 +43,7 @@ TARGETS = {"randomized": ("runs/data/default", "car_following_400x300.xml"),
 
 def build(variation: str, data: Path, out: Path, workers: int | None = None) -> Path:
     """Acquire (if needed) and train one shipped cascade; returns the XML path."""
-    from matfly_core.dataset import AcquireParams, acquire, load_meta
+    from matfly_core.training.dataset import AcquireParams, acquire, load_meta
     from matfly_core.detect.training import save_detector
     from matfly_core.detect.default import REALISTIC_ACQUIRE, REALISTIC_TRAINING, train_default_cascade
     realistic = variation == "realistic"

@@ -22,8 +22,8 @@ from typing import Optional
 
 from numpy.typing import ArrayLike
 
-from .boxes import Box
-from .checks import check_number
+from .common.boxes import Box
+from .common.checks import check_number
 
 __all__ = ["Box", "RotatedRect", "TrackResult", "Observation", "Reference", "ReferenceOutput",
            "ControlOutput"]
@@ -114,7 +114,7 @@ class Reference:
     @classmethod
     def hold(cls, state: ArrayLike) -> "Reference":
         """Hold the position and heading of a 12-state."""
-        from .drone import check_state
+        from .vehicle.drone import check_state
         s = check_state(state)
         return cls(float(s[0]), float(s[1]), float(s[2]), float(s[8]))
 
@@ -156,3 +156,7 @@ class ControlOutput:
     phi_ref: float
     theta_ref: float
     saturated: bool
+
+
+#: the vision modes of a flight: the renderer's true boxes, or the cascade with its tracker
+VISION_MODES = ("ground_truth", "cascade")

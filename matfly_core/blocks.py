@@ -1,6 +1,6 @@
 """The blocks of the closed loop (the paper's Fig. 2) and the interface each one offers.
 
-Every contract the loop (:mod:`matfly_core.sim`) relies on is written here, once. A block is
+Every contract the loop (:mod:`matfly_core.loop.sim`) relies on is written here, once. A block is
 any object with these methods and attributes: nothing to inherit from (the classes below
 are :class:`typing.Protocol` s, so ``isinstance(obj, VisionBlock)`` checks the methods are
 there), and the loop calls nothing else. :func:`check_block` says what an object lacks.
@@ -8,33 +8,33 @@ there), and the loop calls nothing else. :func:`check_block` says what an object
 =============  =================================================  =======================================
 block          interface                                          the book's block
 =============  =================================================  =======================================
-scenario       ``reset()``, ``world_at(t)``,                      :class:`matfly_core.scenarios.Scenario`
+scenario       ``reset()``, ``world_at(t)``,                      :class:`matfly_core.scenario.scenarios.Scenario`
                ``car_pose(name, t)``, ``ground_height(x, y)``,
                ``cars``, ``followed_car``, ``duration``
-renderer       ``reset()``, ``render(world, camera) -> frame``    :class:`matfly_core.render.Renderer`
+renderer       ``reset()``, ``render(world, camera) -> frame``    :class:`matfly_core.rendering.render.Renderer`
 vision         ``reset()``, ``observe(frame, target_id)``         :class:`matfly_core.vision.SelectorVision`,
                ``-> Observation``                                 :class:`matfly_core.vision.GroundTruthVision`
   detector     ``reset()``, ``detect(rgb)``                       ``detect.default.DefaultDetector``
                ``-> [(x, y, w, h), ...]``
-  tracker      ``reset()``, ``init(image, box)``,                 :class:`matfly_core.track.CamShiftTracker`
+  tracker      ``reset()``, ``init(image, box)``,                 :class:`matfly_core.vision.track.CamShiftTracker`
                ``update(image) -> TrackResult``
-reference      ``reset()``, ``step(state, box)``                  :class:`matfly_core.reference.ReferenceGenerator`
+reference      ``reset()``, ``step(state, box)``                  :class:`matfly_core.flight_control.reference.ReferenceGenerator`
                ``-> ReferenceOutput``
-controller     ``reset()``, ``update(state, reference, dt)``      :class:`matfly_core.control.FlightController`
+controller     ``reset()``, ``update(state, reference, dt)``      :class:`matfly_core.flight_control.controller.FlightController`
                ``-> rotor speeds``, ``last``
-vehicle        ``reset()``, ``step(state, rotor_speeds, dt)``     :class:`matfly_core.drone.Quadrotor`,
-               ``-> state``                                       :class:`matfly_core.drone.DragQuadrotor`
+vehicle        ``reset()``, ``step(state, rotor_speeds, dt)``     :class:`matfly_core.vehicle.drone.Quadrotor`,
+               ``-> state``                                       :class:`matfly_core.vehicle.drone.DragQuadrotor`
 =============  =================================================  =======================================
 
 Every block has ``reset()`` (a block without memory has an empty one): the loop resets its
 six blocks before a flight; the detector and the tracker are the vision's parts (after a
 reset its selector runs the detector first, and the tracker's ``init`` starts afresh). The
 loop's stepping (controller and vehicle at their rates, how a run ends) is
-:mod:`matfly_core.stepping`.
+:mod:`matfly_core.vehicle.stepping`.
 
 Units and conventions: SI (metres, seconds, radians, rad/s); images in pixels, a box is
 ``(x, y, w, h)`` px (OpenCV style, ``x, y`` the top-left corner); the drone's state is the 12
-floats of :mod:`matfly_core.drone`, ``(x, y, z, vx, vy, vz, phi, theta, psi, p, q, r)``. The
+floats of :mod:`matfly_core.vehicle.drone`, ``(x, y, z, vx, vy, vz, phi, theta, psi, p, q, r)``. The
 loop passes it as a plain ``list`` of floats and reads results by index, so a block may return
 a list, a tuple or an array. Rates: scenario, renderer, vision and reference generator once per
 frame (20 Hz), the controller at 200 Hz, the vehicle at 1 kHz (``FlightConfig``).
@@ -53,9 +53,9 @@ import numpy as np
 from .block_data import Box, ControlOutput, Observation, Reference, ReferenceOutput, RotatedRect, TrackResult
 
 if TYPE_CHECKING:                       # annotations only
-    from .camera import Camera
-    from .render import Frame
-    from .world import World
+    from .rendering.camera import Camera
+    from .rendering.render import Frame
+    from .scenario.world import World
 
 __all__ = [
     "ScenarioBlock", "RendererBlock", "DetectorBlock", "TrackerBlock", "VisionBlock",
@@ -170,7 +170,7 @@ class ReferenceBlock(Protocol):
     def step(self, state: Sequence[float], box: Optional[Sequence[float]]) -> ReferenceOutput:
         """One frame: ``state`` the drone's 12 floats, ``box`` (x, y, w, h) px or None (not
         seen). Returns :class:`ReferenceOutput`: ``reference`` (a
-        :class:`~matfly_core.control.Reference` for the controller) and the logged
+        :class:`~matfly_core.flight_control.controller.Reference` for the controller) and the logged
         ``e_u, e_v`` [px], ``range_m`` [m], ``target`` (x, y, z) [m], ``lost``."""
         ...
 

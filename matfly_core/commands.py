@@ -13,7 +13,7 @@ import argparse
 import importlib
 from typing import Callable
 
-from .cli import int_at_least
+from .common.arguments import int_at_least
 
 __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_METHODS", "VIEW_CONDITIONS",
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
@@ -90,7 +90,7 @@ def _demo(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--duration", type=float, default=None, help="flight length, s (default: the scenario's 33 s)")
     p.add_argument("--preview-only", action="store_true",
                    help="only the world preview (start view, fly-around, 3D scene), no flight")
-    p.set_defaults(func=lazy("matfly_core.demo", "_cmd"))
+    p.set_defaults(func=lazy("matfly_core.loop.demo", "_cmd"))
 
 
 def _acquire(sub: argparse._SubParsersAction) -> None:
@@ -115,7 +115,7 @@ def _acquire(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true",
                    help="replace a different dataset in --out (it stays until the new one is complete)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=lazy("matfly_core.dataset", "_cmd_acquire"))
+    p.set_defaults(func=lazy("matfly_core.training.dataset", "_cmd_acquire"))
 
 
 def _labelling(sub: argparse._SubParsersAction) -> None:
@@ -127,14 +127,14 @@ def _labelling(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--reuse-previous", action="store_true",
                    help="give a failed frame the previous frame's box (MAT-Fly's behaviour)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=lazy("matfly_core.labelling", "_cmd_label"))
+    p.set_defaults(func=lazy("matfly_core.training.labelling", "_cmd_label"))
     s = sub.add_parser("score-labels", help="miss rate and IoU of the auto labels against the truth")
     s.add_argument("dir", help="dataset folder; its scores.json (and missing labels_auto*.csv) are written, "
                                "replacing earlier ones of score-labels; nothing else is touched")
     s.add_argument("--methods", default=",".join(LABEL_METHODS), help="comma-separated (default all)")
     s.add_argument("--relabel", action="store_true", help="label again even if the CSV exists")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
-    s.set_defaults(func=lazy("matfly_core.labelling", "_cmd_score"))
+    s.set_defaults(func=lazy("matfly_core.training.labelling", "_cmd_score"))
 
 
 def _training_options(p: argparse.ArgumentParser) -> None:
@@ -199,7 +199,7 @@ def _detectors(sub: argparse._SubParsersAction) -> None:
                    help="also score each detector on this many flight-like views per condition (0: none; 100)")
     q.add_argument("--views-seed", type=int, default=2, help="seed of the flight-like views (default 2)")
     q.add_argument("--view-conditions", default="blue,red,yellow,white,black,silver,blue_noisy,coupe_model,randomized",
-                   help="the conditions of the flight-like views (see matfly_core.flight_views.CONDITIONS)")
+                   help="the conditions of the flight-like views (see matfly_core.training.flight_views.CONDITIONS)")
     q.add_argument("--paper-set", default=None,
                    help="a paper-variation dataset: also train the default detector's cascade on it and on DIR and "
                         "print the reality-gap table (each scored on clean and on randomised views)")
@@ -235,7 +235,7 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--classes", default=None, help="YOLO class ids / VOC names that are cars, comma-separated "
                                                     "(default: every object)")
     p.add_argument("--dashcam", action="store_true",
-                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.realdata.shipped)")
+                   help="the shipped dashcam photos (MIT) with the book's boxes (matfly_core.vision.realdata.shipped)")
     p.add_argument("--video", action="append", metavar="FILE", help="a clip from a fixed camera")
     p.add_argument("--background", default=BACKGROUND_MODELS[0], choices=BACKGROUND_MODELS,
                    help="background model of a clip")
@@ -265,7 +265,7 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
                         "writes beside them); never the current folder or one above it")
     p.add_argument("--force", action="store_true", help="write into --out even when it holds other files")
     p.add_argument("--quiet", action="store_true")
-    p.set_defaults(func=lazy("matfly_core.realdata.cli", "_cmd_score_real"))
+    p.set_defaults(func=lazy("matfly_core.vision.realdata.cli", "_cmd_score_real"))
 
 
 def _flight_options(p: argparse.ArgumentParser) -> None:
@@ -313,7 +313,7 @@ def _fly(sub: argparse._SubParsersAction) -> None:
                    help=f"recordings written while the drone flies, comma-separated: {', '.join(RECORD_FORMATS)} "
                         "(rerun: flight.rrd; rosbag: a ROS 2 bag, MCAP, with foxglove_layout.json); "
                         "e.g. --record rerun,rosbag")
-    p.set_defaults(func=lazy("matfly_core.flight_cli", "_cmd"))
+    p.set_defaults(func=lazy("matfly_core.loop.flight_cli", "_cmd"))
 
 
 def _sweep(sub: argparse._SubParsersAction) -> None:

@@ -15,10 +15,10 @@ import numpy as np
 import pytest
 
 from matfly_core import blocks as B
-from matfly_core.control import FlightController, Reference
-from matfly_core.drone import DragQuadrotor, Quadrotor, hover_state
-from matfly_core.sim import Blocks, FlightConfig, default_blocks, fly
-from matfly_core.track import CamShiftTracker
+from matfly_core.flight_control.controller import FlightController, Reference
+from matfly_core.vehicle.drone import DragQuadrotor, Quadrotor, hover_state
+from matfly_core.loop.sim import Blocks, FlightConfig, default_blocks, fly
+from matfly_core.vision.track import CamShiftTracker
 from matfly_core.vision import GroundTruthVision, SelectorVision, load_cascade_detector
 
 SMALL = dict(width=160, height=120)

@@ -1,4 +1,4 @@
-"""Tests of matfly_core.boxes: the one IoU of the library.
+"""Tests of matfly_core.common.boxes: the one IoU of the library.
 
 Independent reference: the overlap counted pixel by pixel on a grid (integer boxes drawn
 as filled masks), and the rule for what cannot overlap (None, empty boxes) written out.
@@ -8,8 +8,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from matfly_core import boxes, labelling, track
-from matfly_core.boxes import iou
+from matfly_core.common import boxes
+from matfly_core.training import labelling
+from matfly_core.vision import track
+from matfly_core.common.boxes import iou
 
 
 def _mask(b, size=64):

@@ -20,9 +20,9 @@ import os
 import numpy as np
 import pytest
 
-from matfly_core.camera import Camera, CameraMount
-from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.viewer import CHROMIUM_FLAG_SETS, Viewer, browser_screenshot, find_chromium
+from matfly_core.rendering.camera import Camera, CameraMount
+from matfly_core.common.frames import pose_from_xyz_euler
+from matfly_core.rendering.viewer import CHROMIUM_FLAG_SETS, Viewer, browser_screenshot, find_chromium
 
 pytestmark = pytest.mark.browser
 
@@ -45,11 +45,11 @@ def require_chromium() -> str:
 
 def build_world():
     try:
-        from matfly_core.scene import default_world
+        from matfly_core.scenario.scene import default_world
         return default_world(seed=0, car_color=CAR_RGB)
     except ImportError:  # scene builders not there: a small world with a blue car-like box
         import trimesh
-        from matfly_core.world import World
+        from matfly_core.scenario.world import World
         w = World()
         g = trimesh.creation.box((80.0, 80.0, 0.02))
         g.apply_translation((0, 0, -0.01))

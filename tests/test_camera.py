@@ -3,8 +3,8 @@ import cv2
 import numpy as np
 import pytest
 
-from matfly_core.camera import Camera, CameraMount
-from matfly_core.frames import euler_zyx_to_matrix, invert_transform, pose_from_xyz_euler
+from matfly_core.rendering.camera import Camera, CameraMount
+from matfly_core.common.frames import euler_zyx_to_matrix, invert_transform, pose_from_xyz_euler
 
 
 def test_intrinsics_fov_across_shorter_side():

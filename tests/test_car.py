@@ -1,4 +1,4 @@
-"""Tests for matfly_core.car: the double lane change with ESP on and off, model checks
+"""Tests for matfly_core.scenario.car: the double lane change with ESP on and off, model checks
 against the linear bicycle model (analytic), friction-circle and energy limits, the gate
 geometry against a brute-force second implementation, bad input."""
 from __future__ import annotations
@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from matfly_core import car
-from matfly_core.frames import check_transform, matrix_to_euler_zyx
-from matfly_core.world import World
+from matfly_core.scenario import car
+from matfly_core.common.frames import check_transform, matrix_to_euler_zyx
+from matfly_core.scenario.world import World
 
 STRAIGHT = car.Path(np.c_[np.arange(0.0, 3000.0, 10.0), np.zeros(300)])
 

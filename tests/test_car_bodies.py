@@ -1,4 +1,4 @@
-"""Tests of matfly_core.car_bodies: the body styles against their real cars' figures, the
+"""Tests of matfly_core.scenario.car_bodies: the body styles against their real cars' figures, the
 painting of a user's model, the named colours.
 
 Independent references: the manufacturers' length / width / height quoted in the module
@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from matfly_core.car_bodies import (BODIES, BODY_SPECS, CAR_COLORS, body_size, find_car_model, load_car_model,
+from matfly_core.scenario.car_bodies import (BODIES, BODY_SPECS, CAR_COLORS, body_size, find_car_model, load_car_model,
                                     make_car, paint_body, parse_car_color)
-from matfly_core.scene import SEDAN_SIZE, make_sedan
-from matfly_core.world import World
+from matfly_core.scenario.scene import SEDAN_SIZE, make_sedan
+from matfly_core.scenario.world import World
 
 #: (length, width, height) m of the real cars named in the module table
 REAL = {"sedan": (4.70, 1.80, 1.45), "hatchback": (4.28, 1.79, 1.46), "estate": (4.69, 1.83, 1.47),
@@ -89,7 +89,7 @@ def test_details_add_a_dark_underbody_and_bumper_below_the_rear_plate():
     """with_details keeps the car's own faces and adds two closed boxes: the underbody
     between 6 cm and the body's floor, and the bumper strip behind the rear face; checked
     against the body's profile figures (BODY_SPECS) and the boxes' signed volume."""
-    from matfly_core.car_bodies import BODY_SPECS, make_car, with_details
+    from matfly_core.scenario.car_bodies import BODY_SPECS, make_car, with_details
     for body in ("sedan", "hatchback", "pickup"):
         base = make_car(body, (200, 30, 30))
         m = with_details(base, body)

@@ -1,4 +1,4 @@
-"""Tests of matfly_core.checks: the one range check for numbers.
+"""Tests of matfly_core.common.checks: the one range check for numbers.
 
 Independent reference: the interval written out by hand for each case, and the message
 shape every bad input of the library uses (the name, what is allowed, the value).
@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from matfly_core.checks import check_number
+from matfly_core.common.checks import check_number
 
 
 def test_values_inside_come_back_as_numbers():

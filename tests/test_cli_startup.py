@@ -38,7 +38,8 @@ def test_help_imports_no_heavy_module():
     heavy = sorted({m.split(".")[0] for m in loaded} & set(HEAVY))
     assert heavy == [], f"--help imported {heavy}"
     ours = sorted(m for m in loaded if m.startswith("matfly_core"))
-    assert set(ours) <= {"matfly_core", "matfly_core.cli", "matfly_core.commands", "matfly_core.teaching",
+    assert set(ours) <= {"matfly_core", "matfly_core._moved", "matfly_core.common", "matfly_core.common.arguments",
+                         "matfly_core.cli", "matfly_core.commands", "matfly_core.teaching",
                          "matfly_core.teaching.cli"}, ours
 
 
@@ -58,13 +59,13 @@ def test_every_command_runs_a_function_that_exists():
 def test_the_parser_shows_the_library_defaults():
     from matfly_core import commands as C
     from matfly_core.benchmarks import SUITES
-    from matfly_core.dataset import VARIATIONS, AcquireParams
-    from matfly_core.demo import DemoParams
+    from matfly_core.training.dataset import VARIATIONS, AcquireParams
+    from matfly_core.loop.demo import DemoParams
     from matfly_core.detect import cli as detect_cli
     from matfly_core.detect.cascade import DEFAULT_MAX_FALSE_ALARM
-    from matfly_core.flight_views import CONDITIONS
-    from matfly_core.labelling import METHODS, LabelParams
-    from matfly_core.scenarios import scenario_names
+    from matfly_core.training.flight_views import CONDITIONS
+    from matfly_core.training.labelling import METHODS, LabelParams
+    from matfly_core.scenario.scenarios import scenario_names
     from matfly_core.sweep.runner import DEFAULT_MAX_RUNS
     from matfly_core.teaching import cli as teaching_cli
     from matfly_core.teaching.notebooks import CELL_TIMEOUT_S
@@ -85,11 +86,11 @@ def test_the_parser_shows_the_library_defaults():
     assert C.DEFAULT_MAX_RUNS == DEFAULT_MAX_RUNS
     assert teaching_cli.CELL_TIMEOUT_S == CELL_TIMEOUT_S
     assert C.BENCH_SUITES == tuple(SUITES)
-    from matfly_core.realdata.clip_truth import BackgroundParams
-    from matfly_core.realdata.sources import CROP_CAR_WIDTH_PX, FILLS
-    from matfly_core.trackers import DEFAULT_TRACKER, PAPER_TRACKER, tracker_names
+    from matfly_core.vision.realdata.clip_truth import BackgroundParams
+    from matfly_core.vision.realdata.sources import CROP_CAR_WIDTH_PX, FILLS
+    from matfly_core.vision.trackers import DEFAULT_TRACKER, PAPER_TRACKER, tracker_names
     assert (C.CROP_CAR_WIDTH_PX, C.CROP_FILLS) == (CROP_CAR_WIDTH_PX, FILLS)
     assert C.BACKGROUND_MODELS[0] == BackgroundParams().method and C.TRACKER_NAMES == tracker_names()
     assert (C.DEFAULT_TRACKER, C.PAPER_TRACKER) == (DEFAULT_TRACKER, PAPER_TRACKER)
-    from matfly_core.recordings import FORMATS
+    from matfly_core.loop.recordings import FORMATS
     assert C.RECORD_FORMATS == FORMATS

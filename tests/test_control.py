@@ -1,4 +1,4 @@
-"""Tests of matfly_core.control: PD + integral backstepping flight control, simulate().
+"""Tests of matfly_core.flight_control.controller: PD + integral backstepping flight control, simulate().
 
 Independent references used: the analytic hover speed; the algebraic identity between
 integral backstepping and a PID (checked numerically on random error sequences and on
@@ -13,12 +13,12 @@ import math
 import numpy as np
 import pytest
 
-from matfly_core.control import (AttitudeGains, BacksteppingGains, FlightController,
+from matfly_core.flight_control.controller import (AttitudeGains, BacksteppingGains, FlightController,
                                  FlightGains, IntegralBacksteppingAxis, PIDAxis, PIDGains,
                                  Reference, StandoffReference, backstepping_as_pid,
                                  settling_time, simulate, synthetic_car_path)
-from matfly_core.stepping import RunStatus
-from matfly_core.drone import QuadParams, Quadrotor, hover_state
+from matfly_core.vehicle.stepping import RunStatus
+from matfly_core.vehicle.drone import QuadParams, Quadrotor, hover_state
 
 P = QuadParams()
 
@@ -129,7 +129,7 @@ def test_tracking_synthetic_car_at_15m_standoff():
 
 def test_tracking_the_esp_on_car():
     """The car model's ESP-on double lane change (ground truth), followed at 15 m."""
-    car_mod = pytest.importorskip("matfly_core.car")
+    car_mod = pytest.importorskip("matfly_core.scenario.car")
     car = car_mod.double_lane_change(esp=True)
     ref = StandoffReference(car, standoff=15.0, height=4.0)
     log = simulate(FlightController(P), ref, min(33.0, float(car.t[-1])), state0=ref.start_state())

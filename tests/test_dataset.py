@@ -1,4 +1,4 @@
-"""Tests of matfly_core.dataset: the hemisphere, the negatives, the folder on disk.
+"""Tests of matfly_core.training.dataset: the hemisphere, the negatives, the folder on disk.
 
 Independent references: paper eq. (1) as printed (with the axis permutation written here),
 the camera's projection of the car's vertices (for the truth box), re-rendering the
@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from matfly_core import dataset as D
+from matfly_core.training import dataset as D
 from matfly_core.cli import main
-from matfly_core.render import render
-from matfly_core.world import World
+from matfly_core.rendering.render import render
+from matfly_core.scenario.world import World
 
 
 def tiny_world(seed: int = 0) -> World:

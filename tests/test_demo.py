@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.demo import DemoParams, run_main_job
-from matfly_core.io import write_marker
+from matfly_core.loop.demo import DemoParams, run_main_job
+from matfly_core.common.io import write_marker
 
 
 def test_main_job_writes_flight_and_preview(tmp_path):

@@ -12,8 +12,8 @@ import pytest
 from matfly_core.detect.default import DEFAULT_DETECTOR_FILE, DefaultDetector, DefaultDetectorParams, default_detector
 from matfly_core.detect.evaluate import iou
 from matfly_core.detect.refine import RefineParams, grabcut_box
-from matfly_core.flight_views import flight_views
-from matfly_core.resources import data_file
+from matfly_core.training.flight_views import flight_views
+from matfly_core.common.resources import data_file
 
 
 def test_the_shipped_cascade_is_an_opencv_cascade():

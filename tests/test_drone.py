@@ -1,4 +1,4 @@
-"""Tests of matfly_core.drone: the quad-rotor model, mixer and integrator.
+"""Tests of matfly_core.vehicle.drone: the quad-rotor model, mixer and integrator.
 
 Independent references used: the analytic hover speed and free fall; a Newton-Euler
 rigid body written here from scratch (scipy's Rotation for the attitude, each rotor's
@@ -15,7 +15,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
-from matfly_core.drone import QuadParams, Quadrotor, hover_state
+from matfly_core.vehicle.drone import QuadParams, Quadrotor, hover_state
 
 P = QuadParams()
 Q = Quadrotor(P)

@@ -1,11 +1,11 @@
-"""``matfly_core.exercises.check``: passes what matches, and a failure says what it
+"""``matfly_core.teaching.exercises.check``: passes what matches, and a failure says what it
 expected and what it got (the message is compared with the values given, literally)."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from matfly_core.exercises import ExerciseFailure, check, check_range
+from matfly_core.teaching.exercises import ExerciseFailure, check, check_range
 
 
 def failure(*args, **kw) -> str:

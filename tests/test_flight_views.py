@@ -1,4 +1,4 @@
-"""Tests of matfly_core.flight_views and detect.views_eval: flight-like test views and the
+"""Tests of matfly_core.training.flight_views and detect.views_eval: flight-like test views and the
 way a detector is scored on them.
 
 Independent references: the geometry of each view recomputed from its camera pose and the
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from matfly_core.detect.views_eval import evaluate_views, format_view_scores, score_views
-from matfly_core.flight_views import CONDITIONS, SECTORS, ViewParams, flight_views, sector_of
+from matfly_core.training.flight_views import CONDITIONS, SECTORS, ViewParams, flight_views, sector_of
 
 
 def test_views_are_flight_like_and_seeded():

@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.spatial.transform import Rotation
 
-from matfly_core import frames
+from matfly_core.common import frames
 
 angles = st.floats(-np.pi, np.pi, allow_nan=False)
 pitches = st.floats(-np.pi / 2 + 1e-3, np.pi / 2 - 1e-3, allow_nan=False)

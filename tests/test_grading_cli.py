@@ -16,7 +16,7 @@ from pathlib import Path
 import nbformat
 from nbformat.v4 import new_code_cell, new_notebook
 
-from matfly_core.io import MARKER, write_marker
+from matfly_core.common.io import MARKER, write_marker
 from matfly_core.teaching.grading import grade_notebook
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""Tests of the ground's look (matfly_core.ground_look): the cars' shadows and the ground's texture.
+"""Tests of the ground's look (matfly_core.rendering.ground_look): the cars' shadows and the ground's texture.
 
 Independent references used here:
 - the analytic shadow of a box: with the sun along +x at elevation e, a box
@@ -17,12 +17,12 @@ import numpy as np
 import pytest
 import trimesh
 
-from matfly_core.camera import Camera
-from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.ground_look import GroundLook, in_convex_polygon, shadow_polygon, texture_image
-from matfly_core.randomize import REALISTIC, RandomizeParams, draw_conditions
-from matfly_core.render import Renderer
-from matfly_core.world import Sky, World
+from matfly_core.rendering.camera import Camera
+from matfly_core.common.frames import pose_from_xyz_euler
+from matfly_core.rendering.ground_look import GroundLook, in_convex_polygon, shadow_polygon, texture_image
+from matfly_core.training.randomize import REALISTIC, RandomizeParams, draw_conditions
+from matfly_core.rendering.render import Renderer
+from matfly_core.scenario.world import Sky, World
 
 BOX = (4.0, 1.8, 1.5)          # length, width, height of the box "car", m
 
@@ -213,7 +213,7 @@ def test_bad_randomize_ranges():
 
 
 def test_realistic_variation_draws_the_realistic_look():
-    from matfly_core.dataset import AcquireParams, frame_conditions
+    from matfly_core.training.dataset import AcquireParams, frame_conditions
     p = AcquireParams(variation="realistic")
     assert p.randomize == REALISTIC
     r = frame_conditions(AcquireParams(), "pos", 3)

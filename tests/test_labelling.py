@@ -1,4 +1,4 @@
-"""Tests of matfly_core.labelling: thresholds, component labelling, blob choice, scoring.
+"""Tests of matfly_core.training.labelling: thresholds, component labelling, blob choice, scoring.
 
 Independent references: literal re-readings of the algorithms written here (BTH from the
 description by dos Anjos & Shahbazkia, Otsu by exhaustive between-class variance), OpenCV
@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from matfly_core import labelling as L
+from matfly_core.training import labelling as L
 from matfly_core.cli import main
 
 
@@ -325,10 +325,10 @@ def test_noise_is_repaired_by_the_median_step():
     16 azimuths): with the median step nearly every box overlaps the renderer's box
     (IoU > 0.5 in 14 or more, median > 0.75); without it half of them do not, and the
     paper's two-class BTH finds almost none."""
-    from matfly_core.camera import Camera
-    from matfly_core.dataset import car_sphere, positive_camera
-    from matfly_core.render import Effects, render
-    from matfly_core.scene import default_world
+    from matfly_core.rendering.camera import Camera
+    from matfly_core.training.dataset import car_sphere, positive_camera
+    from matfly_core.rendering.render import Effects, render
+    from matfly_core.scenario.scene import default_world
     w = default_world(0)
     centre, _ = car_sphere(w)
     frames = []

@@ -73,7 +73,7 @@ def test_an_unwritable_output_is_one_line_and_exit_2(argv, where, tmp_path, caps
 
 
 def test_check_writable_leaves_nothing_behind(tmp_path):
-    from matfly_core.io import check_writable
+    from matfly_core.common.io import check_writable
     out = tmp_path / "new" / "deeper"
     assert check_writable(out) == out and check_writable(out, replace=True) == out
     assert list(tmp_path.iterdir()) == []            # the probe folder is gone, nothing made

@@ -1,4 +1,4 @@
-"""Tests of matfly_core.randomize and the randomised training set.
+"""Tests of matfly_core.training.randomize and the randomised training set.
 
 Independent references: the market shares quoted from the colour report (PAINTS), the
 renderer itself (a frame re-rendered from the conditions written beside its label gives
@@ -13,10 +13,10 @@ import cv2
 import numpy as np
 import pytest
 
-from matfly_core import dataset as D
-from matfly_core.randomize import (CONDITION_COLUMNS, PAINTS, ConditionedWorlds, RandomizeParams, draw_conditions,
+from matfly_core.training import dataset as D
+from matfly_core.training.randomize import (CONDITION_COLUMNS, PAINTS, ConditionedWorlds, RandomizeParams, draw_conditions,
                                    draw_paint)
-from matfly_core.render import render
+from matfly_core.rendering.render import render
 
 
 def test_paints_are_drawn_at_their_market_shares():

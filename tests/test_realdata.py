@@ -1,4 +1,4 @@
-"""Scoring detector blocks on real material (``matfly_core.realdata``, ``score-real``).
+"""Scoring detector blocks on real material (``matfly_core.vision.realdata``, ``score-real``).
 
 References: crops and label files written here by the test (so the truth is known); the
 same boxes written as YOLO fractions and as VOC corners must read back alike and equal the
@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.realdata.scoring import SourceTally, match_boxes, rate, size_bin, score_samples
-from matfly_core.realdata.sources import Sample, place_crop, read_labelled_images, read_voc, read_yolo
-from matfly_core.sweep.binomial import binomial_interval
+from matfly_core.vision.realdata.scoring import SourceTally, match_boxes, rate, size_bin, score_samples
+from matfly_core.vision.realdata.sources import Sample, place_crop, read_labelled_images, read_voc, read_yolo
+from matfly_core.common.binomial import binomial_interval
 
 PLUGIN = '''
 import numpy as np
@@ -154,7 +154,7 @@ def test_score_real_crops_with_plugins(crops, plugin, tmp_path, capsys):
 
 def test_score_real_built_in_detectors_run_on_crops(crops, tmp_path, capsys):
     """The default pipeline on the paper-set cascade file gives the figures of ``paper``."""
-    from matfly_core.resources import data_file
+    from matfly_core.common.resources import data_file
     paper_xml = data_file("cascades/car_following_paper_400x300.xml")
     assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
                  "--detector", "default", "--detector", "paper-boxes", "--detector", "paper",
@@ -227,11 +227,11 @@ def _synthetic_clip(path: Path, n: int = 150) -> list[list[tuple]]:
 
 
 def test_background_model_finds_the_moving_rectangles(tmp_path):
-    from matfly_core.realdata.clip_truth import moving_boxes
-    from matfly_core.track import iou
+    from matfly_core.vision.realdata.clip_truth import moving_boxes
+    from matfly_core.vision.track import iou
     clip = tmp_path / "clip.avi"
     drawn = _synthetic_clip(clip)
-    from matfly_core.realdata.clip_truth import BackgroundParams
+    from matfly_core.vision.realdata.clip_truth import BackgroundParams
     for method in ("mog2",):     # KNN keeps learning at rate 0: see clip_truth's doc
         found = moving_boxes(clip, BackgroundParams(method=method, min_area_px=60))
         assert len(found) == len(drawn)
@@ -259,9 +259,9 @@ def test_score_real_clip_with_tracker_and_contact_sheet(tmp_path, plugin, capsys
 
 
 def test_tracker_by_name_names_the_allowed():
-    from matfly_core.realdata.tracking import tracker_by_name
+    from matfly_core.vision.realdata.tracking import tracker_by_name
     from matfly_core.blocks import check_block
-    from matfly_core.trackers import tracker_names
+    from matfly_core.vision.trackers import tracker_names
     for name in tracker_names():               # the flights' trackers, every one
         check_block(tracker_by_name(name), "tracker")
     with pytest.raises(ValueError, match="allowed: camshift"):
@@ -269,13 +269,13 @@ def test_tracker_by_name_names_the_allowed():
 
 
 def test_a_generic_folder_is_named_with_its_parent(tmp_path):
-    from matfly_core.realdata.cli import source_name
+    from matfly_core.vision.realdata.cli import source_name
     assert source_name(tmp_path / "drone_set" / "images") == "drone_set/images"
     assert source_name(tmp_path / "kitti_crops") == "kitti_crops"
 
 
 def test_scale_samples_scales_frames_and_boxes():
-    from matfly_core.realdata.sources import scale_samples
+    from matfly_core.vision.realdata.sources import scale_samples
     s = Sample(np.zeros((600, 800, 3), np.uint8), [(100, 100, 200, 100)], "x", [(10, 10, 20, 20)])
     (t,) = scale_samples(iter([s]), 400)
     assert t.rgb.shape == (300, 400, 3) and t.cars == [(50, 50, 100, 50)] and t.ignore == [(5, 5, 10, 10)]
@@ -285,7 +285,7 @@ def test_the_shipped_dashcam_material_and_its_boxes(capsys, tmp_path):
     """The MIT photos ship with the package, with their licence; every car boxed in the
     label files (counted in their text) is scored; difficult ones are not."""
     import re
-    from matfly_core.realdata.shipped import dashcam_clip, dashcam_labels, dashcam_license, dashcam_photos
+    from matfly_core.vision.realdata.shipped import dashcam_clip, dashcam_labels, dashcam_license, dashcam_photos
     assert "MIT" in dashcam_license().read_text() or "Permission is hereby granted" in dashcam_license().read_text()
     assert len(list(dashcam_photos().glob("test*.jpg"))) == 6 and dashcam_clip().is_file()
     texts = [p.read_text() for p in sorted(dashcam_labels().glob("*.xml"))]
@@ -311,10 +311,10 @@ def test_same_files_same_bytes(crops, tmp_path):
 def test_package_names_resolve_and_the_cli_module_stays_light():
     import importlib
     import subprocess
-    import matfly_core.realdata as rd
+    import matfly_core.vision.realdata as rd
     for name in rd.__all__:
-        assert getattr(rd, name) is getattr(importlib.import_module(f"matfly_core.realdata.{rd._WHERE[name]}"), name)
-    code = "import sys, matfly_core.realdata.cli; print('cv2' in sys.modules, 'matfly_core.sweep' in sys.modules)"
+        assert getattr(rd, name) is getattr(importlib.import_module(f"matfly_core.vision.realdata.{rd._WHERE[name]}"), name)
+    code = "import sys, matfly_core.vision.realdata.cli; print('cv2' in sys.modules, 'matfly_core.sweep' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert out == ["False", "False"]
 

@@ -1,4 +1,4 @@
-"""Recordings (matfly_core.recordings): each format read back with its own reader and
+"""Recordings (matfly_core.loop.recordings): each format read back with its own reader and
 compared with the flight's log.npz and with the camera model of the same flight.
 
 - ROS 2 bag: rosbags' reader (messages deserialised with its typestore) and, for the MCAP
@@ -16,13 +16,13 @@ import math
 import numpy as np
 import pytest
 
-from matfly_core import recordings
-from matfly_core.drone import body_pose
-from matfly_core.recordings import RecordingSink
-from matfly_core.recordings.background import BackgroundWriter, RecordingError
-from matfly_core.recordings.poses import matrix_from_quat, quat_from_matrix
-from matfly_core.recordings.rosbag import TOPICS, typestore
-from matfly_core.sim import FlightConfig, default_blocks, fly, write_flight
+from matfly_core.loop import recordings
+from matfly_core.vehicle.drone import body_pose
+from matfly_core.loop.recordings import RecordingSink
+from matfly_core.loop.recordings.background import BackgroundWriter, RecordingError
+from matfly_core.loop.recordings.poses import matrix_from_quat, quat_from_matrix
+from matfly_core.loop.recordings.rosbag import TOPICS, typestore
+from matfly_core.loop.sim import FlightConfig, default_blocks, fly, write_flight
 from matfly_core.vision import GroundTruthVision
 
 DURATION = 2.0          # s: 41 frames at 20 Hz, ground-truth vision (fast)
@@ -303,7 +303,7 @@ class _Blind(GroundTruthVision):
 
 @pytest.mark.parametrize("exc", [RuntimeError, KeyboardInterrupt])
 def test_a_block_that_raises_leaves_readable_recordings(tmp_path, exc):
-    from matfly_core.sim import Blocks
+    from matfly_core.loop.sim import Blocks
     cfg = FlightConfig(vision="ground_truth", duration=DURATION, record=("rerun", "rosbag"))
     with pytest.raises(exc, match="block failed at frame 7"):
         write_flight(cfg, tmp_path / "f", blocks=Blocks(vision=_RaisesAt(7, exc)), video=False, replay=False,
@@ -312,7 +312,7 @@ def test_a_block_that_raises_leaves_readable_recordings(tmp_path, exc):
     for path in (tmp_path / "f" / "rosbag", tmp_path / "f" / "flight.rrd"):
         r = recordings.read(path)
         assert len(r["t"]) == 7 and np.allclose(r["t"], np.arange(7) * cfg.vision_dt), path
-    from matfly_core.io import read_marker
+    from matfly_core.common.io import read_marker
     assert read_marker(tmp_path / "f")["command"] == "fly"          # the next flight there may replace it
     short = cfg.with_(duration=0.5, record=("rerun",))
     write_flight(short, tmp_path / "f", video=False, replay=False, plot=False)
@@ -320,7 +320,7 @@ def test_a_block_that_raises_leaves_readable_recordings(tmp_path, exc):
 
 
 def test_a_lost_target_ends_the_recordings_with_the_flight(tmp_path):
-    from matfly_core.sim import Blocks
+    from matfly_core.loop.sim import Blocks
     cfg = FlightConfig(vision="ground_truth", duration=6.0, lost_timeout_s=0.5, record=("rerun", "rosbag"))
     res = write_flight(cfg, tmp_path / "f", blocks=Blocks(vision=_Blind()), video=False, replay=False, plot=False)
     assert res.status == "lost_target"
@@ -359,7 +359,7 @@ def test_a_failing_writer_stops_the_flight_with_one_line(tmp_path):
 def test_a_writer_process_that_fails_stops_the_flight_with_one_line():
     """The bag's writer runs in a process of its own (rosbags encodes in Python): its
     failure reaches the loop the same way, one line naming it."""
-    from matfly_core.recordings.process import ProcessWriter
+    from matfly_core.loop.recordings.process import ProcessWriter
     cfg = FlightConfig(vision="ground_truth", duration=DURATION)
     with pytest.raises(RecordingError) as err:
         with RecordingSink([ProcessWriter(_FailsAt, (3,), "disk", "somewhere.bin")]) as sink:
@@ -436,7 +436,7 @@ def test_same_flight_same_bag_bytes(tmp_path):
 
 def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkeypatch):
     from matfly_core import cli
-    from matfly_core.recordings import rerun as rerun_recorder
+    from matfly_core.loop.recordings import rerun as rerun_recorder
     out = tmp_path / "f"
     args = ["fly", "--vision", "ground_truth", "--duration", "1", "--no-replay", "--no-video", "--quiet",
             "--record", "rerun,rosbag", "--out", str(out)]

@@ -1,4 +1,4 @@
-"""Tests for the image-based reference generator (matfly_core.reference).
+"""Tests for the image-based reference generator (matfly_core.flight_control.reference).
 
 Independent references: the pinhole projection of ``Camera.project`` (a second code path
 from world points to pixels: the generator goes back from pixels to rays), the analytic
@@ -11,9 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from matfly_core.camera import Camera, CameraMount
-from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.reference import F_PAPER_PX, ReferenceGains, ReferenceGenerator
+from matfly_core.rendering.camera import Camera, CameraMount
+from matfly_core.common.frames import pose_from_xyz_euler
+from matfly_core.flight_control.reference import F_PAPER_PX, ReferenceGains, ReferenceGenerator
 
 CAM = Camera(width=400, height=300)
 MOUNT = CameraMount()

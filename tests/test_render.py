@@ -1,4 +1,4 @@
-"""Tests of the software rasteriser (matfly_core.render).
+"""Tests of the software rasteriser (matfly_core.rendering.render).
 
 Independent references used here:
 - ``Camera.project`` (the pinhole equations) for where an object must appear;
@@ -15,10 +15,10 @@ import trimesh
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from matfly_core.camera import Camera, CameraMount
-from matfly_core.frames import euler_zyx_to_matrix, pose_from_xyz_euler, transform
-from matfly_core.render import Effects, Frame, Renderer, render
-from matfly_core.world import Sky, World
+from matfly_core.rendering.camera import Camera, CameraMount
+from matfly_core.common.frames import euler_zyx_to_matrix, pose_from_xyz_euler, transform
+from matfly_core.rendering.render import Effects, Frame, Renderer, render
+from matfly_core.scenario.world import Sky, World
 
 CAR = (4.7, 1.8, 1.45)
 
@@ -91,9 +91,9 @@ def test_drone_start_view_box_and_mount():
 
 
 def test_default_world_car_box():
-    """Same check on the book's default world (skipped while matfly_core.scene is missing)."""
-    pytest.importorskip("matfly_core.scene")
-    from matfly_core.scene import default_world
+    """Same check on the book's default world (skipped while matfly_core.scenario.scene is missing)."""
+    pytest.importorskip("matfly_core.scenario.scene")
+    from matfly_core.scenario.scene import default_world
     w = default_world(0)
     oid = w.object_ids["car"]
     for pose in (pose_from_xyz_euler(-15, 0, 4), pose_from_xyz_euler(-10, 5, 3, yaw=-0.4)):
@@ -116,8 +116,8 @@ def test_ground_pixels_back_project_to_z0():
 
 
 def test_default_world_ground_back_projects():
-    pytest.importorskip("matfly_core.scene")
-    from matfly_core.scene import default_world
+    pytest.importorskip("matfly_core.scenario.scene")
+    from matfly_core.scenario.scene import default_world
     w = default_world(0)
     cam = CameraMount().place(Camera(320, 240), pose_from_xyz_euler(-15, 0, 4))
     frame = render(w, cam)
@@ -501,7 +501,7 @@ def test_renderer_cache_across_worlds_and_sky_changes():
 
 def test_fragment_chunks_give_the_same_frame(monkeypatch):
     """Fragments are generated in chunks; tiny chunks must give the identical frame."""
-    import matfly_core.render as render_module
+    import matfly_core.rendering.render as render_module
     w = box_world()
     cam = CameraMount().place(Camera(160, 120), pose_from_xyz_euler(-15, 0, 4))
     whole = Renderer().render(w, cam)

@@ -1,12 +1,12 @@
-"""Tests for matfly_core.scenarios: the three named scenarios, the VR-offset translation,
+"""Tests for matfly_core.scenario.scenarios: the three named scenarios, the VR-offset translation,
 the hilly road (heights vs the spline design, the car on the road surface), bad input."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from matfly_core import car, scenarios as S
-from matfly_core.frames import check_transform, matrix_to_euler_zyx
+from matfly_core.scenario import car, scenarios as S
+from matfly_core.common.frames import check_transform, matrix_to_euler_zyx
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""Tests for the closed loop (matfly_core.sim) and its blocks: short, low-resolution flights.
+"""Tests for the closed loop (matfly_core.loop.sim) and its blocks: short, low-resolution flights.
 
 Independent references: the renderer's id image (the ground-truth box the vision and the
 IoU are measured against), the scenario's car trajectory (the stand-off is measured
@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 
 from matfly_core.blocks import Observation
-from matfly_core.reference import ReferenceGains
-from matfly_core.render_effects import Effects
-from matfly_core.io import MARKER, write_marker
-from matfly_core.sim import Blocks, FlightConfig, fly, write_flight
+from matfly_core.flight_control.reference import ReferenceGains
+from matfly_core.rendering.effects import Effects
+from matfly_core.common.io import MARKER, write_marker
+from matfly_core.loop.sim import Blocks, FlightConfig, fly, write_flight
 from matfly_core.vision import DEFAULT_CASCADE, GroundTruthVision, load_cascade_detector
 
 SMALL = dict(width=160, height=120)
@@ -119,7 +119,7 @@ class _Broken:
 
 
 def test_divergence_is_reported_as_unstable_with_its_time():
-    from matfly_core.control import FlightController
+    from matfly_core.flight_control.controller import FlightController
     cfg = FlightConfig(duration=3.0, **SMALL)
     res = fly(cfg, Blocks(controller=_Broken(FlightController(gains=cfg.flight_gains))))
     s = res.summary
@@ -192,7 +192,7 @@ def test_cascade_vision_short_flight_finds_and_tracks_the_car():
 
 @pytest.mark.browser
 def test_replay_html_opens_in_headless_chromium(short_flight, tmp_path):
-    from matfly_core.viewer import browser_screenshot, find_chromium
+    from matfly_core.rendering.viewer import browser_screenshot, find_chromium
     if find_chromium() is None:
         reason = "headless Chromium not found; replay browser test skipped"
         if os.environ.get("MATFLY_REQUIRE_BROWSER", "") == "1":
@@ -211,7 +211,7 @@ def test_replay_html_opens_in_headless_chromium(short_flight, tmp_path):
 def test_drag_vehicle_matches_the_analytic_quadratic_drag_decay():
     """Hovering rotors, horizontal speed v0: with quadratic drag only, dv/dt = -k v^2 gives
     v(t) = v0 / (1 + k v0 t) (analytic), k = rho C_d A / (2 m)."""
-    from matfly_core.drone import DragQuadrotor, Quadrotor
+    from matfly_core.vehicle.drone import DragQuadrotor, Quadrotor
     q = Quadrotor()
     veh = DragQuadrotor(q, cda=0.01)
     s = [0.0, 0.0, 10.0, 20.0, 0.0, 0.0] + [0.0] * 6
@@ -234,7 +234,7 @@ def test_speed_change_configuration():
 
 def test_fly_command_flies_the_papers_vision_by_default():
     from matfly_core.cli import build_parser
-    from matfly_core.flight_cli import config_from_args
+    from matfly_core.loop.flight_cli import config_from_args
     parser = build_parser()
     assert config_from_args(parser.parse_args(["fly"])).vision == "cascade"
     assert config_from_args(parser.parse_args(["fly", "--vision", "ground_truth"])).vision == "ground_truth"
@@ -268,7 +268,7 @@ def test_cascade_vision_follows_any_car(kw):
 def test_the_car_and_the_camera_are_what_the_config_says():
     """The renderer's frame (the reference) shows the configured paint; the effects change
     the image but not the ids; a model file replaces the sedan at the sedan's length."""
-    from matfly_core.sim import default_blocks
+    from matfly_core.loop.sim import default_blocks
     b = default_blocks(FlightConfig(car_color=(240, 240, 238), effects=Effects(noise_sigma=6), duration=1.0))
     w = b.scenario.world_at(0.0)
     assert (240, 240, 238) in {tuple(int(v) for v in c) for c in w.object("car").colors}

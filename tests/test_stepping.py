@@ -1,4 +1,4 @@
-"""Tests of the stepping core (matfly_core.stepping): one integrator loop for the flight,
+"""Tests of the stepping core (matfly_core.vehicle.stepping): one integrator loop for the flight,
 chapter 07's simulate() and chapter 06's open-loop runs.
 
 Independent references: chapter 07's simulate() fed the references a ground-truth flight
@@ -13,10 +13,10 @@ import math
 import numpy as np
 import pytest
 
-from matfly_core.control import FlightController, Reference, simulate
-from matfly_core.drone import QuadParams, Quadrotor, hover_state
-from matfly_core.sim import Blocks, FlightConfig, fly
-from matfly_core.stepping import RotorSchedule, RunStatus, Stepper
+from matfly_core.flight_control.controller import FlightController, Reference, simulate
+from matfly_core.vehicle.drone import QuadParams, Quadrotor, hover_state
+from matfly_core.loop.sim import Blocks, FlightConfig, fly
+from matfly_core.vehicle.stepping import RotorSchedule, RunStatus, Stepper
 
 SMALL = dict(width=160, height=120)
 

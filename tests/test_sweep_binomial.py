@@ -11,7 +11,7 @@ import math
 import pytest
 from scipy.stats import binomtest
 
-from matfly_core.sweep.binomial import binomial_interval, clopper_pearson_interval, wilson_interval
+from matfly_core.common.binomial import binomial_interval, clopper_pearson_interval, wilson_interval
 
 CASES = [(k, n) for n in (1, 2, 3, 5, 10, 12, 30, 100, 997) for k in sorted({0, 1, n // 3, n // 2, n - 1, n})]
 

@@ -23,7 +23,7 @@ import psutil
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.sim import fly
+from matfly_core.loop.sim import fly
 from matfly_core.sweep import Grid, read_results, run_sweep
 from matfly_core.sweep.report import write_report
 from matfly_core.sweep.study import StudyFolder

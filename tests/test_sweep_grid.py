@@ -17,11 +17,11 @@ from dataclasses import fields
 
 import pytest
 
-from matfly_core import sim
-from matfly_core.control import FlightGains
-from matfly_core.reference import ReferenceGains
-from matfly_core.scenarios import SCENARIOS
-from matfly_core.sim import FlightConfig
+from matfly_core.loop import sim
+from matfly_core.flight_control.controller import FlightGains
+from matfly_core.flight_control.reference import ReferenceGains
+from matfly_core.scenario.scenarios import SCENARIOS
+from matfly_core.loop.sim import FlightConfig
 from matfly_core.sweep import Grid, known_keys, run_id
 from matfly_core.vision import DEFAULT_CASCADE
 
@@ -52,7 +52,7 @@ def test_a_new_flightconfig_field_is_a_key_without_code_change(monkeypatch):
 
 
 def test_car_colours_and_camera_effects_are_keys():
-    from matfly_core.render_effects import Effects
+    from matfly_core.rendering.effects import Effects
     runs = Grid.parse("car_color=white,black,'200,30,30' effects=none,'noise=6,blur=1' seed=0").runs()
     got = sorted((r.labels["car_color"], r.labels["effects"], r.config.car_color, r.config.effects) for r in runs)
     assert len(got) == 6 and len({r.run_id for r in runs}) == 6
@@ -177,7 +177,7 @@ def test_run_id_knows_the_cascade_files_content(tmp_path):
 
 def test_run_id_is_the_same_in_another_interpreter():
     cfg = FlightConfig.for_scenario("speed_change", vision="cascade", seed=2)
-    code = ("from matfly_core.sim import FlightConfig; from matfly_core.sweep import run_id; "
+    code = ("from matfly_core.loop.sim import FlightConfig; from matfly_core.sweep import run_id; "
             "print(run_id(FlightConfig.for_scenario('speed_change', vision='cascade', seed=2)))")
     env = dict(os.environ, PYTHONHASHSEED="12345")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True,

@@ -23,9 +23,9 @@ from pathlib import Path
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.render_effects import EffectsRenderer
-from matfly_core.scenarios import SCENARIOS
-from matfly_core.sim import Blocks, FlightConfig, fly
+from matfly_core.rendering.effects import EffectsRenderer
+from matfly_core.scenario.scenarios import SCENARIOS
+from matfly_core.loop.sim import Blocks, FlightConfig, fly
 from matfly_core.sweep import BlockSpec, Grid, read_results, run_id, run_sweep
 from matfly_core.sweep.worker import BlockCache
 
@@ -37,7 +37,7 @@ MINE = next(e for e in re.findall(r"```python\n(.*?)```", (ROOT / "README.md").r
             if e.startswith("# mine.py"))
 
 CONTROL = '''
-from matfly_core.control import FlightController
+from matfly_core.flight_control.controller import FlightController
 
 
 class CappedController:

@@ -19,7 +19,7 @@ import cv2
 import numpy as np
 import pytest
 
-from matfly_core.track import (
+from matfly_core.vision.track import (
     CamShiftParams, CamShiftTracker, EmptyHistogramError, HueHistogramParams,
     SelectorCriteria, Selection, TargetSelector, TrackResult, back_projection,
     back_projection_numpy, box_area, bradski_window_side, camshift, camshift_cv2,
@@ -603,11 +603,11 @@ def test_bad_input_raises_value_error_naming_it():
 # rendered frames (skips until the renderer and the scene exist)
 # ----------------------------------------------------------------------------------------
 def _render_world():
-    render_mod = pytest.importorskip("matfly_core.render")
-    scene = pytest.importorskip("matfly_core.scene")
-    from matfly_core.camera import Camera
-    from matfly_core.frames import pose_from_xyz_euler
-    from matfly_core.scene import default_world
+    render_mod = pytest.importorskip("matfly_core.rendering.render")
+    scene = pytest.importorskip("matfly_core.scenario.scene")
+    from matfly_core.rendering.camera import Camera
+    from matfly_core.common.frames import pose_from_xyz_euler
+    from matfly_core.scenario.scene import default_world
     return render_mod.render, scene, Camera(400, 300), pose_from_xyz_euler, default_world
 
 

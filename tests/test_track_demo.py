@@ -6,7 +6,7 @@ References used:
   and the sign convention of ``distance_vector`` (car left of the centre -> e_u > 0);
 - the crossing car against the renderer's visible fraction (it must hide part of the
   followed car only while it is in front of it);
-- the selector run against :class:`matfly_core.track.TargetSelector` driven by hand, and
+- the selector run against :class:`matfly_core.vision.track.TargetSelector` driven by hand, and
   the criterion signals against the selector's own re-detection reasons.
 """
 from __future__ import annotations
@@ -17,10 +17,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from matfly_core.camera import Camera
-from matfly_core.track import (CamShiftTracker, SelectorCriteria, TargetSelector,
+from matfly_core.rendering.camera import Camera
+from matfly_core.vision.track import (CamShiftTracker, SelectorCriteria, TargetSelector,
                                distance_vector, iou)
-from matfly_core.track_demo import (Crossing, FollowCamera, Run, TruthDetector, _lagged,
+from matfly_core.teaching.track_demo import (Crossing, FollowCamera, Run, TruthDetector, _lagged,
                                     criterion_signals, crossing_pose, follow_cameras,
                                     render_sequence, run_selector, run_tracker)
 
@@ -107,8 +107,8 @@ def test_bad_inputs():
 def crossing_sequence():
     """The followed blue car on a straight road and a red car crossing in front of it,
     rendered at 320 x 240."""
-    pytest.importorskip("matfly_core.render")
-    from matfly_core.scene import default_world
+    pytest.importorskip("matfly_core.rendering.render")
+    from matfly_core.scenario.scene import default_world
     traj = straight_then_step(lateral=0.0, duration=8.0)
     world = default_world(seed=0)
     times = np.arange(1.0, 3.0, 0.05)

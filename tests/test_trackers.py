@@ -18,12 +18,12 @@ import cv2
 import numpy as np
 import pytest
 
-from matfly_core.track import SelectorCriteria, TargetSelector, TrackResult, iou
-from matfly_core.trackers import TRACKERS, check_tracker_name, make_tracker, tracker_names
-from matfly_core.trackers.by_detection import DetectionTracker, associate
-from matfly_core.trackers.colour_camshift import JointCamShiftTracker
-from matfly_core.trackers.kalman import BoxKalman, cv2_kalman
-from matfly_core.trackers.opencv_trackers import OPENCV_TRACKERS, OpenCVTracker
+from matfly_core.vision.track import SelectorCriteria, TargetSelector, TrackResult, iou
+from matfly_core.vision.trackers import TRACKERS, check_tracker_name, make_tracker, tracker_names
+from matfly_core.vision.trackers.by_detection import DetectionTracker, associate
+from matfly_core.vision.trackers.colour_camshift import JointCamShiftTracker
+from matfly_core.vision.trackers.kalman import BoxKalman, cv2_kalman
+from matfly_core.vision.trackers.opencv_trackers import OPENCV_TRACKERS, OpenCVTracker
 
 H, W = 240, 320
 ROAD, LANE, WHITE, GLASS = (110, 110, 112), (235, 235, 235), (240, 240, 240), (40, 45, 60)
@@ -117,7 +117,7 @@ def test_wrapper_confidence_falls_off_the_car():
     tr.init(frames[0], boxes[0])
     on = tr.update(frames[1]).confidence
     # the same tracker's template compared with a patch of plain road
-    from matfly_core.trackers.opencv_trackers import grey_patch, patch_similarity
+    from matfly_core.vision.trackers.opencv_trackers import grey_patch, patch_similarity
     grey = cv2.cvtColor(frames[1], cv2.COLOR_RGB2GRAY)
     off = patch_similarity(tr.template, grey_patch(grey, (150, 180, 48, 40), tr.template_px))
     assert on > 0.8 and off < tr.confidence_floor
@@ -223,7 +223,7 @@ def test_selector_verifies_and_redetects_a_drifting_tracker():
 
 
 def test_flight_config_and_sweep_key():
-    from matfly_core.sim import FlightConfig
+    from matfly_core.loop.sim import FlightConfig
     from matfly_core.sweep.grid import Grid
     assert FlightConfig(tracker="kcf").tracker == "kcf"
     with pytest.raises(ValueError, match="unknown tracker 'nope'"):
@@ -241,8 +241,8 @@ def test_cli_refuses_an_unknown_tracker(capsys):
 
 # ----------------------------------------------------------------------------- held, compare
 def test_held_criterion_and_its_interval():
-    from matfly_core.sweep.binomial import wilson_interval
-    from matfly_core.trackers.holding import format_held, held, held_rates
+    from matfly_core.common.binomial import wilson_interval
+    from matfly_core.sweep.holding import format_held, held, held_rates
     ok = {"status": "ok", "tracked_fraction": 1.0, "standoff_rms_m": 1.2, "tracker": "a"}
     assert held(ok)
     assert not held({**ok, "standoff_rms_m": 2.01}) and not held({**ok, "tracked_fraction": 0.97})
@@ -254,14 +254,14 @@ def test_held_criterion_and_its_interval():
 
 
 def test_holding_command_refuses_a_missing_folder(tmp_path, capsys):
-    from matfly_core.trackers.holding import main
+    from matfly_core.sweep.holding import main
     assert main([str(tmp_path / "nowhere")]) == 2
     assert "nowhere" in capsys.readouterr().err
 
 
 def test_side_by_side_runs_record_every_frame():
     from types import SimpleNamespace
-    from matfly_core.trackers.compare import run_trackers, summary_rows
+    from matfly_core.vision.trackers.compare import run_trackers, summary_rows
     frames, boxes = sequence(12)
     seq = SimpleNamespace(rgb=frames, truth=boxes, times=np.arange(12) * 0.05)
     runs = run_trackers(seq, ["camshift_hsv", "kcf"])

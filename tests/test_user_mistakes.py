@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from matfly_core.cli import main
-from matfly_core.io import write_marker
+from matfly_core.common.io import write_marker
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -222,7 +222,7 @@ def test_the_real_command_line_has_no_traceback(workspace):
 
 
 def test_force_replaces_a_folder_of_other_files_but_never_an_input(tmp_path, monkeypatch):
-    from matfly_core.io import MARKER, check_output_dir, read_marker, staged_dir
+    from matfly_core.common.io import MARKER, check_output_dir, read_marker, staged_dir
     monkeypatch.chdir(tmp_path)
     (tmp_path / "mine").mkdir()
     (tmp_path / "mine" / "photo.txt").write_text("a photo")
@@ -245,10 +245,10 @@ def test_a_writer_killed_by_a_signal_leaves_no_temporary(tmp_path):
     """SIGTERM / SIGINT mid-write: the temporary sibling is removed and the old folder stays
     as it was; SIGKILL cannot be caught, so the next writer to the same place removes the
     temporary of the dead process."""
-    from matfly_core.io import staged_dir
+    from matfly_core.common.io import staged_dir
     script = ("import sys, time\n"
               "import matfly_core.cli as cli\n"
-              "from matfly_core.io import staged_dir\n"
+              "from matfly_core.common.io import staged_dir\n"
               "def slow(args):\n"
               "    with staged_dir(args.out, 'fly') as tmp:\n"
               "        (tmp / 'half.bin').write_bytes(b'x' * 1000)\n"
@@ -288,7 +288,7 @@ def test_a_writer_killed_by_a_signal_leaves_no_temporary(tmp_path):
 
 def test_scores_json_is_valid_json_when_a_rate_is_undefined(tmp_path):
     """A rate over no frames (nothing found: no wrong-box rate) is null, never NaN."""
-    from matfly_core.io import json_text
+    from matfly_core.common.io import json_text
     text = json_text({"wrong_rate": float("nan"), "n": np.int64(3), "iou": [np.float64("inf"), 0.5]})
     assert json.loads(text) == {"wrong_rate": None, "n": 3, "iou": [None, 0.5]}
     assert "NaN" not in text and "Infinity" not in text
@@ -298,10 +298,10 @@ def test_a_file_writer_killed_outright_leaves_a_temporary_the_next_write_removes
     """A file is written to ``.NAME.tmp-PID-*`` and renamed; a process killed by SIGKILL
     mid-write leaves that file, and the next write of the same file removes it (its pid is
     gone); a live process's temporary is left alone."""
-    from matfly_core.io import atomic_write_text
+    from matfly_core.common.io import atomic_write_text
     proc = subprocess.Popen([sys.executable, "-c",
                              "import sys, time\n"
-                             "from matfly_core.io import atomic_write_with\n"
+                             "from matfly_core.common.io import atomic_write_with\n"
                              "def slow(tmp):\n"
                              "    open(tmp, 'w').write('half')\n"
                              "    print('writing', flush=True)\n"

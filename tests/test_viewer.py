@@ -1,4 +1,4 @@
-"""Tests of matfly_core.viewer (the MeshCat recorder; no server is ever started here).
+"""Tests of matfly_core.rendering.viewer (the MeshCat recorder; no server is ever started here).
 
 Independent references: the recorded bytes are decoded with umsgpack (the wire format of
 MeshCat) and compared with trimesh's own world-space triangles (``World.mesh``), with
@@ -17,10 +17,10 @@ import trimesh
 import umsgpack
 from scipy.spatial.transform import Rotation
 
-from matfly_core.camera import Camera, CameraMount
-from matfly_core.frames import pose_from_xyz_euler, rot_x
-from matfly_core.viewer import Viewer, meshcat_js_path, plus_quadrotor, rgb_to_int
-from matfly_core.world import World
+from matfly_core.rendering.camera import Camera, CameraMount
+from matfly_core.common.frames import pose_from_xyz_euler, rot_x
+from matfly_core.rendering.viewer import Viewer, meshcat_js_path, plus_quadrotor, rgb_to_int
+from matfly_core.scenario.world import World
 
 CAR_RGB = (30, 80, 200)
 
@@ -291,8 +291,8 @@ def test_demo_writes_a_complete_folder_and_replaces_the_old_one(tmp_path):
     import imageio.v3 as iio
 
     from matfly_core.cli import main
-    from matfly_core.demo import START_POSE, DemoParams, run_demo
-    from matfly_core.io import write_marker
+    from matfly_core.loop.demo import START_POSE, DemoParams, run_demo
+    from matfly_core.common.io import write_marker
 
     out = tmp_path / "demo"
     out.mkdir()

@@ -12,8 +12,8 @@ import html
 import numpy as np
 import pytest
 
-from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.viewer import VIEWER_MODE_ENV, Viewer, viewer_mode_from_env
+from matfly_core.common.frames import pose_from_xyz_euler
+from matfly_core.rendering.viewer import VIEWER_MODE_ENV, Viewer, viewer_mode_from_env
 
 
 def test_inline_viewer_embeds_scene_and_animation_without_a_server(monkeypatch):

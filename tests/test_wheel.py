@@ -64,7 +64,7 @@ def installed(tmp_path_factory):
 
 def test_the_wheel_ships_the_data_and_is_the_copy_imported(installed):
     python, work, env_dir = installed
-    out = _run([python, "-c", "import matfly_core, matfly_core.vision as v, matfly_core.resources as r; "
+    out = _run([python, "-c", "import matfly_core, matfly_core.vision as v, matfly_core.common.resources as r; "
                 "print(matfly_core.__file__); print(v.DEFAULT_CASCADE); "
                 "print(r.data_file('models/sedan.glb').stat().st_size)"], cwd=work).stdout.split()
     module, cascade, glb_size = Path(out[0]), Path(out[1]), int(out[2])

@@ -1,4 +1,4 @@
-"""matfly_core.widgets: the sliders behave the same under test and in Jupyter.
+"""matfly_core.common.widgets: the sliders behave the same under test and in Jupyter.
 
 Independent reference: calling the function directly with the sliders' defaults, and
 ipywidgets' own ``interactive`` class (the object a student's Jupyter shows).
@@ -8,7 +8,7 @@ from __future__ import annotations
 import ipywidgets
 import pytest
 
-from matfly_core.widgets import checkbox, dropdown, int_slider, interact, slider
+from matfly_core.common.widgets import checkbox, dropdown, int_slider, interact, slider
 
 
 def summary(gain=1.0, steps=3, on=True, mode="a"):

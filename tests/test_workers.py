@@ -1,4 +1,4 @@
-"""Worker processes end with their parent (matfly_core.workers.worker_pool).
+"""Worker processes end with their parent (matfly_core.common.workers.worker_pool).
 
 Independent reference: the kernel's process table (/proc). A parent process starts a pool
 whose workers sit in long jobs, then is killed with SIGKILL (no clean-up runs); its
@@ -20,7 +20,7 @@ pytestmark = pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="ne
 
 PARENT = textwrap.dedent("""
     import os, sys, threading, time
-    from matfly_core.workers import worker_pool
+    from matfly_core.common.workers import worker_pool
 
     STATE = {}
 

@@ -1,4 +1,4 @@
-"""The World container (matfly_core.world) and the default scene (matfly_core.scene).
+"""The World container (matfly_core.scenario.world) and the default scene (matfly_core.scenario.scene).
 
 References: poses are checked against plain numpy homogeneous products written here;
 the gate table against matfly-facts.md ("The scene", copied below); sizes against the
@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from matfly_core import scene
-from matfly_core.frames import pose_from_xyz_euler
-from matfly_core.scene import default_world
-from matfly_core.world import Sky, World, face_colors, paint
+from matfly_core.scenario import scene
+from matfly_core.common.frames import pose_from_xyz_euler
+from matfly_core.scenario.scene import default_world
+from matfly_core.scenario.world import Sky, World, face_colors, paint
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -423,7 +423,7 @@ def test_load_model_bad_files(tmp_path):
 
 
 def test_committed_assets_match_the_code():
-    from matfly_core.resources import data_file
+    from matfly_core.common.resources import data_file
     assert data_file("params/scene.json") == ROOT / "matfly_core" / "data" / "params" / "scene.json"
     params = json.loads(data_file("params/scene.json").read_text())
     assert params == json.loads(json.dumps(scene.scene_params()))  # rebuilt after every change

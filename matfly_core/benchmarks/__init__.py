@@ -14,7 +14,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from ..io import atomic_write_text, check_output_dir, json_text, write_marker
+from ..common.io import atomic_write_text, check_output_dir, json_text, write_marker
 
 #: suite name -> module, in run order
 SUITES = {

@@ -3,7 +3,7 @@
 Target: a 33 s car run in under 1 % of real time (< 0.33 s): a flight simulates its
 scenario's cars before it flies, and 0.33 s is 3 % of the flight's budget (bench fly: a 33 s
 flight in 11 s, 3x faster than real time). Each run is a
-fresh :func:`matfly_core.car.simulate` (no cache): 3300 steps of 10 ms, the driver and
+fresh :func:`matfly_core.scenario.car.simulate` (no cache): 3300 steps of 10 ms, the driver and
 ESP every step, RK4 over the step. The best of ``repeats`` runs counts (the machine is
 shared; the best run is the least disturbed); wall time is the row's value, the CPU
 time of this process is in ``extra``. Also the speed-change run on the hilly road
@@ -14,7 +14,7 @@ from __future__ import annotations
 import time
 
 from . import Row
-from .. import car
+from ..scenario import car
 
 DURATION = 33.0
 
@@ -40,7 +40,7 @@ def run(quick: bool = False) -> list[Row]:
                         "wall time / real time", share, "%", target="< 1 %", ok=share < 1.0,
                         extra={"wall_s": wall, "cpu_s": cpu, "cpu_share_percent": 100.0 * cpu / DURATION,
                                "steps": int(DURATION / 0.01), "repeats": repeats}))
-    from ..scenarios import SpeedChangeParams, _on_road, hilly_road
+    from ..scenario.scenarios import SpeedChangeParams, _on_road, hilly_road
     sp = SpeedChangeParams()
     road = hilly_road(sp.hill_height, 0)
     import numpy as np

@@ -26,8 +26,8 @@ from . import Row
 
 CASES = [["--help"], ["fly", "--help"], ["sweep", "--help"], ["site", "--help"]]
 #: the modules whose import built the parser before (the peer)
-COMMAND_MODULES = ["matfly_core.demo", "matfly_core.dataset", "matfly_core.labelling", "matfly_core.detect.cli",
-                   "matfly_core.detect.views_eval", "matfly_core.flight_cli", "matfly_core.sweep.cli",
+COMMAND_MODULES = ["matfly_core.loop.demo", "matfly_core.training.dataset", "matfly_core.training.labelling", "matfly_core.detect.cli",
+                   "matfly_core.detect.views_eval", "matfly_core.loop.flight_cli", "matfly_core.sweep.cli",
                    "matfly_core.benchmarks", "matfly_core.teaching.cli"]
 TARGET_S = 0.5
 

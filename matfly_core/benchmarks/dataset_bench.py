@@ -21,8 +21,8 @@ import time
 from pathlib import Path
 
 from . import Row
-from ..dataset import AcquireParams, acquire
-from ..labelling import METHODS, LabelParams, label_dataset, score_labels
+from ..training.dataset import AcquireParams, acquire
+from ..training.labelling import METHODS, LabelParams, label_dataset, score_labels
 
 
 def _cpu() -> float:

@@ -18,8 +18,8 @@ import time
 import numpy as np
 
 from . import Row
-from ..control import FlightController, StandoffReference, simulate, synthetic_car_path
-from ..drone import Quadrotor
+from ..flight_control.controller import FlightController, StandoffReference, simulate, synthetic_car_path
+from ..vehicle.drone import Quadrotor
 
 
 def _best(fn, reps: int) -> float:

@@ -13,7 +13,7 @@ files (video, replay and plot are written after the flight and timed apart by
   else runs on the machine.
 - one row per block (scene update, render, detect, track, reference, control, dynamics):
   milliseconds per 20 Hz frame (the 200 Hz control and 1 kHz dynamics summed per frame).
-- the same flight with the default tracker (:data:`matfly_core.trackers.DEFAULT_TRACKER`)
+- the same flight with the default tracker (:data:`matfly_core.vision.trackers.DEFAULT_TRACKER`)
   when it is not CAMShift, and with MedianFlow (the tracker that completed every noisy
   flight of the choice study, README "Choosing the flight's tracker"): wall time paired
   against the CAMShift flight of the same run (peer), target at least 8x faster than real
@@ -22,7 +22,7 @@ files (video, replay and plot are written after the flight and timed apart by
 - the same flight with ground-truth vision (no detector, no CAMShift), for comparison.
 - every output on, paired: the flight written with every output (log, summary, onboard.mp4,
   replay.html, trajectory.png and the recordings ``rerun`` + ``rosbag``, written beside the
-  loop by :mod:`matfly_core.recordings`) against the same flight with none, flown
+  loop by :mod:`matfly_core.loop.recordings`) against the same flight with none, flown
   alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
   quarter of the flight, so a study or a chapter keeps them on). Also the recordings
   alone (video, replay and plot off), the same two as CPU time of this process (every
@@ -45,9 +45,9 @@ import time
 from pathlib import Path
 
 from . import Row
-from ..flight_log import BLOCK_NAMES
-from ..sim import FlightConfig, default_blocks, fly, write_flight
-from ..trackers import DEFAULT_TRACKER, PAPER_TRACKER
+from ..loop.flight_log import BLOCK_NAMES
+from ..loop.sim import FlightConfig, default_blocks, fly, write_flight
+from ..vision.trackers import DEFAULT_TRACKER, PAPER_TRACKER
 from ..vision import DEFAULT_CASCADE
 
 
@@ -65,7 +65,7 @@ def _flight(vision: str, duration: float, tracker: str = "camshift") -> tuple[di
 
 def run(quick: bool = False) -> list[Row]:
     try:
-        from ..render import tune_malloc
+        from ..rendering.render import tune_malloc
         tune_malloc()
     except ImportError:  # pragma: no cover
         pass
@@ -101,7 +101,7 @@ def run(quick: bool = False) -> list[Row]:
 def _timed_write(cfg: FlightConfig, folder: Path, every: bool) -> tuple[float, dict]:
     """(wall s, summary) of ``write_flight`` of ``cfg`` into ``folder``: with every output
     (``every``) or with the recordings only."""
-    from ..recordings import FORMATS
+    from ..loop.recordings import FORMATS
     t0 = time.perf_counter()
     res = write_flight(cfg.with_(record=FORMATS), folder, video=every, replay=every, plot=every)
     return time.perf_counter() - t0, res.summary

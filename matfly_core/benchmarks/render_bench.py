@@ -15,7 +15,7 @@ pixels overlap) makes the comparison fair; its IoU is reported as a row.
 Peak memory: the largest tracemalloc peak of one render, and the process's peak RSS.
 
 Our frame rate is measured twice: first with glibc's default malloc settings (in
-``extra["fps_default_malloc"]``), then after :func:`matfly_core.render.tune_malloc`
+``extra["fps_default_malloc"]``), then after :func:`matfly_core.rendering.render.tune_malloc`
 (freed memory kept in the process), which is the row's value; TinyRenderer runs in the
 same tuned process.
 """
@@ -33,10 +33,10 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 
 from . import Row  # noqa: E402
-from ..camera import Camera, CameraMount  # noqa: E402
-from ..frames import pose_from_xyz_euler  # noqa: E402
-from ..render import Renderer, tune_malloc  # noqa: E402
-from ..world import World  # noqa: E402
+from ..rendering.camera import Camera, CameraMount  # noqa: E402
+from ..common.frames import pose_from_xyz_euler  # noqa: E402
+from ..rendering.render import Renderer, tune_malloc  # noqa: E402
+from ..scenario.world import World  # noqa: E402
 
 SIZES = [(320, 240), (400, 300), (640, 480), (800, 600)]
 #: ours / TinyRenderer frame rate to reach (TinyRenderer draws about 21 fps at 320 x 240 and
@@ -48,7 +48,7 @@ START_POSE = pose_from_xyz_euler(-15.0, 0.0, 4.0)
 
 
 def standin_world() -> World:
-    """A ~1,500-triangle stand-in when matfly_core.scene is not there: ground grid, road,
+    """A ~1,500-triangle stand-in when matfly_core.scenario.scene is not there: ground grid, road,
     a box 'car' at the origin, boxes and cones."""
     import trimesh
     w = World()
@@ -76,12 +76,12 @@ def standin_world() -> World:
 
 def bench_world() -> tuple[World, str]:
     try:
-        from ..scene import default_world
+        from ..scenario.scene import default_world
         return default_world(0), "default_world(0)"
     except ModuleNotFoundError as exc:
-        if exc.name != "matfly_core.scene":
+        if exc.name != "matfly_core.scenario.scene":
             raise
-        return standin_world(), "stand-in world (matfly_core.scene missing)"
+        return standin_world(), "stand-in world (matfly_core.scenario.scene missing)"
 
 
 # ----------------------------------------------------------------- TinyRenderer
@@ -163,8 +163,8 @@ def realistic_look_row(world: World, renderer: Renderer, mount: CameraMount, rou
     """The 400 x 300 frame with the realistic set's look (the car's cast and contact shadows,
     textured asphalt and grass, the under-car details) against the same frame plain, in
     alternating batches of one process (peer: the plain frame)."""
-    from ..car_bodies import with_details
-    from ..ground_look import GroundLook
+    from ..scenario.car_bodies import with_details
+    from ..rendering.ground_look import GroundLook
     look_world = world.copy()
     if "car" in look_world:
         look_world.replace("car", with_details(look_world.mesh("car"), "sedan"), closed=True)

@@ -34,7 +34,7 @@ from . import Row
 
 
 def _tasks(n: int, duration: float) -> list:
-    from ..sim import FlightConfig
+    from ..loop.sim import FlightConfig
     from ..sweep.runid import run_id
     from ..sweep.worker import FlightTask
     cfgs = [FlightConfig(vision="cascade", duration=duration, seed=i) for i in range(n)]

@@ -4,7 +4,7 @@ Full run: the default detector's cascade (``train --recipe default``: 28 x 24, 6
 views within 60 deg of end-on, mirrored) on the default dataset (``runs/data/default``, the
 randomised paper-size set: 2626 positives, 10504 negative images), in a child process so its
 peak memory is its own; then detection time per 400 x 300 flight-like frame (half with a car,
-half car-free, :mod:`matfly_core.flight_views`) of the cascade alone (``detectMultiScale``
+half car-free, :mod:`matfly_core.training.flight_views`) of the cascade alone (``detectMultiScale``
 with the default detector's settings), of the whole default detector (blur, cascade, fusion,
 GrabCut refinement) and of our numpy detector. Quick run: a toy dataset
 (``matfly_core.detect.synthetic``) and a 2-stage cascade, a smoke test of the same path.
@@ -75,7 +75,7 @@ def _ms_per_frame(detect, frames: list[np.ndarray], repeats: int) -> float:
 
 def _view_frames(n: int) -> list[np.ndarray]:
     """n flight-like RGB frames of test seed 7: half with a car (blue, white, noisy), half car-free."""
-    from ..flight_views import flight_views
+    from ..training.flight_views import flight_views
     k = max(1, n // 6)
     views = flight_views("blue", k, seed=7) + flight_views("white", k, seed=7) + flight_views("blue_noisy", k, seed=7)
     views += flight_views("blue", n - len(views), seed=7, negatives=True)

@@ -1,4 +1,4 @@
-"""Test views drawn apart from :mod:`matfly_core.flight_views`: other poses, aim points and sizes.
+"""Test views drawn apart from :mod:`matfly_core.training.flight_views`: other poses, aim points and sizes.
 
 A detector tuned while looking at one set of test views may fit that set. These views are
 drawn another way, so that the figures of ``score-detector`` can be checked on frames
@@ -13,7 +13,7 @@ nobody looked at while building the detector:
   70 % visible;
 - worlds of clutter seeds from :data:`APART_SEED_BASE` (20 000) on, away from the training
   layouts (below 10 000) and from ``flight_views``' (10 000 on);
-- bodies: any of :mod:`matfly_core.car_bodies` or :func:`user_pickup`, a pick-up built
+- bodies: any of :mod:`matfly_core.scenario.car_bodies` or :func:`user_pickup`, a pick-up built
   the way a user would (boxes for the cab, an open bed behind it, cylinders for wheels),
   which the training never saw.
 
@@ -30,11 +30,11 @@ from typing import Any, Optional
 import numpy as np
 import trimesh
 
-from ..camera import Camera
-from ..flight_views import SECTORS, sector_of
-from ..frames import pose_from_xyz_euler, rot_z
-from ..render import Renderer
-from ..render_effects import Effects
+from ..rendering.camera import Camera
+from ..training.flight_views import SECTORS, sector_of
+from ..common.frames import pose_from_xyz_euler, rot_z
+from ..rendering.render import Renderer
+from ..rendering.effects import Effects
 
 __all__ = ["APART_SEED_BASE", "ApartCondition", "APART_CONDITIONS", "user_pickup", "apart_views", "score_apart"]
 
@@ -108,8 +108,8 @@ class ApartView:
 
 
 def _world(seed: int, cond: ApartCondition):
-    from ..car_bodies import make_car
-    from ..scene import default_world
+    from ..scenario.car_bodies import make_car
+    from ..scenario.scene import default_world
     w = default_world(seed)
     mesh = user_pickup(cond.color) if cond.body == "user_pickup" else make_car(cond.body, cond.color)
     w.replace("car", mesh, closed=cond.body != "user_pickup")

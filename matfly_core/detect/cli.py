@@ -90,7 +90,7 @@ def _own_detector(path: Path) -> bool:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from ..io import check_output_file
+    from ..common.io import check_output_file
     check_output_file(args.out, "train", force=args.force, inputs=(args.dir,), what="detector file",
                       own=_own_detector)
     root = _dataset(args.dir)
@@ -142,7 +142,7 @@ def _eval_frames(root: Path, paths: set, neg_paths: set, window, min_beta: float
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
-    from ..io import atomic_write_text, check_output_dir, json_text, staged_dir
+    from ..common.io import atomic_write_text, check_output_dir, json_text, staged_dir
     from .data import read_labels
     from .detector import Cv2CascadeDetector
     from .evaluate import evaluate, run_detector
@@ -150,7 +150,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
     from .hog import HogDetector
     from .refine import RefinedDetector
     from .views_eval import evaluate_views, format_view_scores
-    from ..flight_views import CONDITIONS
+    from ..training.flight_views import CONDITIONS
     inputs = (args.dir, args.test, args.paper_set)
     check_output_dir(args.out, "compare-detectors", force=args.force, inputs=inputs, what="comparison folder")
     root = _dataset(args.dir)
@@ -163,7 +163,7 @@ def _cmd_compare(args: argparse.Namespace) -> int:
             raise ValueError(f"--paper-set scores the reality gap on flight-like views: it needs --views >= 1, "
                              f"got --views {args.views}")
         _dataset(args.paper_set)
-        from ..dataset import load_meta
+        from ..training.dataset import load_meta
         if load_meta(args.paper_set).get("params", {}).get("variation") != "paper":
             raise ValueError(f"--paper-set {args.paper_set!r} is not a paper-variation dataset "
                              "(acquire --variation paper)")

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import read_image
+from ..common.io import read_image
 
 __all__ = ["PositiveSet", "load_positives", "crop_to_window", "NegativeImages", "read_labels",
            "box_statistics", "FITS", "LABELS"]
@@ -33,7 +33,7 @@ def read_labels(root: Path, labels: str) -> list[dict]:
     """Rows of the labels CSV with ``box`` (x, y, w, h) or None, and ``beta`` (rad) or None."""
     if labels not in LABELS:
         raise ValueError(f"labels {labels!r} not allowed; allowed: {', '.join(LABELS)}")
-    from ..labelling import read_boxes_csv, read_truth_checked
+    from ..training.labelling import read_boxes_csv, read_truth_checked
     path = root / ("labels_truth.csv" if labels == "truth" else "labels_auto.csv")
     if not path.is_file():
         raise ValueError(f"{path} does not exist (is {root} a dataset folder?)")

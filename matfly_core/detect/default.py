@@ -3,7 +3,7 @@
 Design (chapter 04 explains each part):
 
 1. **One Haar cascade for following views**, trained on the randomised set
-   (:mod:`matfly_core.randomize`: any paint at market shares, five bodies, any sun, noisy
+   (:mod:`matfly_core.training.randomize`: any paint at market shares, five bodies, any sun, noisy
    cameras) and only on the views a following drone has of a car: within 60 degrees of
    end-on (behind or in front), at least 45 degrees from the top of the hemisphere, each
    sample also mirrored. Its window is 28 x 24 px (1.17:1), the shape of a car seen from
@@ -27,7 +27,7 @@ from typing import Optional
 
 import numpy as np
 
-from ..resources import DEFAULT_CASCADE_FILE
+from ..common.resources import DEFAULT_CASCADE_FILE
 from .detector import Box, Cv2CascadeDetector, fuse_boxes, to_gray
 from .refine import RefineParams, refine_box
 
@@ -116,7 +116,7 @@ def default_detector(params: DefaultDetectorParams = DefaultDetectorParams(),
                      path: str | Path | None = None) -> DefaultDetector:
     """The book's default detector on the shipped cascade (or on the cascade XML ``path``).
     ValueError when the file is missing or is not an OpenCV cascade."""
-    from ..resources import data_file
+    from ..common.resources import data_file
     from .opencv_xml import load_cascade
     p = Path(path) if path is not None else data_file(DEFAULT_DETECTOR_FILE)
     if not p.is_file():
@@ -141,7 +141,7 @@ TRAINING = dict(feature="haar", labels="truth", window=(28, 24), max_offset_deg=
 
 #: the realistic recipe's training set: ``acquire --variation realistic`` (the randomised
 #: draws plus the car's shadows, the under-car details and the ground's texture:
-#: :data:`matfly_core.randomize.REALISTIC`) on a smaller hemisphere (61 x 20 poses, of which
+#: :data:`matfly_core.training.randomize.REALISTIC`) on a smaller hemisphere (61 x 20 poses, of which
 #: the 410 following views are trained on, mirrored) with one negative per pose
 REALISTIC_ACQUIRE = dict(variation="realistic", alpha_steps=61, beta_steps=20, negatives_ratio=1)
 #: the realistic recipe's training: the default's (:data:`TRAINING`) with 4 stages of 2,000

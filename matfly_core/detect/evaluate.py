@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..boxes import iou
+from ..common.boxes import iou
 from .detector import fuse_boxes
 
 __all__ = ["iou", "FrameResult", "Detections", "run_detector", "evaluate", "average_precision"]

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import atomic_write_with
+from ..common.io import atomic_write_with
 from .detector import Box, clip_boxes, to_gray
 
 __all__ = ["HogParams", "hog_window", "hog_descriptor", "train_hog", "HogDetector", "save_hog", "load_hog"]

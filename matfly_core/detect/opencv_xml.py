@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import atomic_write_text
+from ..common.io import atomic_write_text
 from .haar import HaarFeatures
 from .lbp import LBPFeatures
 from .model import Cascade, Stage, WeakTree

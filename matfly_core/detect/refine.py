@@ -19,12 +19,12 @@ Two segmenters (``RefineParams.method``):
 A cascade scans one window shape (the trainer's 40 x 24 by default, 1.67:1). A car seen end-on is
 about 1:1, so the window that finds it is too wide and its IoU with the truth stays
 under 0.5: the misses of the Haar cascades on the held-out flight-like frames are such
-views (44 x 24 window: all 25 misses, IoU 0.36-0.49). The auto-labeller (:mod:`matfly_core.labelling`) finds the
+views (44 x 24 window: all 25 misses, IoU 0.36-0.49). The auto-labeller (:mod:`matfly_core.training.labelling`) finds the
 car's own pixels in a frame without knowing where it is; given a crop around the fused
 box it has far less to confuse it, and the box of the blob it picks is the car's own box.
 
 :func:`refine_box` grows the box by ``margin`` of its size on each side; with the labeller it
-runs :func:`~matfly_core.labelling.label_image` on that crop (the whole crop is its region of
+runs :func:`~matfly_core.training.labelling.label_image` on that crop (the whole crop is its region of
 interest; the blob may fill most of it and sit off-centre) and keeps the blob's box when
 it overlaps the detector's box (IoU >= ``min_iou``); otherwise the detector's box stays.
 A box is only ever replaced, never added, so false boxes on negative frames are the
@@ -93,7 +93,7 @@ class RefineParams:
             raise ValueError(f"min_iou {self.min_iou!r} must be in [0, 1]")
 
     def label_params(self):
-        from ..labelling import LabelParams
+        from ..training.labelling import LabelParams
         return LabelParams(roi_frac=1.0, close_frac=self.close_frac, min_area_frac=self.min_area_frac,
                            max_area_frac=self.max_area_frac, max_centre_dist=self.max_centre_dist)
 
@@ -141,7 +141,7 @@ def grabcut_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams
 def refine_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams()) -> tuple[Box, bool]:
     """(box, refined?): the car's own box inside the crop around ``box`` (x, y, w, h px),
     or ``box`` itself when the segmenter finds nothing that overlaps it."""
-    from ..labelling import label_image
+    from ..training.labelling import label_image
     from .evaluate import iou
     H, W = np.asarray(image).shape[:2]
     x, y, w, h = (int(v) for v in box)

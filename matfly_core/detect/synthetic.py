@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import atomic_write_bytes, atomic_write_text
+from ..common.io import atomic_write_bytes, atomic_write_text
 
 __all__ = ["background", "draw_toy_car", "write_synthetic_dataset"]
 

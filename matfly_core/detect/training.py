@@ -45,7 +45,7 @@ def train_detector(root: Path, feature: str, stages: int, labels: str, window, m
 
 def save_detector(obj, feature: str, out: Path, report: dict) -> None:
     """A trained detector (cascade XML or OpenCV HOG file) and its ``.report.json`` beside it."""
-    from ..io import atomic_write_text
+    from ..common.io import atomic_write_text
     if feature == "hog":
         from .hog import save_hog
         save_hog(obj, out)

@@ -1,4 +1,4 @@
-"""A detector scored on flight-like views (:mod:`matfly_core.flight_views`): per condition
+"""A detector scored on flight-like views (:mod:`matfly_core.training.flight_views`): per condition
 and per view sector, with the false boxes on car-free views.
 
 The score of a view is the one box the target selector would take on a first frame: the
@@ -15,7 +15,7 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
-from ..flight_views import CONDITIONS, SECTORS, ViewCondition, ViewParams, flight_views
+from ..training.flight_views import CONDITIONS, SECTORS, ViewCondition, ViewParams, flight_views
 from .detector import fuse_boxes
 from .evaluate import iou
 
@@ -158,8 +158,8 @@ def format_seed_scores(result: dict, title: str = "") -> str:
 
 def _cmd_score(args) -> int:
     from pathlib import Path
-    from ..cli import int_list
-    from ..io import atomic_write_text, check_output_dir, json_text, write_marker
+    from ..common.arguments import int_list
+    from ..common.io import atomic_write_text, check_output_dir, json_text, write_marker
     from .default import default_detector
     out = (check_output_dir(args.out, "score-detector", force=args.force, inputs=(args.detector,),
                             what="scores folder", adopt=lambda p: (p / "view_scores.json").is_file(),

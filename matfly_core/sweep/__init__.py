@@ -13,9 +13,9 @@ Command line: ``python -m matfly_core sweep --grid "..." --out DIR`` and
 reference generator or controller of your own: ``vision=mine:MyVision``), ``binomial``
 (confidence intervals of a success rate), ``report`` (plots and report.html), ``cli``.
 """
-from .binomial import binomial_interval, clopper_pearson_interval, wilson_interval
+from ..common.binomial import binomial_interval, clopper_pearson_interval, wilson_interval
 from .grid import Grid, Run, known_keys
-from .plugins import BlockSpec
+from ..plugins import BlockSpec
 from .runid import run_id
 from .report import SUCCESS, Rate, format_rates, success_rates, write_report
 from .runner import SweepOutcome, dask_client, run_sweep

@@ -1,6 +1,6 @@
 """A study as a grid: keys, each with its values; one run per combination.
 
-Keys are every field of :class:`~matfly_core.sim.FlightConfig` (read from the dataclass, so a
+Keys are every field of :class:`~matfly_core.loop.sim.FlightConfig` (read from the dataclass, so a
 new field is a key at once) but ``scenario_params``, and every field of the params dataclass
 of the scenarios in the grid (``offset`` of two_cars, ``hill_height`` of speed_change, ...;
 read from ``scenarios.SCENARIOS``). A key that is both (``seed``, ``duration``) is the
@@ -8,7 +8,7 @@ flight's, which hands it to the scenario. ``gains`` is another name of ``referen
 A scenario parameter applies to the runs of the scenarios that have it; in the others its
 cell is empty, and combinations that then fly the same configuration are one run. The block
 keys ``vision``, ``reference`` and ``controller`` also take a block of your own,
-``package.module:Class`` (:mod:`matfly_core.sweep.plugins`): the run carries the spec
+``package.module:Class`` (:mod:`matfly_core.plugins`): the run carries the spec
 (:attr:`Run.blocks`), its configuration keeps the field's default.
 
 Each run starts from the book's configuration of its scenario
@@ -31,7 +31,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
 
-from .plugins import BLOCK_KEYS, BlockSpec, check_plugins
+from ..plugins import BLOCK_KEYS, BlockSpec, check_plugins
 from .runid import run_id
 from .values import (KEY_PARSERS, UNSET, Derived, GridValueError, Label, Parser, Value,
                      parser_for_type, split_items)
@@ -70,8 +70,8 @@ class Run:
 
 def known_keys() -> dict[str, KeySpec]:
     """Every key a grid may have, read from the dataclasses themselves."""
-    from ..scenarios import SCENARIOS
-    from ..sim import FlightConfig
+    from ..scenario.scenarios import SCENARIOS
+    from ..loop.sim import FlightConfig
     out: dict[str, KeySpec] = {}
     hints = typing.get_type_hints(FlightConfig)
     all_scenarios = tuple(SCENARIOS)
@@ -237,7 +237,7 @@ class Grid:
     # ------------------------------------------------------------------ reading
     def scenarios(self) -> list[str]:
         """The scenarios the grid flies (the ``scenario`` key's values, else the default)."""
-        from ..sim import FlightConfig
+        from ..loop.sim import FlightConfig
         if "scenario" in self.values:
             return [str(v.value) for v in self.values["scenario"]]
         return [FlightConfig.scenario]
@@ -268,8 +268,8 @@ class Grid:
     def runs(self) -> list[Run]:
         """Every run of the grid, each configuration checked; ValueError names the first
         combination that does not make a valid flight and why."""
-        from ..scenarios import SCENARIOS
-        from ..sim import FlightConfig
+        from ..scenario.scenarios import SCENARIOS
+        from ..loop.sim import FlightConfig
         keys = list(self.values)
         default_scenario = FlightConfig.scenario
         runs: list[Run] = []
@@ -321,7 +321,7 @@ def check_resolvable(runs: list[Run]) -> None:
     """Check what a run names beyond its fields - the detector files of the cascade runs,
     the plug-in blocks (imported, built and checked here) - before anything flies
     (ValueError naming the bad one)."""
-    from ..sim import load_cascade_detector
+    from ..loop.sim import load_cascade_detector
     check_plugins(runs)
     seen = set()
     for r in runs:

@@ -25,8 +25,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
-from ..io import atomic_write_text, check_output_dir, staged_dir
-from .binomial import binomial_interval
+from ..common.io import atomic_write_text, check_output_dir, staged_dir
+from ..common.binomial import binomial_interval
 from .study import read_results, read_study
 
 __all__ = ["SUCCESS", "FOLLOWED_SHARE", "REPORT_METRICS", "REPLICATE_KEYS", "Rate", "success_rates", "format_rates",

@@ -5,7 +5,7 @@ The run id is the SHA-256 (first 16 hex digits) of the canonical JSON of
 scenario's parameters as the flight builds them (every field of the scenario's params
 dataclass, defaults included, the seed and duration taken from the flight configuration as
 ``sim.default_blocks`` does) and the spec texts of the run's plug-in blocks
-(:mod:`matfly_core.sweep.plugins`, e.g. ``{"vision": "mine:NoisyVision"}``; a run that flies
+(:mod:`matfly_core.plugins`, e.g. ``{"vision": "mine:NoisyVision"}``; a run that flies
 the book's blocks has no "blocks" entry) and, for ``vision="cascade"``, the SHA-256 of the
 cascade file it loads (``detector``, or the shipped default: a retrained or updated cascade
 is a new run, so a study resumed after it never mixes the two). Canonical: keys sorted, no spaces, floats in
@@ -35,7 +35,7 @@ def resolved_scenario_params(config: Any) -> Any:
     value."""
     from dataclasses import fields
 
-    from ..scenarios import SCENARIOS
+    from ..scenario.scenarios import SCENARIOS
     if config.scenario not in SCENARIOS:
         raise ValueError(f"unknown scenario {config.scenario!r}; allowed: {', '.join(SCENARIOS)}")
     cls = SCENARIOS[config.scenario][0]
@@ -95,7 +95,7 @@ def cascade_sha256(detector: str | os.PathLike | None) -> str:
 
 
 def run_id(config: Any, blocks: Mapping[str, str] | None = None) -> str:
-    """The run id of a :class:`~matfly_core.sim.FlightConfig` flown with the plug-in
+    """The run id of a :class:`~matfly_core.loop.sim.FlightConfig` flown with the plug-in
     ``blocks`` (kind -> spec text; None or empty: the book's blocks): 16 hex digits."""
     flight = config.as_dict()
     flight.pop("record", None)              # what the run writes, not what it flies

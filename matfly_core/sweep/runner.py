@@ -7,7 +7,7 @@ already running (``dask scheduler`` / ``dask worker`` by hand, dask-jobqueue on 
 Dask Kubernetes operator: see the README); its workers need ``matfly_core`` installed.
 
 Order of events: the grid is expanded and checked, its plug-in blocks imported, built and
-checked on the client (:mod:`~matfly_core.sweep.plugins`); the output folder is checked (a
+checked on the client (:mod:`~matfly_core.plugins`); the output folder is checked (a
 folder of another study is refused); the cluster is reached (an unreachable scheduler is
 refused) and every worker imports the plug-ins' modules; only then is anything written.
 Runs already in the results are skipped. Each flight is submitted with ``retries`` (a task
@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator
 
 from .grid import Grid, check_resolvable
-from .plugins import import_errors
+from ..plugins import import_errors
 from .study import StudyFolder, check_study_folder
 from .worker import START_TOPIC, FlightTask, run_flight, setup_process
 
@@ -172,7 +172,7 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
     keep_logs: each run's ``log.npz`` and ``summary.json`` under ``out/runs/<run id>/``
     (written by the workers: on a cluster ``out`` must be on a file system they share, at
     the same path). record: recordings every run writes there too, beside its log
-    (:data:`matfly_core.recordings.FORMATS`, e.g. ``("rosbag",)``; a run whose configuration
+    (:data:`matfly_core.loop.recordings.FORMATS`, e.g. ``("rosbag",)``; a run whose configuration
     has ``record`` keeps its folder as well; the run id leaves recordings out). Bad input (grid, folder, scheduler) raises ValueError before anything
     is written."""
     t_start = time.perf_counter()
@@ -182,7 +182,7 @@ def run_sweep(grid: Grid | str, out: str | Path, *, scheduler: str | None = None
         raise ValueError(f"retries must be an integer >= 0, got {retries!r}")
     check_grid_size(grid, max_runs)
     check_study_folder(out)
-    from ..recordings import check_formats
+    from ..loop.recordings import check_formats
     record = check_formats(record)
     runs = grid.runs()
     if record:

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 from typing import Any, Iterator
 
-from ..io import MARKER, atomic_write_text, atomic_write_with, check_output_dir, write_marker
+from ..common.io import MARKER, atomic_write_text, atomic_write_with, check_output_dir, write_marker
 from .grid import Grid
 from .worker import METRICS
 

@@ -3,7 +3,7 @@
 A key's parser turns one raw value - a piece of ``--grid`` text between commas, or one
 TOML value - into one or more :class:`Value` (a range ``a..b`` gives many). A value has a
 ``label``, what the results table shows (a JSON scalar: text, number, bool), and a
-``value``, what goes into the :class:`~matfly_core.sim.FlightConfig` or the scenario's
+``value``, what goes into the :class:`~matfly_core.loop.sim.FlightConfig` or the scenario's
 parameters. Most keys are parsed by their field's type annotation (:func:`parser_for_type`:
 bool, int, float, str, None, tuples, unions of these, dataclasses); a key may have a parser
 of its own (:data:`KEY_PARSERS`), e.g. the gain sets by name. A parser raises
@@ -371,13 +371,13 @@ def parser_for_type(tp: Any) -> Parser:
 
 # ----------------------------------------------------------------------------- keys of their own
 def _reference_gains_parser() -> Parser:
-    from ..reference import ReferenceGains
+    from ..flight_control.reference import ReferenceGains
     # "default": None, i.e. the book's set for the run's vision mode (sim.default_reference_gains)
     return _dataclass_parser(ReferenceGains, {"default": None})
 
 
 def _flight_gains_parser() -> Parser:
-    from ..control import FlightGains
+    from ..flight_control.controller import FlightGains
 
     def paper_with_tilt(cfg: Any) -> Any:
         # the paper's PD and backstepping constants, the run's own tilt limit (the camera's
@@ -387,7 +387,7 @@ def _flight_gains_parser() -> Parser:
 
 
 def _car_color_parser() -> Parser:
-    from ..car_bodies import parse_car_color
+    from ..scenario.car_bodies import parse_car_color
 
     def parse(raw: Any) -> list[Value]:
         if isinstance(raw, str) and raw.strip().lower() in _NONE:
@@ -405,7 +405,7 @@ def _car_color_parser() -> Parser:
 
 
 def _effects_parser() -> Parser:
-    from ..render_effects import Effects
+    from ..rendering.effects import Effects
 
     def parse(raw: Any) -> list[Value]:
         text = _unquote(str(raw).strip()) or str(raw).strip()
@@ -421,9 +421,9 @@ def _effects_parser() -> Parser:
 def block_parser(kind: str) -> Parser:
     """A block key's parser (``sweep.plugins``): a built-in name (the vision modes; the
     book's block as ``default``) or a plug-in spec ``module:Factory(key=value,...)``, whose
-    value is its :class:`~matfly_core.sweep.plugins.BlockSpec` (imported and checked later,
+    value is its :class:`~matfly_core.plugins.BlockSpec` (imported and checked later,
     before anything runs)."""
-    from .plugins import BlockSpec, built_in_names
+    from ..plugins import BlockSpec, built_in_names
     names = built_in_names(kind)
 
     def parse(raw: Any) -> list[Value]:
@@ -442,7 +442,7 @@ def block_parser(kind: str) -> Parser:
 
 
 def _record_parser() -> Parser:
-    from ..recordings import FORMATS, check_formats
+    from ..loop.recordings import FORMATS, check_formats
 
     def parse(raw: Any) -> list[Value]:
         if raw is None or (isinstance(raw, str) and _bare(raw).lower() in _NONE):
@@ -459,7 +459,7 @@ def _record_parser() -> Parser:
 
 
 def _scenario_parser() -> Parser:
-    from ..scenarios import SCENARIOS
+    from ..scenario.scenarios import SCENARIOS
 
     def parse(raw: Any) -> list[Value]:
         text = _bare(str(raw))

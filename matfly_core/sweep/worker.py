@@ -7,7 +7,7 @@ with status "error" and the exception as its message; the worker goes on.
 
 Each worker process keeps the expensive blocks between flights (:class:`BlockCache`): the
 scenario (world meshes, car runs), the vision block (the cascade detector), the renderer (it
-caches each world's arrays) and the plug-in blocks (:mod:`matfly_core.sweep.plugins`). A
+caches each world's arrays) and the plug-in blocks (:mod:`matfly_core.plugins`). A
 cached block is used again only for a configuration that agrees on every field the block is
 built from (:data:`BLOCK_INPUTS`: a car colour builds a new scenario, not a new detector); a
 FlightConfig field this module does not know (a field added later) counts as one every block
@@ -53,7 +53,7 @@ _KNOWN_FIELDS = LOOP_ONLY_FIELDS.union(*BLOCK_INPUTS.values())
 
 @dataclass(frozen=True)
 class FlightTask:
-    """One flight of a sweep: ``run_id``, the :class:`~matfly_core.sim.FlightConfig`,
+    """One flight of a sweep: ``run_id``, the :class:`~matfly_core.loop.sim.FlightConfig`,
     ``log_dir`` (the run's folder for ``log.npz`` and ``summary.json``, or None: fly in
     memory), ``sweep`` (a token naming the sweep in the workers' start events) and
     ``blocks`` (the plug-in blocks, kind -> spec text; empty: the book's)."""
@@ -94,10 +94,10 @@ class BlockCache:
             d.popitem(last=False)
 
     def plugin(self, kind: str, text: str, config: Any) -> Any:
-        """The plug-in block ``text`` (a spec of :mod:`~matfly_core.sweep.plugins`) for a
+        """The plug-in block ``text`` (a spec of :mod:`~matfly_core.plugins`) for a
         flight of ``config``: one per spec, or per spec and configuration when its factory
         takes ``config``; imported, built and checked on a miss (ValueError if it fails)."""
-        from .plugins import BlockSpec, takes_config
+        from ..plugins import BlockSpec, takes_config
         if (kind, text) not in self._factories:
             spec = BlockSpec.parse(kind, text)
             factory = spec.load()
@@ -123,7 +123,7 @@ class BlockCache:
         """The ``sim.Blocks`` of a flight of ``config`` with the plug-in blocks ``plugins``
         (kind -> spec text): cached scenario, vision, renderer and plug-ins where they fit,
         the rest built fresh."""
-        from ..sim import Blocks, default_blocks
+        from ..loop.sim import Blocks, default_blocks
         plugins = dict(plugins or {})
         given = {kind: self.plugin(kind, text, config) for kind, text in plugins.items()}
         keys = {name: self.key(name, config) for name in BLOCK_INPUTS if name not in plugins}
@@ -150,8 +150,8 @@ def setup_process() -> None:
         return
     import cv2
 
-    from ..render import tune_malloc
-    from .. import sim  # noqa: F401 - the loop's imports, paid here and not in the first flight
+    from ..rendering.render import tune_malloc
+    from ..loop import sim  # noqa: F401 - the loop's imports, paid here and not in the first flight
     tune_malloc()
     cv2.setNumThreads(1)
     _SET_UP = True
@@ -197,8 +197,8 @@ def error_row(exc: BaseException) -> dict:
 
 
 def _note_blocks(path: Path, summary: dict, blocks: Mapping[str, str]) -> None:
-    from ..flight_outputs import json_default
-    from ..io import atomic_write_text
+    from ..loop.flight_outputs import json_default
+    from ..common.io import atomic_write_text
     summary["blocks"] = dict(blocks)
     atomic_write_text(path, json.dumps(summary, indent=2, default=json_default) + "\n")
 
@@ -221,7 +221,7 @@ def run_flight(task: FlightTask) -> dict:
     w = _worker()
     if w is not None:
         w.log_event(START_TOPIC, {"run_id": task.run_id, "sweep": task.sweep, "worker": str(w.address)})
-    from ..sim import fly, write_flight
+    from ..loop.sim import fly, write_flight
     try:
         blocks = cache().blocks_for(task.config, task.blocks)
         if task.log_dir is not None:

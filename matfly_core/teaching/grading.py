@@ -17,7 +17,7 @@ from pathlib import Path
 
 from nbformat import NotebookNode
 
-from ..io import atomic_write_text, check_output_file
+from ..common.io import atomic_write_text, check_output_file
 from .notebooks import check_cells, execute_notebook, read_notebook, validate_nbgrader_metadata
 
 __all__ = ["Exercise", "GradeReport", "grade_notebook", "grade_path", "format_report", "write_report",

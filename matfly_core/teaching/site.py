@@ -31,7 +31,7 @@ from typing import Callable
 import nbformat
 from nbformat import NotebookNode
 
-from ..io import check_output_dir, staged_dir, write_marker
+from ..common.io import check_output_dir, staged_dir, write_marker
 from .notebooks import chapter_notebooks, execute_notebook_in_subprocess, read_notebook
 from .student import student_notebook
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import nbformat
 from nbformat import NotebookNode
 
-from ..io import check_output_dir, staged_dir
+from ..common.io import check_output_dir, staged_dir
 from .notebooks import chapter_notebooks, check_cells, is_graded, read_notebook, validate_nbgrader_metadata
 
 __all__ = ["student_notebook", "write_student_edition", "StudentChapter"]

@@ -1,0 +1,87 @@
+"""Recordings of a flight in the tools robotics people open: Rerun (``.rrd``) and ROS 2 bags
+(MCAP storage, with a Foxglove layout), each written from the same per-frame stream
+(:mod:`.stream`, one sample a :class:`~matfly_core.loop.flight_log.FrameRecord` of the loop) by a
+writer beside the loop (:mod:`.background`, :mod:`.process`) that :class:`RecordingSink`
+feeds (with the onboard video, :mod:`.video`), and read back into the flight's arrays by
+:func:`read`.
+
+In a flight folder (``sim.write_flight`` with ``FlightConfig.record``, ``fly --record``)::
+
+    flight.rrd              "rerun":  open with ``rerun flight.rrd`` (:mod:`.rerun`)
+    rosbag/                 "rosbag": metadata.yaml + rosbag_0.mcap (:mod:`.rosbag`)
+    foxglove_layout.json              the Foxglove layout for the bag (:mod:`.foxglove`)
+
+The recording libraries are imported only when a recording is asked for.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterable
+
+__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "open_recorders", "read", "RecordingError",
+           "RecordingSink"]
+
+from .background import RecordingError
+from .sink import RecordingSink
+
+#: the recording formats, and the name each one takes in a flight folder
+FILE_NAMES = {"rerun": "flight.rrd", "rosbag": "rosbag"}
+FORMATS = tuple(FILE_NAMES)
+
+
+def check_formats(formats: Any) -> tuple:
+    """``formats`` (a tuple/list of names, or one comma-separated text) as a tuple of
+    unique format names in :data:`FORMATS` order; ValueError naming a bad one and the
+    allowed values."""
+    if formats is None:
+        return ()
+    if isinstance(formats, str):
+        formats = [f.strip() for f in formats.split(",") if f.strip()]
+    try:
+        names = list(formats)
+    except TypeError:
+        raise ValueError(f"record must be a tuple of format names ({', '.join(FORMATS)}), got {formats!r}") from None
+    bad = [f for f in names if not isinstance(f, str) or f not in FILE_NAMES]
+    if bad:
+        raise ValueError(f"unknown recording format {bad[0]!r}; allowed: {', '.join(FORMATS)}")
+    return tuple(f for f in FORMATS if f in names)
+
+
+def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
+    """One recorder a format, writing into ``folder`` (:data:`FILE_NAMES`), each in its
+    own :class:`~.background.BackgroundWriter` thread (the bag: in a process of its own,
+    :mod:`.process`, where one may be started) unless ``background`` is False. ``info``:
+    the flight's :class:`~.stream.FlightInfo`. Close them with :func:`.background.close_all`."""
+    from .background import BackgroundWriter, close_all
+    folder = Path(folder)
+    out: list = []
+    try:
+        for name in check_formats(tuple(formats)):
+            path = folder / FILE_NAMES[name]
+            if name == "rerun":
+                from .rerun import RerunRecorder
+                rec: Any = RerunRecorder(path, info)
+                out.append(BackgroundWriter(rec, name) if background else rec)
+            else:
+                import dataclasses
+
+                from .foxglove import write_layout
+                from .process import writer_for
+                from .rosbag import RosbagRecorder
+                write_layout(folder / "foxglove_layout.json", info)
+                if background:        # rosbags encodes in Python: its own process, off the loop's core
+                    out.append(writer_for(name, RosbagRecorder, (path, dataclasses.replace(info, world=None)), path,
+                                          in_process=True))
+                else:
+                    out.append(RosbagRecorder(path, info))
+    except BaseException:
+        close_all(out)
+        raise
+    return out
+
+
+def read(path: str | Path, images: bool = False) -> dict:
+    """The flight's arrays from a recording (``.rrd`` file, a bag folder or its ``.mcap``,
+    or a flight folder holding one of them): see :func:`.readback.read`."""
+    from .readback import read as _read
+    return _read(path, images=images)

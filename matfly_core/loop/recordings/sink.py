@@ -1,0 +1,73 @@
+"""The loop's sink for every writer of a flight folder: the recordings and the onboard video.
+
+``fly(config, blocks, sinks=[sink])`` hands :class:`RecordingSink` each frame's
+:class:`~matfly_core.loop.flight_log.FrameRecord`; the sink makes it into one
+:class:`~matfly_core.loop.recordings.stream.FrameSample` (:func:`~.stream.sample_from_record`:
+the image copied and JPEG-encoded once for all) and queues it to every writer, each on a
+thread (or process) beside the loop (:mod:`.background`, :mod:`.process`). Closing it closes
+every writer; used as a context manager it closes them however the flight ends, so what they
+wrote stays readable up to the last frame.
+"""
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+from typing import Any, Sequence
+
+from .background import close_all
+from .stream import sample_from_record
+
+__all__ = ["RecordingSink"]
+
+
+class RecordingSink:
+    """Hand every frame to ``writers`` (callables taking a FrameSample, with ``close()``)."""
+
+    def __init__(self, writers: Sequence[Any]) -> None:
+        self.writers = list(writers)
+
+    @classmethod
+    def open(cls, config: Any, blocks: Any, folder: str | Path, video: bool = True) -> "RecordingSink":
+        """The writers of a flight folder ``folder``: the recordings of ``config.record``
+        (:func:`matfly_core.loop.recordings.open_recorders`) and, with ``video``, ``onboard.mp4``
+        (:class:`~.video.OnboardVideo` on a writer thread). ``blocks``: the filled-in
+        ``sim.Blocks``."""
+        from . import open_recorders
+        from .background import BackgroundWriter
+        from .stream import flight_info
+        from .video import OnboardVideo
+        folder = Path(folder)
+        writers = open_recorders(config.record, folder, flight_info(config, blocks)) if config.record else []
+        try:
+            if video:
+                writers.append(BackgroundWriter(OnboardVideo(folder / "onboard.mp4", 1.0 / config.vision_dt),
+                                                "video"))
+        except BaseException:
+            close_all(writers)
+            raise
+        return cls(writers)
+
+    def __call__(self, record: Any) -> None:
+        if self.writers:
+            sample = sample_from_record(record)
+            for w in self.writers:
+                w(sample)
+
+    @property
+    def video_s(self) -> float:
+        """The time spent drawing and encoding the onboard video [s] (known once closed)."""
+        return sum(getattr(w.recorder, "elapsed", 0.0) for w in self.writers if w.name == "video")
+
+    def close(self) -> None:
+        """Close every writer (each one, even when another fails); raise the first failure."""
+        close_all(self.writers)
+
+    def __enter__(self) -> "RecordingSink":
+        return self
+
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
+        if exc_type is None:
+            self.close()
+        else:
+            with contextlib.suppress(Exception):
+                self.close()                    # every recording whole up to its last frame

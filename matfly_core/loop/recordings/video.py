@@ -1,0 +1,36 @@
+"""The onboard video (``onboard.mp4``: the frames with the boxes drawn, H.264) written from
+the per-frame stream, so that it is encoded on a writer thread beside the loop like the
+recordings (:class:`~matfly_core.loop.recordings.background.BackgroundWriter`)."""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+from ...blocks import Observation
+from .stream import FrameSample
+
+__all__ = ["OnboardVideo"]
+
+
+class OnboardVideo:
+    """``onboard.mp4`` at ``path``, ``fps`` [1/s] the vision rate: each frame drawn by
+    :func:`matfly_core.loop.flight_outputs.draw_overlay` (true box, estimate, distance vector,
+    time and source) and encoded with imageio's ffmpeg (libx264, yuv420p). ``elapsed``:
+    the time spent drawing and encoding [s]."""
+
+    def __init__(self, path: str | Path, fps: float) -> None:
+        import imageio.v2 as imageio
+        self.path = Path(path)
+        self.writer = imageio.get_writer(self.path, fps=fps, codec="libx264", pixelformat="yuv420p",
+                                         macro_block_size=2, quality=7, ffmpeg_log_level="error")
+        self.elapsed = 0.0
+
+    def __call__(self, s: FrameSample) -> None:
+        from ..flight_outputs import draw_overlay
+        t0 = time.perf_counter()
+        obs = Observation(s.box_estimate, s.source)
+        self.writer.append_data(draw_overlay(s.image, obs, s.box_truth, s.t))
+        self.elapsed += time.perf_counter() - t0
+
+    def close(self) -> None:
+        self.writer.close()

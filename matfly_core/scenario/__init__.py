@@ -1,0 +1,2 @@
+"""The scenario and its world: the scene's meshes, the car and its bodies, the named scenarios.
+"""

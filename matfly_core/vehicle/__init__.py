@@ -1,0 +1,2 @@
+"""The vehicle: the quad-rotor model and the stepping core that advances it with its controller.
+"""

@@ -1,0 +1,35 @@
+"""Real footage: readers of real material and the scoring of detector and tracker blocks on it.
+
+- :mod:`.sources`: crops (one car or none), photos with YOLO / VOC boxes
+- :mod:`.clip_truth`: a fixed-camera clip's moving cars from a background model, a contact sheet
+- :mod:`.scoring`: found, boxes off any car, car-free frames with a box, per car size
+- :mod:`.detectors`: detector blocks by name (``default``, ``paper``, ``cascade:FILE``, ``module:Class``)
+- :mod:`.tracking`: a tracker started on each car entering a clip, scored until it leaves
+- :mod:`.cli`: ``python -m matfly_core score-real``
+"""
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: public name -> the submodule that defines it (imported on first use, so that the command
+#: line's ``import matfly_core.vision.realdata.cli`` stays light)
+_WHERE = {
+    "Sample": "sources", "CROP_CAR_WIDTH_PX": "sources", "FRAME_SIZE": "sources", "place_crop": "sources",
+    "read_crops": "sources", "read_labelled_images": "sources", "scale_samples": "sources",
+    "SIZE_BINS": "scoring", "SourceTally": "scoring", "score_samples": "scoring", "format_table": "scoring",
+    "moving_boxes": "clip_truth", "contact_sheet": "clip_truth",
+    "detector_by_spec": "detectors", "tracker_by_name": "tracking", "score_tracking": "tracking",
+    "score_real": "cli",
+}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    """Import the submodule of ``name`` on first use (PEP 562)."""
+    if name not in _WHERE:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
+    globals()[name] = value
+    return value

@@ -1,0 +1,91 @@
+"""Detector blocks by name, for scoring on real material (``score-real --detector``).
+
+=====================  ===============================================================
+``default``            the book's default detector (:func:`matfly_core.detect.default_detector`):
+                       one box per frame, the target selector's first-frame box
+``default-boxes``      its cascade's grouped boxes, every one (no fusion, no refinement):
+                       for frames with many cars
+``paper``              the same detector on the cascade trained on the paper's clean set
+                       (``data/cascades/car_following_paper_400x300.xml``)
+``paper-boxes``        that cascade's grouped boxes, every one
+``default:FILE``       the default detector's pipeline (blur, cascade, strongest box,
+                       GrabCut) on another cascade XML: a retrained cascade compared
+                       as the default is (``default-boxes:FILE``: its grouped boxes)
+``cascade:FILE``       any OpenCV cascade XML run by ``cv2.CascadeClassifier`` with
+                       OpenCV's own defaults (scale 1.1, 3 neighbours, 16 px smallest),
+                       every box (``--cascade FILE`` is the same)
+``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
+                       sweep's plug-ins (:mod:`matfly_core.plugins`)
+=====================  ===============================================================
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
+
+#: the cascade trained on the paper's clean set (package data)
+PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
+#: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes")
+
+
+class GroupedBoxes:
+    """Every grouped box of a :class:`~matfly_core.detect.default.DefaultDetector`'s
+    cascade (``detect_scored``), before the fusion to one box and its refinement."""
+
+    def __init__(self, detector: Any, name: str) -> None:
+        self.detector, self.name = detector, name
+
+    def reset(self) -> None:
+        self.detector.reset()
+
+    def detect(self, rgb: np.ndarray) -> list:
+        return self.detector.detect_scored(rgb)[0]
+
+
+def detector_label(spec: str) -> str:
+    """The name a detector is reported under: the spec, with a cascade file by its name."""
+    spec = spec.strip()
+    for head in ("cascade:", "default:", "default-boxes:"):
+        if spec.startswith(head):
+            return head + Path(spec[len(head):]).name
+    return spec
+
+
+def detector_by_spec(spec: str) -> Any:
+    """The detector block of ``spec`` (see the module doc); ValueError naming what is wrong."""
+    from ...detect.default import default_detector
+    from ...common.resources import data_file
+    spec = spec.strip()
+    if spec in ("default", "default-boxes"):
+        d = default_detector()
+        return d if spec == "default" else GroupedBoxes(d, spec)
+    if spec in ("paper", "paper-boxes"):
+        d = default_detector(path=data_file(PAPER_DETECTOR_FILE))
+        d.name = "paper"
+        return d if spec == "paper" else GroupedBoxes(d, spec)
+    for head in ("default:", "default-boxes:"):
+        if spec.startswith(head):
+            d = default_detector(path=Path(spec[len(head):]))
+            return d if head == "default:" else GroupedBoxes(d, detector_label(spec))
+    if spec.startswith("cascade:"):
+        from ...detect.detector import Cv2CascadeDetector
+        path = Path(spec[len("cascade:"):])
+        if not path.is_file():
+            raise ValueError(f"cascade file {str(path)!r} does not exist")
+        try:
+            return Cv2CascadeDetector(path, scale_factor=1.1, min_neighbors=3, min_size=(16, 16),
+                                      name=detector_label(spec))
+        except Exception as exc:  # noqa: BLE001 - cv2 refuses a file that is not a cascade
+            raise ValueError(f"cascade file {str(path)!r} is not an OpenCV cascade XML: {exc}") from None
+    if ":" in spec:
+        from ...plugins import BlockSpec
+        parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
+        return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
+    raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, default:FILE, "
+                     "default-boxes:FILE, cascade:FILE, "
+                     "or a detector block of your own as module:Class[(key=value,...)]")
