@@ -30,8 +30,8 @@ its name is its module's, so the package does not hand it out.)
 """
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from ..common.lazy import lazy_face
+
 
 #: public name -> the submodule that defines it
 _WHERE = {
@@ -48,14 +48,4 @@ _WHERE = {
 __all__ = sorted(_WHERE)
 
 
-def __getattr__(name: str) -> Any:
-    """Import the submodule of ``name`` on first use (PEP 562)."""
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_face(__name__, _WHERE, globals())

@@ -9,8 +9,8 @@
 """
 from __future__ import annotations
 
-import importlib
-from typing import Any
+from ...common.lazy import lazy_face
+
 
 #: public name -> the submodule that defines it (imported on first use, so that the command
 #: line's ``import matfly_core.vision.realdata.cli`` stays light)
@@ -26,10 +26,4 @@ _WHERE = {
 __all__ = sorted(_WHERE)
 
 
-def __getattr__(name: str) -> Any:
-    """Import the submodule of ``name`` on first use (PEP 562)."""
-    if name not in _WHERE:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(f".{_WHERE[name]}", __name__), name)
-    globals()[name] = value
-    return value
+__getattr__, __dir__ = lazy_face(__name__, _WHERE, globals())
