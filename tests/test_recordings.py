@@ -449,7 +449,13 @@ def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkey
     def full_disk(self, sample):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(rerun_recorder.RerunRecorder, "__call__", full_disk)     # its thread, this process
+    from matfly_core.loop.recordings import process
+    writer_for = process.writer_for
+    # the rerun writer on a thread of this process, so that the patched recorder is the one
+    # that runs (a writer process failing the same way: test_a_writer_process_that_fails...)
+    monkeypatch.setattr(process, "writer_for", lambda name, make, args, path, in_process:
+                        writer_for(name, make, args, path, in_process and name != "rerun"))
+    monkeypatch.setattr(rerun_recorder.RerunRecorder, "__call__", full_disk)
     assert cli.main(args[:-1] + [str(tmp_path / "h")]) == 1
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and err.startswith("error: the rerun recording") and "No space left" in err

@@ -27,7 +27,8 @@ from ..vehicle.drone import body_pose
 from .flight_log import LoopLog
 
 __all__ = ["FlightResult", "summarise", "json_default", "draw_overlay",
-           "plot_trajectory", "save_replay", "write_files"]
+           "plot_trajectory", "save_replay", "write_files", "ReplayScene", "replay_scene",
+           "draw_replay"]
 
 @dataclass
 class FlightResult:
@@ -192,10 +193,30 @@ def plot_trajectory(result: FlightResult, path: Path) -> Path:
     return path
 
 
-def save_replay(result: FlightResult, path: Path, rate: float = 10.0) -> Path:
-    """MeshCat static replay: the world, the drone with its camera frustum, the cars,
-    the car and drone paths, all animated at ``rate`` [Hz]."""
-    from ..rendering.viewer import Viewer
+@dataclass(frozen=True)
+class ReplayScene:
+    """What the MeshCat replay draws, taken from a flight: ``world`` (the scene at t = 0),
+    ``times`` [s] of the animation at ``rate`` [Hz], ``drone_poses`` (n, 4, 4) world-from-body
+    at those times, ``car_poses`` (name -> (n, 4, 4)), ``camera`` (the camera placed on the
+    drone at the first pose), ``paths`` (name -> ((m, 3) points [m], RGB 0-255)), the view
+    (``eye``, ``target`` [m]) and the page's ``title``. Plain data: it pickles, so the page
+    can be written in another process."""
+
+    world: Any
+    times: np.ndarray
+    rate: float
+    drone_poses: np.ndarray
+    car_poses: dict
+    camera: Any
+    paths: dict
+    eye: np.ndarray
+    target: np.ndarray
+    title: str
+
+
+def replay_scene(result: FlightResult, rate: float = 10.0) -> ReplayScene:
+    """The :class:`ReplayScene` of ``result``: its drone states interpolated at ``rate`` [Hz],
+    the scenario's car poses at the same times, the paths flown."""
     log, b = result.log, result.blocks
     sc = b.scenario
     t = log["t"]
@@ -203,39 +224,60 @@ def save_replay(result: FlightResult, path: Path, rate: float = 10.0) -> Path:
     times = np.arange(0.0, t_end + 1e-9, 1.0 / rate)
     if len(times) < 2:
         times = np.array([0.0, max(t_end, 0.05)])
-    world = sc.world_at(0.0)
-    v = Viewer(live=False)
-    v.show_world(world)
     S = log["drone_state"]
     Sd = np.column_stack([np.interp(times, t, S[:, i]) for i in range(12)])
     poses = np.stack([body_pose(row) for row in Sd])
-    v.add_drone(pose=poses[0])
-    v.add_frustum(b.mount.place(b.camera, poses[0]), attach_to="drone", length=6.0)
+    paths = {}
     for j, n in enumerate(log["car_names"]):
         P = log["cars_position"][:, j] + np.array([0, 0, 0.15])
-        v.add_path(f"path_{n}", P, color=(40, 90, 230) if n == result.summary["followed_car"] else (200, 180, 20))
-    v.add_path("path_drone", S[:, 0:3], color=(230, 40, 40))
-    anim = {"drone": poses}
-    for n in log["car_names"]:
-        anim[str(n)] = np.stack([sc.car_pose(str(n), float(tt)) for tt in times])
-    v.animate(times, anim, fps=rate, repetitions=100)
+        paths[f"path_{n}"] = (P, (40, 90, 230) if n == result.summary["followed_car"] else (200, 180, 20))
+    paths["path_drone"] = (np.asarray(S[:, 0:3]), (230, 40, 40))
+    cars = {str(n): np.stack([sc.car_pose(str(n), float(tt)) for tt in times]) for n in log["car_names"]}
     p0 = S[0, 0:3]
-    v.set_view(p0 + np.array([-12.0, -14.0, 9.0]), p0 + np.array([12.0, 0.0, 0.0]))
-    v.save_html(path, title=f"matfly flight: {result.config.scenario} ({result.config.vision})")
+    return ReplayScene(world=sc.world_at(0.0), times=times, rate=float(rate), drone_poses=poses, car_poses=cars,
+                       camera=b.mount.place(b.camera, poses[0]), paths=paths,
+                       eye=p0 + np.array([-12.0, -14.0, 9.0]), target=p0 + np.array([12.0, 0.0, 0.0]),
+                       title=f"matfly flight: {result.config.scenario} ({result.config.vision})")
+
+
+def draw_replay(scene: ReplayScene, path: Path) -> Path:
+    """Write ``scene`` as a MeshCat page that needs no server: the world, the drone with its
+    camera frustum, the cars, the paths, all animated at the scene's rate."""
+    from ..rendering.viewer import Viewer
+    v = Viewer(live=False)
+    v.show_world(scene.world)
+    v.add_drone(pose=scene.drone_poses[0])
+    v.add_frustum(scene.camera, attach_to="drone", length=6.0)
+    for name, (points, colour) in scene.paths.items():
+        v.add_path(name, points, color=colour)
+    v.animate(scene.times, {"drone": scene.drone_poses, **scene.car_poses}, fps=scene.rate, repetitions=100)
+    v.set_view(scene.eye, scene.target)
+    v.save_html(path, title=scene.title)
     return path
 
 
+def save_replay(result: FlightResult, path: Path, rate: float = 10.0) -> Path:
+    """MeshCat static replay: the world, the drone with its camera frustum, the cars,
+    the car and drone paths, all animated at ``rate`` [Hz]."""
+    return draw_replay(replay_scene(result, rate), path)
+
+
 def write_files(result: FlightResult, folder: Path, video_s: float = 0.0, plot: bool = True,
-                replay: bool = True) -> None:
+                replay: bool = True, drawn: Any = None) -> None:
     """Write ``log.npz``, (``trajectory.png``, ``replay.html``) and ``summary.json`` of
     ``result`` into ``folder``; the summary gains ``output_s`` (``video_s``: the video's
-    time [s], and the files') and ``files`` (every file of the folder)."""
+    time [s], and the files') and ``files`` (every file of the folder). ``drawn``: an
+    :class:`~matfly_core.loop.after_flight.AfterFlightFiles` already drawing the plot and the
+    replay in its own process (``plot`` and ``replay`` are then its own), waited for here."""
     t0 = time.perf_counter()
     np.savez_compressed(folder / "log.npz", **result.log)
-    if plot:
-        plot_trajectory(result, folder / "trajectory.png")
-    if replay:
-        save_replay(result, folder / "replay.html")
+    if drawn is not None:
+        drawn.wait()
+    else:
+        if plot:
+            plot_trajectory(result, folder / "trajectory.png")
+        if replay:
+            save_replay(result, folder / "replay.html")
     result.summary["output_s"] = {"video": video_s, "files": time.perf_counter() - t0}
     result.summary["files"] = sorted(p.name for p in folder.iterdir()) + ["summary.json"]
     (folder / "summary.json").write_text(json.dumps(result.summary, indent=2, default=json_default) + "\n",

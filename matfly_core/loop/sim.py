@@ -456,16 +456,20 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     without recordings nothing is left."""
     from ..common.io import check_output_dir
     from ..common.limits import check_frames_fit
+    from .after_flight import AfterFlightFiles
     from .recordings import RecordingSink
     out = check_output_dir(out, "fly", force=force, what="flight folder",
                            inputs=(config.detector, config.car_model))
     check_frames_fit(config.width, config.height)
     b = default_blocks(config, blocks)              # all bad input fails here
     with staged_dir(out, "fly", force=force) as tmp:
+        drawn = AfterFlightFiles.start(tmp, plot=plot, replay=replay)     # warms up while the drone flies
         try:
             with RecordingSink.open(config, b, tmp, video=video) as sink:
                 res = fly(config, b, sinks=[sink], progress=progress)
+                drawn.submit(res)                   # drawn while the recordings close
         except BaseException:
+            drawn.cancel()
             if config.record:                       # the recordings stay, whole up to the last frame
                 write_marker(tmp, "fly")
                 replace_dir(tmp, out)
@@ -473,5 +477,9 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
         cpu = {w.name: w.cpu_s for w in sink.writers if w.name != "video"}    # each writer's CPU [s]
         if cpu:
             res.summary["recordings_cpu_s"] = cpu
-        write_files(res, tmp, video_s=sink.video_s, plot=plot, replay=replay)
+        try:
+            write_files(res, tmp, video_s=sink.video_s, drawn=drawn)
+        except BaseException:
+            drawn.cancel()
+            raise
     return res

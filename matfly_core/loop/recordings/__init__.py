@@ -49,10 +49,11 @@ def check_formats(formats: Any) -> tuple:
 
 def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
     """One recorder a format, writing into ``folder`` (:data:`FILE_NAMES`), each in its
-    own :class:`~.background.BackgroundWriter` thread (the bag: in a process of its own,
-    :mod:`.process`, where one may be started) unless ``background`` is False. ``info``:
+    own process (:mod:`.process`; a :class:`~.background.BackgroundWriter` thread where no
+    process may be started) unless ``background`` is False. ``info``:
     the flight's :class:`~.stream.FlightInfo`. Close them with :func:`.background.close_all`."""
-    from .background import BackgroundWriter, close_all
+    from .background import close_all
+    from .process import writer_for
     folder = Path(folder)
     out: list = []
     try:
@@ -60,20 +61,16 @@ def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, backgr
             path = folder / FILE_NAMES[name]
             if name == "rerun":
                 from .rerun import RerunRecorder
-                rec: Any = RerunRecorder(path, info)
-                out.append(BackgroundWriter(rec, name) if background else rec)
+                make, what = RerunRecorder, info
             else:
                 import dataclasses
 
                 from .foxglove import write_layout
-                from .process import writer_for
                 from .rosbag import RosbagRecorder
                 write_layout(folder / "foxglove_layout.json", info)
-                if background:        # rosbags encodes in Python: its own process, off the loop's core
-                    out.append(writer_for(name, RosbagRecorder, (path, dataclasses.replace(info, world=None)), path,
-                                          in_process=True))
-                else:
-                    out.append(RosbagRecorder(path, info))
+                make, what = RosbagRecorder, dataclasses.replace(info, world=None)  # type: ignore[assignment]  # no meshes in a bag
+            # both encode their messages in Python: each in a process of its own, off the loop's core
+            out.append(writer_for(name, make, (path, what), path, in_process=True) if background else make(path, what))
     except BaseException:
         close_all(out)
         raise

@@ -20,11 +20,32 @@ import signal
 from typing import Any, Callable
 
 from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError
-from .stream import FrameSample
+from .stream import JPEG_QUALITY, FrameSample
 
 __all__ = ["ProcessWriter", "writer_for"]
 
-_FIELDS = tuple(f.name for f in dataclasses.fields(FrameSample) if not f.name.startswith("_"))
+_FIELDS = tuple(f.name for f in dataclasses.fields(FrameSample) if not f.name.startswith("_") and f.name != "image")
+
+
+def _rebuilt(fields: dict, jpeg: bytes) -> FrameSample:
+    """The child's FrameSample: every field, the image as its JPEG bytes only (what the
+    recordings write; ``image`` is None)."""
+    sample = FrameSample(image=None, **fields)
+    sample._jpeg[JPEG_QUALITY] = jpeg
+    return sample
+
+
+class _Shipped:
+    """A FrameSample on its way to a child: pickled (by the queue's feeder thread, beside the
+    loop) as its fields and its JPEG bytes, encoded there once for every writer (OpenCV's
+    encoder releases the interpreter lock), so the raw image never crosses the pipe."""
+
+    def __init__(self, sample: FrameSample) -> None:
+        self.sample = sample
+
+    def __reduce__(self) -> tuple:
+        s = self.sample
+        return _rebuilt, ({f: getattr(s, f) for f in _FIELDS}, s.jpeg())
 
 
 def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) -> None:
@@ -49,7 +70,7 @@ def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) 
             break
         if error is None:
             try:
-                recorder(FrameSample(**item))
+                recorder(item)
             except BaseException as exc:  # noqa: BLE001 - reported to the loop, which stops
                 error = exc
                 report.send(("error", type(exc).__name__, str(exc)))
@@ -102,7 +123,7 @@ class ProcessWriter:
         if not self._proc.is_alive():
             self.error = ("ProcessError", f"the writer's process ended (exit code {self._proc.exitcode})")
             self._raise()
-        self._samples.put({f: getattr(sample, f) for f in _FIELDS})
+        self._samples.put(_Shipped(sample))
 
     def close(self) -> None:
         """Write what is queued, close the recording, wait for the child."""

@@ -9,20 +9,26 @@ from pathlib import Path
 from ...blocks import Observation
 from .stream import FrameSample
 
-__all__ = ["OnboardVideo"]
+__all__ = ["OnboardVideo", "X264_OPTIONS"]
+
+#: ffmpeg's options for the onboard video: x264's default quality, its superfast preset, one thread
+X264_OPTIONS = ("-preset", "superfast", "-crf", "23", "-threads", "1")
 
 
 class OnboardVideo:
     """``onboard.mp4`` at ``path``, ``fps`` [1/s] the vision rate: each frame drawn by
     :func:`matfly_core.loop.flight_outputs.draw_overlay` (true box, estimate, distance vector,
-    time and source) and encoded with imageio's ffmpeg (libx264, yuv420p). ``elapsed``:
-    the time spent drawing and encoding [s]."""
+    time and source) and encoded with imageio's ffmpeg (libx264, yuv420p) at x264's default
+    quality (CRF 23) with its "superfast" preset on one thread: a third of the CPU time of
+    the default "medium" preset for files about 40 % larger, so that the encoder keeps
+    beside the loop on a 2-core machine. ``elapsed``: the time spent drawing and encoding [s]."""
 
     def __init__(self, path: str | Path, fps: float) -> None:
         import imageio.v2 as imageio
         self.path = Path(path)
         self.writer = imageio.get_writer(self.path, fps=fps, codec="libx264", pixelformat="yuv420p",
-                                         macro_block_size=2, quality=7, ffmpeg_log_level="error")
+                                         macro_block_size=2, quality=None, ffmpeg_log_level="error",
+                                         output_params=list(X264_OPTIONS))
         self.elapsed = 0.0
 
     def __call__(self, s: FrameSample) -> None:

@@ -1,0 +1,137 @@
+"""The files drawn from a whole flight (``trajectory.png``, ``replay.html``), in a process of
+their own started when the flight starts.
+
+Both need the finished log, so they cannot be written while the drone flies; what they cost
+is mostly Python (matplotlib draws the figure, MeshCat packs the meshes), which on one
+interpreter would take turns with everything else. :class:`AfterFlightFiles` starts a child
+(``spawn``: a fresh interpreter) as the flight begins: it imports matplotlib and the viewer
+on another core while the loop flies, then draws both files from the log it is handed at the
+end, while the parent closes the recordings and writes ``log.npz``. Inside a daemonic process
+(a Dask worker), where no child may be started, the same functions run in this process.
+
+A drawing that fails raises :class:`AfterFlightError`, one line naming the file and the error.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+from pathlib import Path
+from typing import Any
+
+__all__ = ["AfterFlightFiles", "AfterFlightError", "PLOT_FILE", "REPLAY_FILE"]
+
+PLOT_FILE = "trajectory.png"
+REPLAY_FILE = "replay.html"
+
+
+class AfterFlightError(OSError):
+    """A file drawn after the flight failed (an OSError: the command line prints one line)."""
+
+
+def _draw(folder: Path, result: Any, scene: Any) -> None:
+    """Write the plot (``result`` not None) and the replay (``scene`` not None) into ``folder``."""
+    from .flight_outputs import draw_replay, plot_trajectory
+    if result is not None:
+        _named(PLOT_FILE, plot_trajectory, result, folder / PLOT_FILE)
+    if scene is not None:
+        _named(REPLAY_FILE, draw_replay, scene, folder / REPLAY_FILE)
+
+
+def _named(name: str, draw: Any, *args: Any) -> None:
+    try:
+        draw(*args)
+    except Exception as exc:
+        raise AfterFlightError(f"{name} could not be drawn: {type(exc).__name__}: {' '.join(str(exc).split())}") \
+            from exc
+
+
+def _child(folder: str, jobs: Any, parent: int) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)       # the parent stops it
+    import matplotlib.figure  # noqa: F401  - warm while the drone flies
+    from . import flight_outputs  # noqa: F401
+    from ..rendering import viewer  # noqa: F401
+    while not jobs.poll(1.0):
+        if os.getppid() != parent:                      # the flight's process is gone
+            return
+    try:
+        job = jobs.recv()
+    except EOFError:
+        return
+    if job is None:
+        return
+    try:
+        _draw(Path(folder), *job)
+        jobs.send(("ok", ""))
+    except AfterFlightError as exc:
+        jobs.send(("error", str(exc)))
+    except BaseException as exc:  # noqa: BLE001 - reported to the parent
+        jobs.send(("error", f"{type(exc).__name__}: {exc}"))
+
+
+class AfterFlightFiles:
+    """Draw ``trajectory.png`` (``plot``) and ``replay.html`` (``replay``) of a flight into
+    ``folder``: :meth:`start` as the flight starts, :meth:`submit` its result when it ends,
+    :meth:`wait` for the files; :meth:`cancel` when the flight failed."""
+
+    def __init__(self, folder: str | Path, plot: bool, replay: bool, in_process: bool = True) -> None:
+        self.folder, self.plot, self.replay = Path(folder), bool(plot), bool(replay)
+        self._proc = self._pipe = None
+        self._job: tuple | None = None
+        if (self.plot or self.replay) and in_process and not multiprocessing.current_process().daemon:
+            ctx = multiprocessing.get_context("spawn")
+            self._pipe, child_end = ctx.Pipe(duplex=True)
+            self._proc = ctx.Process(target=_child, args=(str(self.folder), child_end, os.getpid()),
+                                     name="matfly-after-flight", daemon=True)
+            self._proc.start()
+            child_end.close()
+
+    @classmethod
+    def start(cls, folder: str | Path, plot: bool = True, replay: bool = True) -> "AfterFlightFiles":
+        """Start the drawing process for ``folder`` (none when neither file is asked for)."""
+        return cls(folder, plot, replay)
+
+    def submit(self, result: Any) -> None:
+        """Hand the finished flight ``result`` (a FlightResult) to the drawing: the log,
+        config and summary for the plot, the :class:`~.flight_outputs.ReplayScene` for the
+        replay (taken here, where the scenario is)."""
+        from .flight_outputs import FlightResult, replay_scene
+        plot = FlightResult(result.config, result.log, dict(result.summary), None) if self.plot else None
+        scene = replay_scene(result) if self.replay else None
+        self._job = (plot, scene)
+        if self._proc is not None:
+            self._pipe.send(self._job)
+
+    def wait(self) -> None:
+        """Wait until both files are written; AfterFlightError naming the one that failed."""
+        if self._job is None:
+            if self.plot or self.replay:
+                raise RuntimeError("AfterFlightFiles.wait() before submit()")
+            return
+        if self._proc is None:
+            _draw(self.folder, *self._job)
+            return
+        try:
+            status, text = self._pipe.recv()
+        except EOFError:
+            status, text = "error", f"the drawing process ended (exit code {self._proc.exitcode})"
+        finally:
+            self._proc.join()
+            self._pipe.close()
+            self._proc = None
+        if status != "ok":
+            raise AfterFlightError(text)
+
+    def cancel(self) -> None:
+        """Stop the drawing process without drawing (the flight failed)."""
+        if self._proc is not None:
+            try:
+                self._pipe.send(None)
+            except OSError:
+                pass
+            self._proc.join(timeout=5.0)
+            if self._proc.is_alive():
+                self._proc.kill()
+                self._proc.join()
+            self._pipe.close()
+            self._proc = None
