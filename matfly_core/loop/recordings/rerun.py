@@ -21,8 +21,9 @@ Entities (world Z up; timelines ``flight_time`` [s] and ``frame``)::
     /plots/selector_source           0 none, 1 detector, 2 tracker, 3 truth
     /vision/selector                 the selector's decision as a text log
 
-Rerun's own threads batch and write the file; this recorder runs in a
-:class:`~matfly_core.loop.recordings.background.BackgroundWriter` beside the loop.
+The recording carries its layout (:func:`flight_blueprint`): the viewer opens on the 3D
+world, the onboard image and four plots. Rerun's own threads batch and write the file; this
+recorder runs in a process of its own beside the loop (:mod:`.process`).
 """
 from __future__ import annotations
 
@@ -37,7 +38,7 @@ from .poses import quat_from_matrix
 from ..flight_outputs import json_default
 from .stream import FlightInfo, FrameSample, info_json
 
-__all__ = ["RerunRecorder", "SOURCE_CODES", "TIMELINE", "APPLICATION_ID"]
+__all__ = ["RerunRecorder", "SOURCE_CODES", "TIMELINE", "APPLICATION_ID", "flight_blueprint"]
 
 #: the numeric code of each selector source on /plots/selector_source
 SOURCE_CODES = {"none": 0, "detector": 1, "tracker": 2, "truth": 3}
@@ -51,6 +52,29 @@ SERIES = {"/plots/image_error_px": ("e_u", "e_v"), "/plots/reference_position_m"
           "/plots/drone_velocity_m_s": ("vx", "vy", "vz"), "/plots/drone_attitude_rad": ("phi", "theta", "psi"),
           "/plots/drone_rates_rad_s": ("p", "q", "r"),
           "/plots/rotor_speeds_rad_s": ("rotor 1", "rotor 2", "rotor 3", "rotor 4")}
+
+
+def flight_blueprint(start: Any = (0.0, 0.0, 0.0)) -> Any:
+    """The layout the viewer opens the flight with: the 3D world beside the onboard image
+    (with its boxes), and under them the stand-off, the image errors, the rotor speeds and
+    the selector's source over the flight's time. The 3D eye starts behind and above the
+    drone's ``start`` position [m] (as the MeshCat replay's) and follows the drone."""
+    import rerun.blueprint as rrb
+    p0 = np.asarray(start, float)
+    eye = rrb.archetypes.EyeControls3D(position=p0 + np.array([-12.0, -14.0, 9.0]),
+                                       look_target=p0 + np.array([12.0, 0.0, 0.0]), eye_up=(0.0, 0.0, 1.0),
+                                       tracking_entity="/world/drone")
+    return rrb.Blueprint(
+        rrb.Vertical(
+            rrb.Horizontal(rrb.Spatial3DView(origin="/world", name="world", eye_controls=eye),
+                           rrb.Spatial2DView(origin="/world/drone/camera/image", name="onboard camera"),
+                           column_shares=[3, 2]),
+            rrb.Horizontal(rrb.TimeSeriesView(origin="/plots/standoff_m", name="stand-off (m)"),
+                           rrb.TimeSeriesView(origin="/plots/image_error_px", name="image error (px)"),
+                           rrb.TimeSeriesView(origin="/plots/rotor_speeds_rad_s", name="rotor speeds (rad/s)"),
+                           rrb.TimeSeriesView(origin="/plots/selector_source", name="selector source")),
+            row_shares=[3, 2]),
+        collapse_panels=True)
 
 
 def _transform(rr: Any, T: np.ndarray) -> Any:
@@ -110,6 +134,8 @@ class RerunRecorder:
             rec.log(entity, rr.SeriesLines(names=list(names)), static=True)
 
     def __call__(self, s: FrameSample) -> None:
+        if self.frames == 0:
+            self.rec.send_blueprint(flight_blueprint(s.drone_state[:3]), make_active=True, make_default=True)
         self.pending.append(s)
         self.paths["drone"].append(s.drone_state[:3])
         for n, P in zip(self.info.car_names, s.car_poses):
