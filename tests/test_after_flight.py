@@ -50,3 +50,22 @@ def test_nothing_asked_starts_no_process(tmp_path):
     assert drawn._proc is None
     drawn.wait()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_script_without_the_main_guard_writes_its_flight(tmp_path):
+    """A student's script calling write_flight at its top level (no ``if __name__ ==
+    "__main__":``) with every writer process on: the children do not run it again
+    (multiprocessing's own check would stop it with a RuntimeError)."""
+    import os
+    import subprocess
+    import sys
+    script = tmp_path / "my_flight.py"
+    script.write_text("from matfly_core.loop.sim import FlightConfig, write_flight\n"
+                      "cfg = FlightConfig(vision='ground_truth', duration=0.5, record=('rerun', 'rosbag'))\n"
+                      f"write_flight(cfg, {str(tmp_path / 'out')!r}, video=False)\n"
+                      "print('flown once')\n", encoding="utf-8")
+    r = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, cwd=tmp_path,
+                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.count("flown once") == 1
+    assert {"trajectory.png", "replay.html", "flight.rrd", "rosbag", "log.npz"} <= {p.name for p in (tmp_path / "out").iterdir()}

@@ -4,7 +4,7 @@ their own started when the flight starts.
 Both need the finished log, so they cannot be written while the drone flies; what they cost
 is mostly Python (matplotlib draws the figure, MeshCat packs the meshes), which on one
 interpreter would take turns with everything else. :class:`AfterFlightFiles` starts a child
-(``spawn``: a fresh interpreter) as the flight begins: it imports matplotlib and the viewer
+(forked before the flight's threads start, :mod:`matfly_core.common.spawned`) as the flight begins: it imports matplotlib and the viewer
 on another core while the loop flies, then draws both files from the log it is handed at the
 end, while the parent closes the recordings and writes ``log.npz``. Inside a daemonic process
 (a Dask worker), where no child may be started, the same functions run in this process.
@@ -18,6 +18,8 @@ import os
 import signal
 from pathlib import Path
 from typing import Any
+
+from ..common.spawned import CONTEXT, start_child
 
 __all__ = ["AfterFlightFiles", "AfterFlightError", "PLOT_FILE", "REPLAY_FILE"]
 
@@ -47,7 +49,8 @@ def _named(name: str, draw: Any, *args: Any) -> None:
 
 
 def _child(folder: str, jobs: Any, parent: int) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)       # the parent stops it
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)       # the parent stops it
     import matplotlib.figure  # noqa: F401  - warm while the drone flies
     from . import flight_outputs  # noqa: F401
     from ..rendering import viewer  # noqa: F401
@@ -79,11 +82,8 @@ class AfterFlightFiles:
         self._proc = self._pipe = None
         self._job: tuple | None = None
         if (self.plot or self.replay) and in_process and not multiprocessing.current_process().daemon:
-            ctx = multiprocessing.get_context("spawn")
-            self._pipe, child_end = ctx.Pipe(duplex=True)
-            self._proc = ctx.Process(target=_child, args=(str(self.folder), child_end, os.getpid()),
-                                     name="matfly-after-flight", daemon=True)
-            self._proc.start()
+            self._pipe, child_end = CONTEXT.Pipe(duplex=True)
+            self._proc = start_child(_child, (str(self.folder), child_end, os.getpid()), "matfly-after-flight")
             child_end.close()
 
     @classmethod

@@ -6,8 +6,8 @@ own and runs on another core. Same interface and failure rules as
 (bounded), ``close()`` writes the rest and closes the recording, a failure stops the flight
 with :class:`~matfly_core.loop.recordings.background.RecordingError` naming the writer.
 
-The child is started with ``spawn`` (a fresh interpreter: no lock of the loop's threads is
-inherited), ignores Ctrl-C (the loop stops it, so that it closes its file) and stops by itself
+The child is forked before the flight's threads start (spawned where the platform does not
+fork; the caller's script is never run again there: :mod:`matfly_core.common.spawned`), ignores Ctrl-C (the loop stops it, so that it closes its file) and stops by itself
 when the loop's process is gone. Inside a daemonic process (a Dask worker) no child can be
 started: :func:`writer_for` then gives a thread.
 """
@@ -19,6 +19,7 @@ import os
 import signal
 from typing import Any, Callable
 
+from ...common.spawned import CONTEXT, start_child
 from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError
 from .stream import JPEG_QUALITY, FrameSample
 
@@ -52,6 +53,7 @@ def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) 
     import queue
     import time
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)
     c0 = time.process_time()
     error = None
     try:
@@ -87,16 +89,13 @@ class ProcessWriter:
     process; ``name`` names it in errors; ``path`` is the recording's path."""
 
     def __init__(self, make: Callable, args: tuple, name: str, path: Any = None, maxsize: int = QUEUE_FRAMES) -> None:
-        ctx = multiprocessing.get_context("spawn")
         self.name, self.path = name, path
-        self._samples = ctx.Queue(maxsize=maxsize)
-        self._report, child_end = ctx.Pipe(duplex=False)
+        self._samples = CONTEXT.Queue(maxsize=maxsize)
+        self._report, child_end = CONTEXT.Pipe(duplex=False)
         self.error: tuple | None = None
         self.cpu_s = 0.0
         self._closed = False
-        self._proc = ctx.Process(target=_child, args=(make, args, self._samples, child_end, os.getpid()),
-                                 name=f"matfly-{name}-writer", daemon=True)
-        self._proc.start()
+        self._proc = start_child(_child, (make, args, self._samples, child_end, os.getpid()), f"matfly-{name}-writer")
         child_end.close()
 
     def _poll(self) -> None:
