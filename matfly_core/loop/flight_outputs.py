@@ -188,7 +188,8 @@ def plot_trajectory(result: FlightResult, path: Path) -> Path:
     ax3.set_ylabel("height (m)")
     ax3.set_xlabel("t (s)")
     ax3.legend(fontsize=7)
-    fig.tight_layout()
+    # fixed margins: tight_layout would draw the figure once more to measure it (a third of the time)
+    fig.subplots_adjust(left=0.08, right=0.98, top=0.96, bottom=0.07, hspace=0.28)
     fig.savefig(path)
     return path
 
