@@ -22,12 +22,14 @@ files (video, replay and plot are written after the flight and timed apart by
 - the same flight with ground-truth vision (no detector, no CAMShift), for comparison.
 - every output on, paired: the flight written with every output (log, summary, onboard.mp4,
   replay.html, trajectory.png and the recordings ``rerun`` + ``rosbag``, written beside the
-  loop by :mod:`matfly_core.loop.recordings`) against the same flight with none, flown
+  loop by :mod:`matfly_core.loop.recordings`: the video on a thread, each recording in a
+  process of its own, the plot and the replay in a process started with the flight,
+  :mod:`matfly_core.loop.after_flight`) against the same flight with none, flown
   alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
   quarter of the flight, so a study or a chapter keeps them on). Also the recordings
-  alone (video, replay and plot off), the same two as CPU time of this process (every
-  thread, not the ffmpeg and bag-writer processes: it tells the outputs' cost when the
-  machine is shared, where wall time does not),
+  alone (video, replay and plot off), the same two as CPU time of this process and its
+  children (every thread, ffmpeg, the writer and drawing processes: it tells the outputs'
+  cost when the machine is shared, where wall time does not),
   and each writer thread's CPU time per frame.
 - the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
   files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
@@ -98,6 +100,13 @@ def run(quick: bool = False) -> list[Row]:
     return rows
 
 
+def _cpu_with_children() -> float:
+    """CPU time [s] of this process (every thread) and of its children that have ended."""
+    import resource
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def _timed_write(cfg: FlightConfig, folder: Path, every: bool) -> tuple[float, dict]:
     """(wall s, summary) of ``write_flight`` of ``cfg`` into ``folder``: with every output
     (``every``) or with the recordings only."""
@@ -113,22 +122,22 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
     cfg = FlightConfig(vision=vision, duration=duration, width=400, height=300)
     blocks = default_blocks(cfg)                     # the scenario and detector cached for all
     none, every, recs = [], [], []
-    cpu_none, cpu_every, cpu_recs = [], [], []          # this process's CPU time (every thread) [s]
+    cpu_none, cpu_every, cpu_recs = [], [], []    # CPU time of this process and its children [s]
     cpu: dict = {}
     with tempfile.TemporaryDirectory(prefix="matfly-bench-") as tmp:
         for i in range(pairs):
-            t0, c0 = time.perf_counter(), time.process_time()
+            t0, c0 = time.perf_counter(), _cpu_with_children()
             fly(cfg, default_blocks(cfg, blocks))
             none.append(time.perf_counter() - t0)
-            cpu_none.append(time.process_time() - c0)
-            c0 = time.process_time()
+            cpu_none.append(_cpu_with_children() - c0)
+            c0 = _cpu_with_children()
             w, s = _timed_write(cfg, Path(tmp) / f"every{i}", every=True)
             every.append(w)
-            cpu_every.append(time.process_time() - c0)
-            c0 = time.process_time()
+            cpu_every.append(_cpu_with_children() - c0)
+            c0 = _cpu_with_children()
             w, s = _timed_write(cfg, Path(tmp) / f"rec{i}", every=False)
             recs.append(w)
-            cpu_recs.append(time.process_time() - c0)
+            cpu_recs.append(_cpu_with_children() - c0)
             cpu = s.get("recordings_cpu_s", {})
             frames = s["frames"]
     base = statistics.median(none)
@@ -145,7 +154,7 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
         c = statistics.median(cpus)
         rows.append(Row("fly", case, f"CPU time, {what} / none", c / c_base, "x",
                         "no outputs", 1.0, extra={"cpu_s": c, "none_cpu_s": c_base, "cpus": cpus,
-                                                  "none_cpus": cpu_none, "note": "the ffmpeg and bag-writer processes not counted (the bag's is its own row)"}))
+                                                  "none_cpus": cpu_none, "note": "this process (every thread) and its children (ffmpeg, the writers, the drawing)"}))
     for name, c in cpu.items():
         rows.append(Row("fly", case, f"{name} writer CPU per frame", 1000 * c / max(frames, 1), "ms",
                         extra={"cpu_s": c, "frames": frames}))
