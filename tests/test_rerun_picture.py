@@ -3,6 +3,8 @@ rerun-sdk, on this machine) in headless Chromium: the screenshot is a picture, n
 page (compared against a one-colour frame, whose spread is 0)."""
 from __future__ import annotations
 
+import subprocess
+
 from browser_tools import chromium_path, picture_std
 
 from matfly_core.loop.recordings.pictures import rerun_picture
@@ -20,3 +22,5 @@ def test_a_recorded_flight_shows_in_the_rerun_viewer(tmp_path):
     # onboard image, plots) about 85
     std = picture_std(png.read_bytes())
     assert std > 40.0, f"the viewer shows no flight (pixel spread {std:.1f})"
+    left = subprocess.run(["pgrep", "-f", str(tmp_path / "f" / "flight.rrd")], capture_output=True, text=True)
+    assert left.stdout.strip() == "", "the viewer's server outlived the picture"

@@ -42,7 +42,24 @@ def _rerun_command() -> str:
     return found
 
 
-def _wait_http(url: str, timeout_s: float) -> None:
+def _stop(server: subprocess.Popen) -> None:
+    """Stop the viewer's server and every process it started (the ``rerun`` script runs the
+    viewer's binary as its child: its whole session is signalled)."""
+    import signal
+    for sig, wait in ((signal.SIGTERM, 10.0), (signal.SIGKILL, 10.0)):
+        try:
+            os.killpg(server.pid, sig)
+        except ProcessLookupError:
+            break
+        try:
+            server.wait(timeout=wait)
+        except subprocess.TimeoutExpired:
+            continue
+        try:                                   # the wrapper is gone; its child too?
+            os.killpg(server.pid, 0)
+        except ProcessLookupError:
+            break
+url: str, timeout_s: float) -> None:
     end = time.monotonic() + timeout_s
     while True:
         try:
@@ -71,7 +88,7 @@ def rerun_picture(rrd: str | Path, png: str | Path, width: int = 1400, height: i
     web, grpc = _free_port(), _free_port()
     server = subprocess.Popen([_rerun_command(), "--serve-web", "--web-viewer-port", str(web), "--port", str(grpc),
                                str(rrd)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                              env={**os.environ, "RERUN_ANALYTICS": "0"})
+                              env={**os.environ, "RERUN_ANALYTICS": "0"}, start_new_session=True)
     try:
         _wait_http(f"http://127.0.0.1:{web}/", 30.0)
         url = f"http://127.0.0.1:{web}/?url=rerun%2Bhttp%3A%2F%2F127.0.0.1%3A{grpc}%2Fproxy"
@@ -93,11 +110,7 @@ def rerun_picture(rrd: str | Path, png: str | Path, width: int = 1400, height: i
             finally:
                 context.close()
     finally:
-        server.terminate()
-        try:
-            server.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            server.kill()
+        _stop(server)
     return png
 
 
