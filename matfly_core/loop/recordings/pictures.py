@@ -59,7 +59,9 @@ def _stop(server: subprocess.Popen) -> None:
             os.killpg(server.pid, 0)
         except ProcessLookupError:
             break
-url: str, timeout_s: float) -> None:
+
+
+def _wait_http(url: str, timeout_s: float) -> None:
     end = time.monotonic() + timeout_s
     while True:
         try:
