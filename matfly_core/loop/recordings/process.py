@@ -6,8 +6,8 @@ own and runs on another core. Same interface and failure rules as
 (bounded), ``close()`` writes the rest and closes the recording, a failure stops the flight
 with :class:`~matfly_core.loop.recordings.background.RecordingError` naming the writer.
 
-The child is started with ``spawn`` (a fresh interpreter: no lock of the loop's threads is
-inherited), ignores Ctrl-C (the loop stops it, so that it closes its file) and stops by itself
+The child is forked before the flight's threads start (spawned where the platform does not
+fork; the caller's script is never run again there: :mod:`matfly_core.common.spawned`), ignores Ctrl-C (the loop stops it, so that it closes its file) and stops by itself
 when the loop's process is gone. Inside a daemonic process (a Dask worker) no child can be
 started: :func:`writer_for` then gives a thread.
 """
@@ -19,18 +19,41 @@ import os
 import signal
 from typing import Any, Callable
 
+from ...common.spawned import CONTEXT, start_child
 from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError
-from .stream import FrameSample
+from .stream import JPEG_QUALITY, FrameSample
 
 __all__ = ["ProcessWriter", "writer_for"]
 
-_FIELDS = tuple(f.name for f in dataclasses.fields(FrameSample) if not f.name.startswith("_"))
+_FIELDS = tuple(f.name for f in dataclasses.fields(FrameSample) if not f.name.startswith("_") and f.name != "image")
+
+
+def _rebuilt(fields: dict, jpeg: bytes) -> FrameSample:
+    """The child's FrameSample: every field, the image as its JPEG bytes only (what the
+    recordings write; ``image`` is None)."""
+    sample = FrameSample(image=None, **fields)
+    sample._jpeg[JPEG_QUALITY] = jpeg
+    return sample
+
+
+class _Shipped:
+    """A FrameSample on its way to a child: pickled (by the queue's feeder thread, beside the
+    loop) as its fields and its JPEG bytes, encoded there once for every writer (OpenCV's
+    encoder releases the interpreter lock), so the raw image never crosses the pipe."""
+
+    def __init__(self, sample: FrameSample) -> None:
+        self.sample = sample
+
+    def __reduce__(self) -> tuple:
+        s = self.sample
+        return _rebuilt, ({f: getattr(s, f) for f in _FIELDS}, s.jpeg())
 
 
 def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) -> None:
     import queue
     import time
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)
     c0 = time.process_time()
     error = None
     try:
@@ -49,7 +72,7 @@ def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) 
             break
         if error is None:
             try:
-                recorder(FrameSample(**item))
+                recorder(item)
             except BaseException as exc:  # noqa: BLE001 - reported to the loop, which stops
                 error = exc
                 report.send(("error", type(exc).__name__, str(exc)))
@@ -66,16 +89,13 @@ class ProcessWriter:
     process; ``name`` names it in errors; ``path`` is the recording's path."""
 
     def __init__(self, make: Callable, args: tuple, name: str, path: Any = None, maxsize: int = QUEUE_FRAMES) -> None:
-        ctx = multiprocessing.get_context("spawn")
         self.name, self.path = name, path
-        self._samples = ctx.Queue(maxsize=maxsize)
-        self._report, child_end = ctx.Pipe(duplex=False)
+        self._samples = CONTEXT.Queue(maxsize=maxsize)
+        self._report, child_end = CONTEXT.Pipe(duplex=False)
         self.error: tuple | None = None
         self.cpu_s = 0.0
         self._closed = False
-        self._proc = ctx.Process(target=_child, args=(make, args, self._samples, child_end, os.getpid()),
-                                 name=f"matfly-{name}-writer", daemon=True)
-        self._proc.start()
+        self._proc = start_child(_child, (make, args, self._samples, child_end, os.getpid()), f"matfly-{name}-writer")
         child_end.close()
 
     def _poll(self) -> None:
@@ -102,7 +122,7 @@ class ProcessWriter:
         if not self._proc.is_alive():
             self.error = ("ProcessError", f"the writer's process ended (exit code {self._proc.exitcode})")
             self._raise()
-        self._samples.put({f: getattr(sample, f) for f in _FIELDS})
+        self._samples.put(_Shipped(sample))
 
     def close(self) -> None:
         """Write what is queued, close the recording, wait for the child."""
