@@ -313,15 +313,28 @@ class FlightController:
             phi_ref = -lim_phi if phi_ref < -lim_phi else (lim_phi if phi_ref > lim_phi else phi_ref)
         else:
             theta_ref = phi_ref = 0.0
+        e_psi = (ref.yaw - psi + math.pi) % (2.0 * math.pi) - math.pi
+        return self._attitude(s, u_T, phi_ref, theta_ref, e_psi, ref.yaw_rate, sat)
+
+    def _attitude(self, s: Sequence[float], u_T: float, phi_ref: float, theta_ref: float,
+                  e_psi: float, yaw_rate_ref: float, sat: bool) -> list[float]:
+        """The inner loops (plain floats, no checks): attitude PD on the roll and pitch
+        references [rad] and the yaw error ``e_psi`` [rad] with the yaw-rate reference
+        [rad/s], then the mixer inverse for the thrust ``u_T`` [N]; the 4 rotor speeds
+        [rad/s]; sets ``last`` (``sat``: the thrust was already clipped)."""
+        g = self.gains.attitude
+        _, _, _, k_t, k_rp, k_y, lo, hi = self._k
+        phi, th, pr, qr, rr = s[6], s[7], s[9], s[10], s[11]
+        cf, sf = math.cos(phi), math.sin(phi)
+        ct, st = math.cos(th), math.sin(th)
         # Euler-angle rates from body rates (ZYX kinematics)
         k = sf * qr + cf * rr
         dphi = pr + k * st / ct
         dth = cf * qr - sf * rr
         dpsi = k / ct
-        e_psi = (ref.yaw - psi + math.pi) % (2.0 * math.pi) - math.pi
         u_phi = g.kp_phi * (phi_ref - phi) - g.kd_phi * dphi
         u_theta = g.kp_theta * (theta_ref - th) - g.kd_theta * dth
-        u_psi = g.kp_psi * e_psi + g.kd_psi * (ref.yaw_rate - dpsi)
+        u_psi = g.kp_psi * e_psi + g.kd_psi * (yaw_rate_ref - dpsi)
         # mixer inverse (chapter 06), each Omega_i^2 clipped to the rotor limits
         t_, r_, q_, y_ = u_T * k_t, u_phi * k_rp, u_theta * k_rp, u_psi * k_y
         w = []

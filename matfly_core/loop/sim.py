@@ -40,7 +40,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator, Optional, Sequence
 
-from ..blocks import (ControllerBlock, ReferenceBlock, RendererBlock, ScenarioBlock, VehicleBlock,
+from ..blocks import (ControllerBlock, ReferenceBlock, ReferenceOutput, RendererBlock, ScenarioBlock, VehicleBlock,
                      VisionBlock, check_block)
 from ..rendering.camera import Camera, CameraMount
 from ..common.checks import check_number
@@ -54,7 +54,7 @@ from ..rendering.effects import Effects, EffectsRenderer
 from ..vehicle.stepping import RunEnd, RunStatus, Stepper, whole_steps
 from ..vision import VISION_MODES, GroundTruthVision, SelectorVision, load_cascade_detector
 
-__all__ = ["FlightConfig", "Blocks", "default_blocks", "fly", "write_flight", "FlightResult",
+__all__ = ["FlightConfig", "Blocks", "default_blocks", "fly", "FlightRun", "write_flight", "FlightResult",
            "default_reference_gains", "loop_flight_gains", "start_state", "frame_end", "finish",
            "SPEED_CHANGE_CDA"]
 
@@ -314,54 +314,160 @@ def fly(config: FlightConfig = FlightConfig(), blocks: Blocks | None = None,
 
     ``sinks``: callables given each frame's :class:`~matfly_core.loop.flight_log.FrameRecord`
     (the image, the boxes, the state, the reference) as it is made, e.g. the onboard video
-    (their time is not counted in the blocks' timings). Returns the :class:`FlightResult`."""
-    if not isinstance(config, FlightConfig):
-        raise ValueError(f"config must be a FlightConfig, got {type(config).__name__}")
-    b = default_blocks(config, blocks)
-    clock = _Clock.of(config, b.scenario)
-    cars = _Cars.of(b.scenario)
-    stepper = Stepper(b.controller, b.vehicle, config.dt, config.control_dt, config.unstable_tilt_deg)
-    for slot in _SLOTS:
-        getattr(b, slot).reset()
-    state = start_state(config, b.scenario)
-    log, no_box, end, command = LogBuilder(cars.names, cars.followed), 0, None, None
-    wall0 = time.perf_counter()
-    for k in range(clock.n_frames + 1):
-        t = k * clock.dt_frame
+    (their time is not counted in the blocks' timings). Returns the :class:`FlightResult`.
+    The frames are stepped by :class:`FlightRun` (the Gymnasium environment steps the same)."""
+    run = FlightRun(config, blocks, sinks)
+    while run.end is None:
+        obs = run.observe()
+        run.advance(run.reference())
+        if progress and run.stepped and run.k_last % 100 == 0:
+            print(f"[fly] t = {run.t_last:5.1f} s  source {obs.source:8s}  box {obs.box}")
+    return run.result()
+
+
+@dataclass
+class _Seen:
+    """What :meth:`FlightRun.observe` saw in a frame, until :meth:`FlightRun.advance` records it."""
+
+    k: int
+    t: float
+    timings: dict
+    frame: Any
+    observation: Any
+    truth_boxes: list
+    visible: float
+    camera: Any
+    end: Optional[RunEnd]
+
+
+class FlightRun:
+    """One flight stepped a camera frame at a time: :func:`fly` is a loop over it, and
+    the Gymnasium environment (:mod:`matfly_core.envs`) steps the same object.
+
+    Per frame (20 Hz), in this order:
+
+    * :meth:`observe` - the scene at ``t = k vision_dt``, the onboard camera placed on the
+      drone, the render, the cars' true boxes, ``vision.observe``: the
+      :class:`~matfly_core.blocks.Observation`; ``pending_end`` says whether the flight
+      ends at this frame (no box for longer than ``lost_timeout_s``, or the last frame);
+    * :meth:`reference` - the book's reference block on the state and the box (optional:
+      another policy may choose the command);
+    * :meth:`advance` - the frame recorded (the log, the sinks), then, unless it ends
+      here, the controller and the vehicle for one frame (``n_control`` control steps of
+      ``dt`` vehicle steps) towards the command; the end of the run if it ended.
+
+    ``state`` is the drone's 12 floats; ``end`` the :class:`~matfly_core.vehicle.stepping.RunEnd`
+    once the flight ended (None before); :meth:`result` gives the :class:`FlightResult`.
+    """
+
+    def __init__(self, config: FlightConfig, blocks: Blocks | None = None,
+                 sinks: Sequence[Callable[[FrameRecord], Any]] = ()) -> None:
+        if not isinstance(config, FlightConfig):
+            raise ValueError(f"config must be a FlightConfig, got {type(config).__name__}")
+        self.config = config
+        self.blocks = b = default_blocks(config, blocks)
+        self.clock = _Clock.of(config, b.scenario)
+        self.cars = _Cars.of(b.scenario)
+        self.stepper = Stepper(b.controller, b.vehicle, config.dt, config.control_dt, config.unstable_tilt_deg)
+        for slot in _SLOTS:
+            getattr(b, slot).reset()
+        self.state: list = start_state(config, b.scenario)
+        self.log = LogBuilder(self.cars.names, self.cars.followed)
+        self.sinks = list(sinks)
+        self.no_box = 0
+        self.end: Optional[RunEnd] = None
+        self.command: Optional[tuple] = None      # the last rotor command [rad/s]
+        self.last_advance: Optional[Any] = None   # the stepper's Advance of the last frame
+        self.stepped = False                      # the last advance moved the drone
+        self.k_last, self.t_last = -1, 0.0
+        self._k = 0
+        self._seen: Optional[_Seen] = None
+        self.wall0 = time.perf_counter()
+
+    @property
+    def pending_end(self) -> Optional[RunEnd]:
+        """The end at the frame just observed (lost target, last frame), or None."""
+        return None if self._seen is None else self._seen.end
+
+    def observe(self) -> Any:
+        """Frame ``k``: scene, render, truth, vision; returns the vision's Observation."""
+        if self.end is not None:
+            raise RuntimeError(f"the flight has ended ({self.end.status}); start a new FlightRun")
+        if self._seen is not None:
+            raise RuntimeError("observe() twice without advance()")
+        b, cars, k = self.blocks, self.cars, self._k
+        t = k * self.clock.dt_frame
         tm = dict.fromkeys(BLOCK_NAMES, 0.0)
         with _timed(tm, "scene"):
-            world, camera = b.scenario.world_at(t), b.mount.place(b.camera, body_pose(state))
+            world, camera = b.scenario.world_at(t), b.mount.place(b.camera, body_pose(self.state))
         with _timed(tm, "render"):
             frame = b.renderer.render(world, camera)
         with _timed(tm, "truth"):
             truth_boxes, visible = cars.truth(frame)
         obs = b.vision.observe(frame, cars.target_id)
         tm["detect"], tm["track"] = obs.t_detect, obs.t_track
-        with _timed(tm, "reference"):
-            rout = b.reference.step(state, obs.box)
-        record = FrameRecord(k, t, frame, obs, truth_boxes, truth_boxes[cars.i_followed], visible, state, rout,
-                             [b.scenario.car_pose(n, t) for n in cars.names], camera, command)
-        log.add_frame(record)
-        for sink in sinks:
+        self.no_box = self.no_box + 1 if obs.box is None else 0
+        self._seen = _Seen(k, t, tm, frame, obs, truth_boxes, visible, camera,
+                           frame_end(self.config, self.clock, k, t, self.no_box))
+        return obs
+
+    @property
+    def frame(self) -> Any:
+        """The renderer's frame of the frame just observed (``frame.rgb`` (H, W, 3) uint8)."""
+        return None if self._seen is None else self._seen.frame
+
+    @property
+    def t(self) -> float:
+        """The time of the frame just observed (or about to be) [s]."""
+        return self._seen.t if self._seen is not None else self._k * self.clock.dt_frame
+
+    def reference(self) -> ReferenceOutput:
+        """The book's reference block on the state and the frame's box (timed as "reference")."""
+        seen = self._need_seen()
+        with _timed(seen.timings, "reference"):
+            return self.blocks.reference.step(self.state, seen.observation.box)
+
+    def advance(self, rout: ReferenceOutput, command: Any = None) -> Optional[RunEnd]:
+        """Record the frame with ``rout`` (the reference output it carries to the log and the
+        sinks) and, unless the flight ends here, fly one frame towards ``command`` (what the
+        controller block's ``update`` takes; None: ``rout.reference``). Returns the end, if
+        the flight ended (also in ``end``)."""
+        seen, b, cars = self._need_seen(), self.blocks, self.cars
+        k, t, tm = seen.k, seen.t, seen.timings
+        record = FrameRecord(k, t, seen.frame, seen.observation, seen.truth_boxes, seen.truth_boxes[cars.i_followed],
+                             seen.visible, self.state, rout, [b.scenario.car_pose(n, t) for n in cars.names],
+                             seen.camera, self.command)
+        self.log.add_frame(record)
+        for sink in self.sinks:
             sink(record)
-        no_box = no_box + 1 if obs.box is None else 0
-        end = frame_end(config, clock, k, t, no_box)
-        if end is not None:
-            log.add_control(tm, [])
-            break
-        run = stepper.advance(state, rout.reference, t, clock.n_control,
-                              b.scenario.ground_height(state[0], state[1]))
+        self._seen, self._k, self.k_last, self.t_last = None, k + 1, k, t
+        self.stepped = False
+        if seen.end is not None:
+            self.log.add_control(tm, [])
+            self.end = seen.end
+            return self.end
+        run = self.stepper.advance(self.state, rout.reference if command is None else command, t,
+                                   self.clock.n_control, b.scenario.ground_height(self.state[0], self.state[1]))
         tm["control"], tm["dynamics"] = run.control_s, run.vehicle_s
-        log.add_control(tm, run.samples)
-        state, end = run.state, run.end
+        self.log.add_control(tm, run.samples)
+        self.state, self.last_advance, self.stepped = run.state, run, True
         if run.samples:
-            command = tuple(float(w) for w in run.samples[-1].command)
-        if progress and k % 100 == 0:
-            print(f"[fly] t = {t:5.1f} s  source {obs.source:8s}  box {obs.box}")
-        if end is not None:
-            log.add_end(end.t, state)
-            break
-    return finish(config, b, log, end, time.perf_counter() - wall0)
+            self.command = tuple(float(w) for w in run.samples[-1].command)
+        if run.end is not None:
+            self.log.add_end(run.end.t, self.state)
+            self.end = run.end
+        return self.end
+
+    def result(self) -> FlightResult:
+        """The flight's :class:`FlightResult` (the log and the summary) once it ended."""
+        if self.end is None:
+            raise RuntimeError("the flight has not ended yet")
+        return finish(self.config, self.blocks, self.log, self.end, time.perf_counter() - self.wall0)
+
+    def _need_seen(self) -> _Seen:
+        if self._seen is None:
+            raise RuntimeError("observe() the frame first")
+        return self._seen
 
 
 @dataclass(frozen=True)
