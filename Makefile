@@ -47,6 +47,7 @@ book: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m pip install --quiet -r environment-bench.txt
+	$(PY) -m pip install --quiet --no-deps -r environment-bench-nodeps.txt
 	$(PY) -m matfly_core bench --out runs/bench
 
 student: $(STAMP)

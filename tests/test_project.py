@@ -10,7 +10,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_every_requirement_is_pinned():
-    for name in ("environment.txt", "environment-bench.txt"):
+    for name in ("environment.txt", "environment-bench.txt", "environment-bench-nodeps.txt"):
         for line in (ROOT / name).read_text().splitlines():
             line = line.strip()
             if not line or line.startswith("#") or line == "-e .":
