@@ -58,7 +58,7 @@ PAPER_TRACKER = "camshift"
 #: ``recordings.FORMATS`` (and the file each one writes: ``recordings.FILE_NAMES``)
 RECORD_FORMATS = ("rerun", "rosbag")
 #: ``benchmarks.SUITES`` (names, in run order)
-BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "sweep", "cli")
+BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "env", "sweep", "cli")
 
 
 def lazy(module: str, function: str) -> Callable[[argparse.Namespace], int]:

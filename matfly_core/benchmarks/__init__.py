@@ -24,6 +24,7 @@ SUITES = {
     "dataset": "matfly_core.benchmarks.dataset_bench",
     "train": "matfly_core.benchmarks.train_bench",
     "fly": "matfly_core.benchmarks.fly_bench",
+    "env": "matfly_core.benchmarks.env_bench",
     "sweep": "matfly_core.benchmarks.sweep_bench",
     "cli": "matfly_core.benchmarks.cli_bench",
 }

@@ -114,13 +114,14 @@ class FollowCarEnv(gym.Env):
         world_seed = int(options.get("world_seed", world_seed))
         offset = np.asarray(options.get("start_offset", offset), float).reshape(3)
         cfg, blocks = self._blocks_for(world_seed)
-        self.run = run = FlightRun(cfg, blocks)
+        self.run = run = FlightRun(cfg, blocks, occlusion=False)
         if np.any(offset != 0.0):
             s = start_state(cfg, blocks.scenario)
             run.state = [s[0] + float(offset[0]), s[1] + float(offset[1]), s[2] + float(offset[2])] + s[3:]
         self.hover = math.sqrt(self.params.m * self.params.g / (4.0 * self.params.b))
         self._obs_box = run.observe().box
         self._return = 0.0
+        self._car_cache: tuple = (math.nan, None)
         self._steps = 0
         self._last_rout: Optional[ReferenceOutput] = None
         info = {"t": 0.0, "world_seed": world_seed, "start_offset": offset.tolist()}
@@ -178,14 +179,18 @@ class FollowCarEnv(gym.Env):
         return self._output(Reference(s[0], s[1], s[2], s[8]))
 
     def _car(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        sc = self.run.blocks.scenario
-        name = sc.followed_car
-        p = sc.car_pose(name, t)[:3, 3]
-        dt = self.config.vision_dt
-        p_prev = sc.car_pose(name, max(t - dt, 0.0))[:3, 3]
-        p_next = sc.car_pose(name, t + dt)[:3, 3] if t < dt else p
-        v = (p_next - p_prev) / (dt if t < dt else dt)
-        return p, v
+        """The followed car's position [m] and velocity [m/s] at ``t`` (a 0.05 s difference)."""
+        sc, dt = self.run.blocks.scenario, self.config.vision_dt
+        p = self._car_at(t)
+        if t >= dt:
+            return p, (p - sc.car_pose(sc.followed_car, t - dt)[:3, 3]) / dt
+        return p, (sc.car_pose(sc.followed_car, t + dt)[:3, 3] - p) / dt
+
+    def _car_at(self, t: float) -> np.ndarray:
+        if self._car_cache[0] != t:
+            sc = self.run.blocks.scenario
+            self._car_cache = (t, sc.car_pose(sc.followed_car, t)[:3, 3])
+        return self._car_cache[1]
 
     def _observation(self) -> Any:
         run, cfg = self.run, self.config
@@ -203,7 +208,7 @@ class FollowCarEnv(gym.Env):
         run = self.run
         frame = run.frame
         t = run.t if frame is not None else run.t_last
-        car = run.blocks.scenario.car_pose(run.blocks.scenario.followed_car, t)[:3, 3]
+        car = self._car_at(t)
         truth = frame.bbox(run.cars.target_id) if frame is not None else None
         if frame is None and run.log.rows["box_truth"]:
             last = run.log.rows["box_truth"][-1]

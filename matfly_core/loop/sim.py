@@ -356,12 +356,14 @@ class FlightRun:
       here, the controller and the vehicle for one frame (``n_control`` control steps of
       ``dt`` vehicle steps) towards the command; the end of the run if it ended.
 
+    ``occlusion`` False: the log's ``visible_fraction`` is not measured (NaN; it renders the
+    followed car a second time, alone, every frame), the rest is the same.
     ``state`` is the drone's 12 floats; ``end`` the :class:`~matfly_core.vehicle.stepping.RunEnd`
     once the flight ended (None before); :meth:`result` gives the :class:`FlightResult`.
     """
 
     def __init__(self, config: FlightConfig, blocks: Blocks | None = None,
-                 sinks: Sequence[Callable[[FrameRecord], Any]] = ()) -> None:
+                 sinks: Sequence[Callable[[FrameRecord], Any]] = (), occlusion: bool = True) -> None:
         if not isinstance(config, FlightConfig):
             raise ValueError(f"config must be a FlightConfig, got {type(config).__name__}")
         self.config = config
@@ -374,6 +376,7 @@ class FlightRun:
         self.state: list = start_state(config, b.scenario)
         self.log = LogBuilder(self.cars.names, self.cars.followed)
         self.sinks = list(sinks)
+        self.occlusion = bool(occlusion)
         self.no_box = 0
         self.end: Optional[RunEnd] = None
         self.command: Optional[tuple] = None      # the last rotor command [rad/s]
@@ -403,7 +406,7 @@ class FlightRun:
         with _timed(tm, "render"):
             frame = b.renderer.render(world, camera)
         with _timed(tm, "truth"):
-            truth_boxes, visible = cars.truth(frame)
+            truth_boxes, visible = cars.truth(frame, self.occlusion)
         obs = b.vision.observe(frame, cars.target_id)
         tm["detect"], tm["track"] = obs.t_detect, obs.t_track
         self.no_box = self.no_box + 1 if obs.box is None else 0
@@ -505,9 +508,12 @@ class _Cars:
         followed = scenario.followed_car
         return cls(names, followed, names.index(followed), ids[followed], [ids[n] for n in names])
 
-    def truth(self, frame: Any) -> tuple[list, float]:
-        """Every car's true box in ``frame`` and the followed car's visible share."""
+    def truth(self, frame: Any, occlusion: bool = True) -> tuple[list, float]:
+        """Every car's true box in ``frame`` and the followed car's visible share (NaN
+        without ``occlusion``: measuring it renders the car a second time, alone)."""
         boxes = [frame.bbox(i) for i in self.ids]
+        if not occlusion:
+            return boxes, math.nan
         visible = frame.visible_fraction(self.target_id) if boxes[self.i_followed] is not None else 0.0
         return boxes, visible
 

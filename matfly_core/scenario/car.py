@@ -533,10 +533,18 @@ class CarTrajectory:
                       self._interp(self.z, t_arr)], axis=-1)
         return p
 
+    def _unwrapped_yaw(self) -> np.ndarray:
+        """``np.unwrap(self.yaw)``, computed once per yaw array (the poses ask for it every frame)."""
+        cached = self.__dict__.get("_yaw_unwrapped")
+        if cached is None or cached[0] is not self.yaw:
+            cached = (self.yaw, np.unwrap(self.yaw))
+            self.__dict__["_yaw_unwrapped"] = cached
+        return cached[1]
+
     def poses(self, times: ArrayLike) -> np.ndarray:
         """World-from-car poses (N, 4, 4) at the given times (interpolated, yaw unwrapped)."""
         t = np.atleast_1d(np.asarray(times, dtype=float))
-        yaw = self._interp(np.unwrap(self.yaw), t)
+        yaw = self._interp(self._unwrapped_yaw(), t)
         pitch = self._interp(self.pitch, t)
         roll = self._interp(self.roll, t)
         cy, sy, cp, sp, cr, sr = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
