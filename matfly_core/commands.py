@@ -19,7 +19,7 @@ __all__ = ["register_all", "lazy", "DEMO", "ACQUIRE", "LABEL_METHOD", "LABEL_MET
            "SCENARIOS", "VISION_MODES", "DEFAULT_CASCADE_NAME", "DEFAULT_WINDOW_TEXT", "DEFAULT_MAX_FALSE_ALARM",
            "DEFAULT_MIN_BETA", "DEFAULT_FUSION", "DEFAULT_MAX_RUNS", "VARIATIONS", "BENCH_SUITES",
            "CROP_CAR_WIDTH_PX", "CROP_FILLS", "BACKGROUND_MODELS", "TRACKER_NAMES",
-           "DEFAULT_TRACKER", "PAPER_TRACKER", "RECORD_FORMATS"]
+           "DEFAULT_TRACKER", "PAPER_TRACKER", "RECORD_FORMATS", "LEARN_FOLLOW"]
 
 #: ``demo.DemoParams``'s defaults
 DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
@@ -57,6 +57,8 @@ DEFAULT_TRACKER = "camshift"
 PAPER_TRACKER = "camshift"
 #: ``recordings.FORMATS`` (and the file each one writes: ``recordings.FILE_NAMES``)
 RECORD_FORMATS = ("rerun", "rosbag")
+#: ``envs.cloning.CLONE_DEFAULTS``
+LEARN_FOLLOW = {"train": 4, "eval": 16, "dagger_rounds": 2, "epochs": 60, "width": 64, "height": 48}
 #: ``benchmarks.SUITES`` (names, in run order)
 BENCH_SUITES = ("render", "car", "drone", "dataset", "train", "fly", "env", "sweep", "cli")
 
@@ -374,9 +376,33 @@ def _bench(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=lazy("matfly_core.benchmarks", "_cmd"))
 
 
+def _learn_follow(sub: argparse._SubParsersAction) -> None:
+    """Add the ``learn-follow`` sub-command."""
+    d = LEARN_FOLLOW
+    p = sub.add_parser("learn-follow", help="clone the book's loop in the Gymnasium environment, score it on unseen seeds",
+                       description="Behaviour cloning (then DAgger) of the book's loop in matfly/FollowCar-v0, "
+                                   "and the learned policy's completed episodes on unseen seeds beside the book's "
+                                   "loop, with 95 % Wilson intervals: OUT/learn.json and OUT/policy.npz.")
+    p.add_argument("--out", default="runs/learn-follow",
+                   help="the folder (default runs/learn-follow): new, empty or an earlier learn-follow's (replaced "
+                        "whole); a folder of other files is refused (--force replaces it)")
+    p.add_argument("--train", type=int_at_least(1), default=d["train"],
+                   help=f"training seeds 0..N-1 (default {d['train']})")
+    p.add_argument("--eval", type=int_at_least(1), default=d["eval"],
+                   help=f"evaluation seeds 1000..1000+N-1, never trained on (default {d['eval']})")
+    p.add_argument("--dagger-rounds", type=int_at_least(0), default=d["dagger_rounds"],
+                   help=f"DAgger rounds after the cloning (default {d['dagger_rounds']})")
+    p.add_argument("--epochs", type=int_at_least(1), default=d["epochs"], help=f"epochs a fit (default {d['epochs']})")
+    p.add_argument("--width", type=int_at_least(64), default=d["width"], help=f"image width px (default {d['width']})")
+    p.add_argument("--height", type=int_at_least(48), default=d["height"], help=f"image height px (default {d['height']})")
+    p.add_argument("--duration", type=float, default=None, help="episode length s (default: the scenario's 33 s)")
+    p.add_argument("--force", action="store_true", help="replace --out even when it holds other files")
+    p.set_defaults(func=lazy("matfly_core.envs.cli", "_cmd"))
+
+
 def register_all(sub: argparse._SubParsersAction) -> None:
     """Add every sub-command, in the order ``--help`` lists them."""
     from .teaching.cli import register_cli as teaching
     for add in (_demo, _acquire, _labelling, _detectors, _score_detector, _score_real, _fly, _sweep, _bench,
-                teaching):
+                _learn_follow, teaching):
         add(sub)

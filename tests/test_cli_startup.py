@@ -17,7 +17,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ["demo", "acquire", "label", "score-labels", "train", "compare-detectors", "score-detector", "score-real", "fly",
-            "sweep", "sweep-report", "bench", "student", "grade", "site"]
+            "sweep", "sweep-report", "bench", "learn-follow", "student", "grade", "site"]
 #: what a --help must not pull in (each takes 0.1-3 s to import)
 HEAVY = ["numpy", "cv2", "scipy", "trimesh", "matplotlib", "dask", "distributed", "nbformat", "nbconvert",
          "pandas", "pyarrow", "meshcat", "imageio", "tqdm", "jupyter_client"]
@@ -94,3 +94,5 @@ def test_the_parser_shows_the_library_defaults():
     assert (C.DEFAULT_TRACKER, C.PAPER_TRACKER) == (DEFAULT_TRACKER, PAPER_TRACKER)
     from matfly_core.loop.recordings import FORMATS
     assert C.RECORD_FORMATS == FORMATS
+    from matfly_core.envs.cloning import CLONE_DEFAULTS
+    assert C.LEARN_FOLLOW == CLONE_DEFAULTS

@@ -152,3 +152,76 @@ def test_async_vector_env_steps_two_processes():
 def test_bad_options_name_what_is_allowed(kw, what):
     with pytest.raises(ValueError, match=what):
         E.FollowCarEnv(**kw)
+
+
+def test_relative_and_absolute_references_are_inverse():
+    """Against itself: the network's heading-frame outputs turned back give the world reference."""
+    from matfly_core.envs.cloning import absolute_reference, relative_reference
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        s = np.concatenate([rng.uniform(-50, 50, 3), np.zeros(5), [rng.uniform(-3, 3)], np.zeros(3)])
+        a = np.concatenate([s[:3] + rng.uniform(-20, 20, 3), [s[8] + rng.uniform(-3, 3)], rng.uniform(-25, 25, 2)])
+        assert np.allclose(absolute_reference(relative_reference(a, s), s), a, atol=1e-9)
+
+
+def test_the_network_fits_a_linear_map_as_least_squares_does():
+    """Against numpy's least squares: on a noiseless linear map the MLP's fit reaches the
+    least-squares residual (zero) to within 1 % of the targets' variance (an untrained or
+    wrongly trained network stays near 100 %)."""
+    from matfly_core.envs.cloning import MLP
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(2000, 15))
+    A = rng.normal(size=(15, 6)) * 0.1
+    Y = X @ A
+    resid = np.mean((X @ np.linalg.lstsq(X, Y, rcond=None)[0] - Y) ** 2)
+    net = MLP(seed=1)
+    loss = net.fit(X, Y, epochs=80)[-1]
+    assert resid < 1e-20 and loss < 1e-2 * Y.var()
+
+
+def test_the_network_gradients_are_the_finite_differences():
+    """Against central finite differences of the mean squared error, weight by weight."""
+    from matfly_core.envs.cloning import MLP
+    rng = np.random.default_rng(4)
+    net = MLP(sizes=(5, 7, 3), seed=2)
+    X, Y = rng.normal(size=(9, 5)), rng.normal(size=(9, 3))
+    grads = net._grads(X, Y)                     # the inputs are already standardised (mean 0, std 1)
+    params = net.W + net.b
+    for p, g in zip(params, grads):
+        for idx in [tuple(rng.integers(0, n) for n in p.shape) for _ in range(4)]:
+            old = p[idx]
+            p[idx] = old + 1e-6
+            up = np.mean(np.sum((net(X) - Y) ** 2, axis=1))
+            p[idx] = old - 1e-6
+            down = np.mean(np.sum((net(X) - Y) ** 2, axis=1))
+            p[idx] = old
+            assert g[idx] == pytest.approx((up - down) / 2e-6, rel=1e-5, abs=1e-8)
+
+
+def test_learn_follow_writes_its_figures_and_refuses_a_foreign_folder(tmp_path):
+    """Against the episodes it played: learn.json's completed counts and Wilson intervals
+    are those of its own episode list (matfly_core.common.binomial); a folder of other files is
+    refused with exit 2 and left as it was."""
+    import json
+    import subprocess
+    import sys
+    from matfly_core.common.binomial import wilson_interval
+    out = tmp_path / "lf"
+    r = subprocess.run([sys.executable, "-m", "matfly_core", "learn-follow", "--out", str(out), "--duration", "1.5",
+                        "--train", "1", "--eval", "2", "--dagger-rounds", "1", "--epochs", "3"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((out / "learn.json").read_text())
+    for name, rate in doc["rates"].items():
+        eps = doc["episodes"][name]
+        k = sum(e["status"] == "ok" for e in eps)
+        assert (rate["completed"], rate["episodes"]) == (k, len(eps)) == (k, 2)
+        assert rate["wilson95"] == pytest.approx(list(wilson_interval(k, 2)))
+    assert set(np.load(out / "policy.npz").files) >= {"mean", "std", "W0", "b0"}
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("keep")
+    r = subprocess.run([sys.executable, "-m", "matfly_core", "learn-follow", "--out", str(foreign), "--duration", "1"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert [p.name for p in foreign.iterdir()] == ["notes.txt"]

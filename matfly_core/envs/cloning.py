@@ -33,9 +33,15 @@ from ..common.binomial import wilson_interval
 from .policies import BookLoopPolicy, Episode, play, state_and_box
 
 __all__ = ["features", "relative_reference", "absolute_reference", "MLP", "ClonedPolicy", "Demonstrations",
-           "collect", "clone", "CloneReport", "success_rates", "Rate", "N_FEATURES", "N_OUTPUTS"]
+           "collect", "clone", "CloneReport", "success_rates", "Rate", "N_FEATURES", "N_OUTPUTS",
+           "CLONE_DEFAULTS", "EVAL_SEED0"]
 
 N_FEATURES, N_OUTPUTS = 15, 6
+#: the defaults of ``learn-follow`` (and chapter 12's full run): 4 training seeds, 16 unseen
+#: evaluation seeds, 2 DAgger rounds, 60 epochs a fit, 64 x 48 images
+CLONE_DEFAULTS = {"train": 4, "eval": 16, "dagger_rounds": 2, "epochs": 60, "width": 64, "height": 48}
+#: the first evaluation seed (training seeds count up from 0)
+EVAL_SEED0 = 1000
 #: output scales: offsets [m] / 10, height [m], yaw [rad], velocities [m/s] / 20
 _OUT_SCALE = np.array([10.0, 10.0, 1.0, 1.0, 20.0, 20.0])
 
