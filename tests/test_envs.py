@@ -225,3 +225,17 @@ def test_learn_follow_writes_its_figures_and_refuses_a_foreign_folder(tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
     assert [p.name for p in foreign.iterdir()] == ["notes.txt"]
+
+
+def test_chase_view_and_meshcat_replay(tmp_path):
+    """Against the onboard frame: the chase camera's image differs from it (another viewpoint,
+    same size); an ended episode's MeshCat replay is fly's replay page (a MeshCat HTML file)."""
+    env = E.make(duration=0.5, render_mode="rgb_array", render_view="chase", randomize=False, **SMALL)
+    obs, _ = env.reset(seed=0)
+    chase = env.render()
+    assert chase.shape == obs["image"].shape and not np.array_equal(chase, obs["image"])
+    with pytest.raises(RuntimeError, match="ended episode"):
+        env.unwrapped.meshcat_replay(tmp_path / "early.html")
+    play(env, BookLoopPolicy(env), seed=0)
+    page = env.unwrapped.meshcat_replay(tmp_path / "replay.html")
+    assert "meshcat" in page.read_text().lower()
