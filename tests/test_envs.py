@@ -170,8 +170,8 @@ def test_the_network_fits_a_linear_map_as_least_squares_does():
     wrongly trained network stays near 100 %)."""
     from matfly_core.envs.cloning import MLP
     rng = np.random.default_rng(0)
-    X = rng.normal(size=(2000, 16))
-    A = rng.normal(size=(16, 6)) * 0.1
+    X = rng.normal(size=(2000, 15))
+    A = rng.normal(size=(15, 6)) * 0.1
     Y = X @ A
     resid = np.mean((X @ np.linalg.lstsq(X, Y, rcond=None)[0] - Y) ** 2)
     net = MLP(seed=1)

@@ -4,20 +4,18 @@ The expert is the book's reference generator (:class:`~matfly_core.envs.policies
 playing ``matfly/FollowCar-v0`` at the ``reference`` level. The student sees what a learned
 controller would see in one frame and the one before it - no integrators, no target filter:
 
-    features (16): seen; e_u / (W/2), e_v / (H/2), box w / W, box h / H (this frame), their
+    features (15): seen; e_u / (W/2), e_v / (H/2), box w / W, box h / H (this frame), their
                    changes since the last frame; the drone's velocity in its heading frame
-                   (forward, left, up, m/s / 20), roll and pitch [rad], yaw rate [rad/s],
-                   the altitude [m / 10]
+                   (forward, left, up, m/s / 20), roll and pitch [rad], yaw rate [rad/s]
     outputs  (6):  the reference relative to the drone, in its heading frame: forward and
                    left offsets [m / 10], height offset [m], yaw offset [rad], the feed-forward
                    velocity forward and left [m/s / 20]
 
 so a policy is ``reference = drone + rotate(output)``: the same action space as the expert.
-The network is 16 -> 64 -> 64 -> 6 (tanh), trained by Adam on the mean squared error
+The network is 15 -> 64 -> 64 -> 6 (tanh), trained by Adam on the mean squared error
 (:class:`MLP`, seeded: the same data and seed give the same weights). :func:`clone` collects
 the expert's episodes, fits, then runs DAgger rounds (Ross et al. 2011): the cloned policy
-flies (mixed with the expert's actions, half the frames in the first round, a quarter in the
-second), the expert labels the frames it visits (its generator stepped on the same
+flies, the expert labels the frames it visits (its generator stepped on the same
 observations), the network is refitted on everything - the fine-tuning that keeps a cloned
 policy on the states its own mistakes lead to. :func:`success_rates` plays both policies on
 seeds never trained on and gives each one's completed share with its Wilson interval.
@@ -38,7 +36,7 @@ __all__ = ["features", "relative_reference", "absolute_reference", "MLP", "Clone
            "collect", "clone", "CloneReport", "success_rates", "Rate", "N_FEATURES", "N_OUTPUTS",
            "CLONE_DEFAULTS", "EVAL_SEED0"]
 
-N_FEATURES, N_OUTPUTS = 16, 6
+N_FEATURES, N_OUTPUTS = 15, 6
 #: the defaults of ``learn-follow`` (and chapter 12's full run): 4 training seeds, 16 unseen
 #: evaluation seeds, 2 DAgger rounds, 60 epochs a fit, 64 x 48 images
 CLONE_DEFAULTS = {"train": 4, "eval": 16, "dagger_rounds": 2, "epochs": 60, "width": 64, "height": 48}
@@ -57,7 +55,7 @@ def _box_terms(box: Optional[np.ndarray], width: int, height: int) -> np.ndarray
 
 
 def features(obs: Any, previous: Optional[np.ndarray], width: int, height: int) -> np.ndarray:
-    """The 16 features of an observation (see the module doc); ``previous`` the last frame's
+    """The 15 features of an observation (see the module doc); ``previous`` the last frame's
     4 box terms (None at the first frame, or when the box was not seen: no change)."""
     s, box = state_and_box(obs)
     b = _box_terms(box, width, height)
@@ -65,7 +63,7 @@ def features(obs: Any, previous: Optional[np.ndarray], width: int, height: int) 
     c, sn = math.cos(s[8]), math.sin(s[8])
     v_fwd, v_left = c * s[3] + sn * s[4], -sn * s[3] + c * s[4]
     return np.concatenate([[0.0 if box is None else 1.0], b, change,
-                           [v_fwd / 20.0, v_left / 20.0, s[5] / 20.0, s[6], s[7], s[11], s[2] / 10.0]])
+                           [v_fwd / 20.0, v_left / 20.0, s[5] / 20.0, s[6], s[7], s[11]]])
 
 
 def relative_reference(action: np.ndarray, state: np.ndarray) -> np.ndarray:
@@ -171,7 +169,7 @@ class ClonedPolicy:
 
 @dataclass
 class Demonstrations:
-    """Features X (N, 16) and the expert's outputs Y (N, 6), and the episodes they came from."""
+    """Features X (N, 15) and the expert's outputs Y (N, 6), and the episodes they came from."""
 
     X: list = field(default_factory=list)
     Y: list = field(default_factory=list)
@@ -181,47 +179,26 @@ class Demonstrations:
         return np.array(self.X).reshape(-1, N_FEATURES), np.array(self.Y).reshape(-1, N_OUTPUTS)
 
 
-class _Mixture:
-    """DAgger's policy of a round: the expert's action with probability ``beta``, else the
-    learner's, drawn per frame from a seeded generator; the expert sees every frame (it labels
-    them all, and its generator must step on each)."""
-
-    def __init__(self, expert: BookLoopPolicy, learner: ClonedPolicy, beta: float, seed: int) -> None:
-        self.expert, self.learner, self.beta = expert, learner, float(beta)
-        self.rng = np.random.default_rng(seed)
-        self.label: Optional[np.ndarray] = None
-
-    def reset(self) -> None:
-        self.expert.reset()
-        self.learner.reset()
-
-    def act(self, obs: Any) -> np.ndarray:
-        self.label = self.expert.act(obs)
-        mine = self.learner.act(obs)
-        return self.label if self.rng.random() < self.beta else mine
-
-
 def collect(env: Any, seeds: Sequence[int], learner: Optional[ClonedPolicy] = None,
-            data: Optional[Demonstrations] = None, beta: float = 0.0) -> Demonstrations:
+            data: Optional[Demonstrations] = None) -> Demonstrations:
     """Play ``seeds`` and record (features, the expert's output) at every frame: the expert
-    flies (``learner`` None), or DAgger's mixture flies (the expert's action with probability
-    ``beta``, the learner's otherwise) and the expert labels every frame."""
+    flies (``learner`` None), or the ``learner`` flies and the expert labels (DAgger)."""
     u = env.unwrapped
     data = data if data is not None else Demonstrations()
     expert = BookLoopPolicy(env)
     W, H = u.config.width, u.config.height
     for seed in seeds:
         prev: list = [None]
-        flier = expert if learner is None else _Mixture(expert, learner, beta, seed)
+        expert.reset()
 
-        def record(obs: Any, action: np.ndarray, prev: list = prev, flier: Any = flier) -> None:
+        def record(obs: Any, action: np.ndarray, prev: list = prev) -> None:
             s, box = state_and_box(obs)
-            label = action if learner is None else flier.label
+            label = action if learner is None else expert.act(obs)
             data.X.append(features(obs, prev[0], W, H))
             data.Y.append(relative_reference(label, s))
             prev[0] = _box_terms(box, W, H) if box is not None else prev[0]
 
-        data.episodes.append(play(env, flier, seed=seed, on_step=record))
+        data.episodes.append(play(env, expert if learner is None else learner, seed=seed, on_step=record))
     return data
 
 
@@ -239,16 +216,15 @@ class CloneReport:
 
 def clone(env: Any, train_seeds: Sequence[int], dagger_rounds: int = 2, epochs: int = 60, seed: int = 0) -> CloneReport:
     """Behaviour cloning of the book's loop on ``train_seeds``, then ``dagger_rounds`` of DAgger
-    on the same seeds: in round i (1, 2, ...) the expert's action flies a frame with probability
-    0.5^i, the learner's otherwise (Ross et al.'s mixture), and the expert labels every frame."""
+    on the same seeds (the learner flies, the expert labels)."""
     t0 = time.perf_counter()
     u = env.unwrapped
     data = collect(env, train_seeds)
     net = MLP(seed=seed)
     losses = [net.fit(*data.arrays(), epochs=epochs)[-1]]
     policy = ClonedPolicy(net, u.config.width, u.config.height)
-    for i in range(1, dagger_rounds + 1):
-        collect(env, train_seeds, learner=policy, data=data, beta=0.5 ** i)
+    for _ in range(dagger_rounds):
+        collect(env, train_seeds, learner=policy, data=data)
         losses.append(net.fit(*data.arrays(), epochs=epochs)[-1])
     return CloneReport(policy, losses, len(data.X), time.perf_counter() - t0, dagger_rounds)
 
