@@ -33,7 +33,7 @@ import numpy as np
 
 from . import Row
 
-#: the peer's figures as the issue's new user measured them (frames or steps per second)
+#: the peer's figures as a new user of both measured them on this machine (frames or steps per second)
 PEER_REPORTED = {"camera_64x48": 44.0, "camera_400x300": 6.8, "state": 231.0}
 TARGET_RATIO = {"camera_64x48": 3.0, "camera_400x300": 10.0, "state": 5.0}
 CASES = (("camera_64x48", "image", 64, 48), ("camera_400x300", "image", 400, 300), ("state", "state", 64, 48))
