@@ -269,3 +269,86 @@ def test_side_by_side_runs_record_every_frame():
         assert r.boxes.shape == (12, 4) and r.iou[0] == pytest.approx(iou(r.boxes[0], boxes[0]))
         assert np.all(r.ms > 0)
     assert [row["tracker"] for row in summary_rows(runs)] == ["camshift_hsv", "kcf"]
+
+
+# ----------------------------------------------------------------------------- in a window
+def test_kalman_centre_update_matches_opencv():
+    # the centre-only update against cv2.KalmanFilter(8, 2) built with the first two rows
+    # of H and R: the same filter taking in only the box centre
+    from matfly_core.vision.trackers.kalman import _matrices
+    rng = np.random.default_rng(5)
+    mine = BoxKalman((100, 80, 40, 30), accel_px=2.0, measure_px=4.0)
+    F, Hm, Q, R = _matrices(1.0, 2.0, 4.0)
+    cv = cv2.KalmanFilter(8, 2, 0, cv2.CV_64F)
+    cv.transitionMatrix, cv.measurementMatrix, cv.processNoiseCov = F, Hm[:2].copy(), Q
+    cv.measurementNoiseCov = R[:2, :2].copy()
+    cv.statePost = mine.x.reshape(8, 1).copy()
+    cv.errorCovPost = mine.P.copy()
+    for k in range(20):
+        np.testing.assert_allclose(mine.predict(), cv.predict().ravel(), rtol=1e-9, atol=1e-9)
+        z = (100 + 3 * k + rng.normal(0, 2), 80 - k + rng.normal(0, 2), 40 + 5 * rng.normal(), 30)
+        a = mine.correct_centre(z)
+        b = cv.correct(np.array([[z[0] + z[2] / 2], [z[1] + z[3] / 2]], float)).ravel()
+        np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9)
+    assert mine.x[2] == pytest.approx(40.0) and mine.x[3] == pytest.approx(30.0)   # size untouched
+
+
+def test_window_tracker_moves_its_box_with_the_camera():
+    from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
+    frames, boxes = sequence(3)
+    tr = WindowDetectionTracker(TruthDetector(boxes))
+    tr.init(frames[0], boxes[0])
+    tr.camera_moved(np.array([[1.0, 0, 7], [0, 1.0, -30], [0, 0, 1]]))    # the view shifted 7 px right, 30 up
+    assert tr.filter.box == pytest.approx((107, 70, 48, 40))
+
+
+def test_window_tracker_keeps_only_detections_in_its_window():
+    from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
+    frames, boxes = sequence(10)
+    far = [(10, 200, 30, 25)]                    # another "car" far from the track, on every frame
+    det = TruthDetector([[b] + far for b in boxes])
+    det.detect = lambda image: det.boxes[det.k]
+    tr = WindowDetectionTracker(det)
+    tr.init(frames[0], boxes[0])
+    for k in range(1, 10):
+        det.k = k
+        r = tr.update(frames[k])
+        assert iou(r.box, boxes[k]) > 0.7 and r.confidence == 1.0
+
+
+def test_selector_vision_tells_the_tracker_how_the_camera_turned():
+    # the homography handed to the tracker maps a far point's pixel in the last frame to its
+    # pixel in this one: checked against the camera's own projection of that point
+    from types import SimpleNamespace
+    from matfly_core.rendering.camera import Camera
+    from matfly_core.vision import SelectorVision
+
+    class Recorder:
+        def __init__(self):
+            self.seen = []
+
+        def reset(self):
+            pass
+
+        def init(self, image, box):
+            return TrackResult(tuple(box), ((0, 0), (1, 1), 0.0), 0.0)
+
+        def update(self, image):
+            return TrackResult((100, 100, 48, 40), ((0, 0), (1, 1), 0.0), 0.0)
+
+        def camera_moved(self, H):
+            self.seen.append(np.asarray(H))
+
+    frames, boxes = sequence(2)
+    rec = Recorder()
+    vis = SelectorVision(TruthDetector(boxes), tracker=rec, criteria=SelectorCriteria(min_mass_fraction=0.0))
+    vis.reset()
+    cam1 = Camera(width=W, height=H).look_at((0, 0, 4), (15, 0, 0))
+    cam2 = Camera(width=W, height=H).look_at((0, 0, 4), (15, 1.5, 1.0))      # turned left and up
+    vis.observe(SimpleNamespace(rgb=frames[0], camera=cam1), 0)
+    vis.observe(SimpleNamespace(rgb=frames[1], camera=cam2), 0)
+    assert len(rec.seen) == 1
+    p = np.array([[4000.0, 300.0, 500.0]])                       # far: the camera's travel does not count
+    (u1, v1), (u2, v2) = cam1.project(p)[0][0], cam2.project(p)[0][0]
+    q = rec.seen[0] @ np.array([u1, v1, 1.0])
+    assert q[:2] / q[2] == pytest.approx((u2, v2), abs=1e-6)

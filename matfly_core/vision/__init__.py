@@ -123,10 +123,28 @@ class SelectorVision:
 
     def reset(self) -> None:
         self.selector.reset()
+        self._last_rotation = None
+
+    def _tell_camera_motion(self, frame: Any) -> None:
+        """A tracker with ``camera_moved(H)`` is told how the camera turned since the last
+        frame: ``H = K R K^-1`` with ``R`` the rotation from the last camera frame to this one
+        (the drone's attitude, which the reference generator derotates with too); the
+        camera's travel is left out (the car is 15 m away, the drone moves < 1 m a frame)."""
+        cam = getattr(frame, "camera", None)
+        tracker = self.selector.tracker
+        if cam is None or not hasattr(tracker, "camera_moved"):
+            return
+        R = np.asarray(cam.pose, float)[:3, :3]
+        last, self._last_rotation = getattr(self, "_last_rotation", None), R
+        if last is None or self.selector.state != "track":
+            return
+        K = np.asarray(cam.K, float)
+        tracker.camera_moved(K @ (R.T @ last) @ np.linalg.inv(K))
 
     def observe(self, frame: Any, target_id: int) -> Observation:
         t_det0 = self.timed.elapsed
         t0 = time.perf_counter()
+        self._tell_camera_motion(frame)
         sel = self.selector.step(frame.rgb)
         total = time.perf_counter() - t0
         t_det = self.timed.elapsed - t_det0

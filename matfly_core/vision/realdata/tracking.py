@@ -12,7 +12,8 @@ later frame until the car's last one. Figures:
   merged with another car, standing still - are not scored);
 - **track length**: frames from the start to the first frame off the car (IoU < 0.5), per car;
 - **identity switches**: times the tracker's box moves onto another car (IoU >= 0.5 with
-  another car's box and not with its own).
+  another car's box and not with its own);
+- **time per frame**: the wall time of one tracker ``update``, ms (mean over every update).
 
 :func:`tracker_by_name` is where tracker names live: add a name and a factory to
 :func:`tracker_by_name` (the flights' trackers, :mod:`matfly_core.vision.trackers`) and
@@ -20,6 +21,7 @@ later frame until the car's last one. Figures:
 """
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any, Callable, Optional
 
@@ -39,7 +41,7 @@ def tracker_by_name(name: str) -> Any:
     from ..trackers import make_tracker, tracker_spec
     tracker_spec(name)                                  # a bad name fails before any detector loads
     detector = None
-    if name.startswith("detection"):
+    if name.startswith("detection") or name == "window":
         from ...detect.default import default_detector
         detector = default_detector()
     return make_tracker(name, detector)
@@ -77,7 +79,7 @@ def score_tracking(path: str | Path, truth: list[list[Box]], name: str, min_car_
     active: dict[int, Any] = {}
     state = {c: {"frames": 0, "on": 0, "length": 0, "lost": False, "switches": 0, "on_other": False}
              for c in range(len(cars))}
-    not_started = 0
+    not_started, update_s, updates = 0, 0.0, 0
     for i, rgb in enumerate(clip_frames(path, len(truth))):
         H, W = rgb.shape[:2]
         counted, _ = split_truth(truth[i], (W, H), min_car_px, roi, 2)
@@ -95,7 +97,9 @@ def score_tracking(path: str | Path, truth: list[list[Box]], name: str, min_car_
         for c, tr in list(active.items()):
             if i == starts[c]:
                 continue
+            t0 = time.perf_counter()
             box = tuple(tr.update(rgb).box)
+            update_s, updates = update_s + time.perf_counter() - t0, updates + 1
             st = state[c]
             own = cars[c].get(i)
             if own is not None:
@@ -122,17 +126,19 @@ def score_tracking(path: str | Path, truth: list[list[Box]], name: str, min_car_
             "track_length_frames": {"mean": (sum(lengths) / len(lengths)) if lengths else None,
                                     "min": min(lengths) if lengths else None,
                                     "max": max(lengths) if lengths else None},
-            "identity_switches": sum(state[c]["switches"] for c in started)}
+            "identity_switches": sum(state[c]["switches"] for c in started),
+            "ms_per_frame": 1e3 * update_s / updates if updates else None}
 
 
 def format_tracking(results: dict) -> str:
     """The tracking figures of ``score-real --track`` as a Markdown table (one row per clip)."""
     lines = ["| clip | tracker | cars | frames on the car, IoU >= 0.5 (95 % CI) | track length, frames "
-             "(mean; min-max) | identity switches |", "|---|---|---|---|---|---|"]
+             "(mean; min-max) | identity switches | ms per frame |", "|---|---|---|---|---|---|---|"]
     for clip, r in results.items():
         f, L = r["frames_on_car"], r["track_length_frames"]
         on = "-" if not f["n"] else f"{100 * f['rate']:.0f} % ({f['k']}/{f['n']}; " \
                                    f"{100 * f['ci95'][0]:.0f}-{100 * f['ci95'][1]:.0f})"
         ln = "-" if L["mean"] is None else f"{L['mean']:.1f}; {L['min']}-{L['max']}"
-        lines.append(f"| {clip} | {r['tracker']} | {r['cars']} | {on} | {ln} | {r['identity_switches']} |")
+        ms = "-" if r.get("ms_per_frame") is None else f"{r['ms_per_frame']:.2f}"
+        lines.append(f"| {clip} | {r['tracker']} | {r['cars']} | {on} | {ln} | {r['identity_switches']} | {ms} |")
     return "\n".join(lines)

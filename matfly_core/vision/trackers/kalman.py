@@ -77,6 +77,18 @@ class BoxKalman:
         self.P = self.P - K @ self.H @ self.P
         return self.x.copy()
 
+    def correct_centre(self, box: ArrayLike) -> np.ndarray:
+        """Take in only the centre of a measured box ``(x, y, w, h)`` px (its size not
+        trusted): the same update with the first two rows of ``H`` and ``R``; the corrected
+        state (8,)."""
+        z = box_to_measurement(box)[:2]
+        H, R = self.H[:2], self.R[:2, :2]
+        S = H @ self.P @ H.T + R
+        K = np.linalg.solve(S, H @ self.P).T
+        self.x = self.x + K @ (z - H @ self.x)
+        self.P = self.P - K @ H @ self.P
+        return self.x.copy()
+
     @property
     def box(self) -> tuple[float, float, float, float]:
         """The state's box ``(x, y, w, h)`` px (float)."""

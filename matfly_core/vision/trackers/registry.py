@@ -84,6 +84,15 @@ def _by_detection(every: int, max_coast: int) -> Callable[[Any], Any]:
     return build
 
 
+def _in_window(every: int, max_coast: int) -> Callable[[Any], Any]:
+    def build(detector: Any) -> Any:
+        from .window_detection import WindowDetectionTracker
+        if detector is None:
+            raise ValueError("tracking by detection needs the flight's detector")
+        return WindowDetectionTracker(detector, every=every, max_coast=max_coast)
+    return build
+
+
 def _specs() -> dict[str, TrackerSpec]:
     from .opencv_trackers import OPENCV_TRACKERS
     out = {
@@ -106,6 +115,9 @@ def _specs() -> dict[str, TrackerSpec]:
     out["detection_k3"] = TrackerSpec("detection_k3", "tracking by detection on every 3rd frame, the Kalman "
                                       "filter's prediction between", _by_detection(3, 4),
                                       SelectorCriteria(min_mass_fraction=0.0))
+    out["window"] = TrackerSpec("window", "tracking by detection in a search window: the detector's cascade "
+                                "around the Kalman filter's prediction, every frame", _in_window(1, 10),
+                                SelectorCriteria(min_mass_fraction=0.0))
     return out
 
 

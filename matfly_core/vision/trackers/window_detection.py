@@ -1,0 +1,267 @@
+"""Tracking by detection in a search window: the detector's cascade around the predicted box.
+
+Each frame the constant-velocity filter (:class:`~matfly_core.vision.trackers.kalman.BoxKalman`)
+predicts the box; the cascade then scans only a window around that prediction (the box
+grown by ``margin`` of its size on each side), only at the sizes ``min_scale``..``max_scale``
+of the predicted one, with the crop resized so that the predicted box is ``window_px``
+high. The detection that overlaps the prediction most (IoU >= ``gate_iou``) corrects the
+filter; on a frame without one the filter coasts. The model is grey-level Haar features, the
+detector's own, not a colour: a white, silver or black car through sensor noise is found as
+well as a blue one.
+
+Why a window and not the whole frame (measured on a flight-like sequence of a white car
+through noise 6 / blur 1, world 11, 200 frames, the previous frame's true box as the
+prediction): the cascade in the window found the car on every frame with IoU >= 0.5 with
+the true box at 4 neighbours (on the whole frame the default detector needs 16 neighbours
+against false alarms, and its unrefined box held IoU >= 0.5 on 22 % of the frames), and it
+took 1.7 times a CAMShift step where the whole-frame detector took 13. The resize: a
+car smaller than ``window_px`` is scanned enlarged (the whole-frame detector does not look
+below 16 px, the range at which a drone that fell behind loses the car), a larger one
+shrunk (fewer pixels to scan).
+
+Confidence: 1 after a detection was taken in, falling by ``1 / (max_coast + 1)`` with each
+frame without one; at 0 (``max_coast`` misses in a row) the selector re-detects on the whole
+frame.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..track import Box, TrackResult, check_image, clip_box, iou
+from .kalman import BoxKalman
+
+__all__ = ["WindowDetectionTracker", "cascade_in_window"]
+
+
+def cascade_in_window(detector: Any, image: np.ndarray, box: ArrayLike, margin: float, min_scale: float,
+                      max_scale: float, window_px: float, min_neighbors: int) -> tuple[list[Box], list[float]]:
+    """The cascade boxes ``(x, y, w, h)`` px, with their raw-window counts, of ``detector``
+    (the book's default detector, or anything with a ``cascades`` list of :class:`~matfly_core.detect.detector.Cv2CascadeDetector`
+    and ``params.blur_px``) in the window around ``box``, at heights ``min_scale``..``max_scale``
+    of its height, the crop resized so that ``box`` is ``window_px`` high. A detector block
+    without cascades can only be run on the whole frame (``detect(image)``): its boxes whose
+    centre lies in the window are kept."""
+    H, W = image.shape[:2]
+    x, y, w, h = (float(v) for v in box)
+    x0, y0 = int(max(0, np.floor(x - margin * w))), int(max(0, np.floor(y - margin * h)))
+    x1, y1 = int(min(W, np.ceil(x + w + margin * w))), int(min(H, np.ceil(y + h + margin * h)))
+    if x1 - x0 < 4 or y1 - y0 < 4 or h <= 0:
+        return [], []
+    inner = getattr(detector, "detector", detector)           # a timing wrapper's detector
+    cascades = getattr(inner, "cascades", None)
+    if not cascades:
+        det = detector.detect if hasattr(detector, "detect") else detector
+        found = [tuple(int(v) for v in b) for b in det(image)]
+        found = [b for b in found if x0 <= b[0] + b[2] / 2 <= x1 and y0 <= b[1] + b[3] / 2 <= y1]
+        return found, [1.0] * len(found)
+    crop = np.ascontiguousarray(image[y0:y1, x0:x1])
+    s = float(window_px) / h
+    gray = cv2.cvtColor(crop, cv2.COLOR_RGB2GRAY)
+    if abs(s - 1.0) > 0.05:
+        gray = cv2.resize(gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR)
+    else:
+        s = 1.0
+    blur = int(getattr(getattr(inner, "params", None), "blur_px", 0) or 0)
+    if blur:
+        gray = cv2.GaussianBlur(gray, (blur, blur), 0)
+    hs = h * s
+    out: list[Box] = []
+    counts: list[float] = []
+    for c in cascades:
+        # only the heights bound the scan: the cascade's window is wider than high
+        lo, hi = int(min_scale * hs), int(np.ceil(max_scale * hs))
+        r, n = c.cc.detectMultiScale2(gray, scaleFactor=1.1, minNeighbors=min_neighbors, minSize=(1, lo),
+                                      maxSize=(10 * hi, hi))
+        for (bx, by, bw, bh), k in zip(np.asarray(r).reshape(-1, 4), np.asarray(n).ravel()):
+            out.append((int(round(bx / s)) + x0, int(round(by / s)) + y0, int(round(bw / s)), int(round(bh / s))))
+            counts.append(float(k))
+    return out, counts
+
+
+class WindowDetectionTracker:
+    """A tracker block that follows the target by detecting it in a window around the
+    filter's prediction (see the module doc).
+
+    detector: the flight's detector (the book's default: its cascades are scanned in the
+    window; another detector block is run on the crop); every: detect on every
+    ``every``-th frame (1: every frame), predict on the others; margin: the window is the
+    predicted box grown by this share of its size on each side (default 0.75: the car's
+    image moves by up to ~10 px per frame in the lane change and the drone's pitch, an
+    eighth of a 45 px box); min_scale, max_scale: the detection heights scanned, as shares
+    of the predicted one (0.75..1.4: the car's image grows or shrinks by a few % a frame);
+    window_px: the predicted box is scanned at this height, px (default 34: the cascade's
+    window is 24 px high, so 0.7 x 34 is its smallest size); min_neighbors: raw windows a
+    detection needs (default 4: in a window of a few box sizes there is little to mistake
+    the car for); gate_iou: the least IoU of a detection with the prediction to be the
+    target (default 0.3); max_coast: frames without a detection before the confidence
+    reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``: the filter's noise
+    (:class:`BoxKalman`; 1 px / frame^2 and 4 px).
+    """
+
+    def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
+                 max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
+                 max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
+                 measure_px: float = 4.0, refine_every: int = 4, ratio_gain: float = 0.3,
+                 max_ratio_change: float = 1.25, size_rate_decay: float = 0.8) -> None:
+        if not (hasattr(detector, "detect") or callable(detector)):
+            raise ValueError("detector must have a detect(image) method or be callable")
+        for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
+                            ("refine_every", refine_every, 1)):
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ValueError(f"{name} must be a whole number >= {lo}, got {v!r}")
+        for name, v in (("gate_iou", gate_iou), ("confidence_floor", confidence_floor)):
+            if isinstance(v, bool) or not (isinstance(v, (int, float)) and 0.0 <= v <= 1.0):
+                raise ValueError(f"{name} must be in [0, 1], got {v!r}")
+        if not (0 < min_scale < 1 < max_scale):
+            raise ValueError(f"min_scale, max_scale must satisfy 0 < min_scale < 1 < max_scale, got "
+                             f"{min_scale!r}, {max_scale!r}")
+        for name, v in (("margin", margin), ("window_px", window_px)):
+            if not (isinstance(v, (int, float)) and v > 0):
+                raise ValueError(f"{name} must be a number > 0, got {v!r}")
+        self.detector = detector
+        self.every, self.margin, self.min_scale, self.max_scale = every, float(margin), float(min_scale), float(max_scale)
+        self.window_px, self.min_neighbors, self.gate_iou = float(window_px), min_neighbors, float(gate_iou)
+        self.max_coast, self.confidence_floor = max_coast, float(confidence_floor)
+        self.accel_px, self.measure_px = accel_px, measure_px
+        self.size_rate_decay = float(size_rate_decay)
+        self.refine_every, self.ratio_gain, self.max_ratio_change = refine_every, float(ratio_gain), float(max_ratio_change)
+        inner = getattr(detector, "detector", detector)
+        params = getattr(inner, "params", None)
+        self.refine = getattr(params, "refine", None) if getattr(inner, "cascades", None) else None
+        self.filter: BoxKalman | None = None
+        self.ratio = self.ratio0 = (1.0, 1.0)
+
+    def _scan_box(self, around: ArrayLike) -> tuple[float, float, float, float]:
+        """``around`` (the track's measure) taken to the cascade's measure, about its centre."""
+        rw, rh = self.ratio
+        x, y, w, h = (float(v) for v in around)
+        cx, cy = x + w / 2.0, y + h / 2.0
+        return (cx - w / rw / 2.0, cy - h / rh / 2.0, w / rw, h / rh)
+
+    def _scan_box_inverse(self, found: ArrayLike) -> tuple[float, float, float, float]:
+        """A cascade box taken to the track's measure, about its centre."""
+        rw, rh = self.ratio
+        x, y, w, h = (float(v) for v in found)
+        cx, cy = x + w / 2.0, y + h / 2.0
+        return (cx - w * rw / 2.0, cy - h * rh / 2.0, w * rw, h * rh)
+
+    def _find(self, image: np.ndarray, around: ArrayLike) -> Box | None:
+        """The cascade's box of the target (its own measure) in the window around ``around``
+        (the track's measure), or None: of the boxes overlapping the prediction by IoU >=
+        ``gate_iou`` the one grouping the most raw windows (the whole-frame detector's
+        "strongest" fusion; a box on part of the car groups fewer)."""
+        scan = self._scan_box(around)
+        boxes, counts = cascade_in_window(self.detector, image, scan, self.margin, self.min_scale, self.max_scale,
+                                          self.window_px, self.min_neighbors)
+        gated = [(k, b) for b, k in zip(boxes, counts) if iou(scan, b) >= self.gate_iou]
+        return None if not gated else max(gated)[1]
+
+    def _tight(self, image: np.ndarray, found: Box) -> Box | None:
+        """The detector's refinement of the cascade box ``found`` (GrabCut, as on a whole frame)."""
+        if self.refine is None:
+            return None
+        from ...detect.refine import refine_box
+        b, ok = refine_box(image, found, self.refine)
+        return b if ok else None
+
+    def _result(self, image: np.ndarray, flags: frozenset) -> TrackResult:
+        x, y, w, h = self.filter.box
+        x0, y0 = int(round(x)), int(round(y))
+        b = (x0, y0, max(1, int(round(x + w)) - x0), max(1, int(round(y + h)) - y0))
+        try:
+            b = clip_box(b, image.shape)
+        except ValueError:
+            b, flags = self.box, flags | {"left_image"}
+        self.box = b
+        conf = max(0.0, 1.0 - self.misses / (self.max_coast + 1))
+        rr = ((b[0] + b[2] / 2.0, b[1] + b[3] / 2.0), (float(b[2]), float(b[3])), 0.0)
+        return TrackResult(box=b, rotated_rect=rr, mass=0.0, flags=flags, confidence=conf)
+
+    def reset(self) -> None:
+        """Forget the target and its filter."""
+        self.filter = None
+
+    def _set_ratio(self, tight: ArrayLike, found: ArrayLike, gain: float = 1.0) -> None:
+        """The ratio of the track's measure to the cascade's, moved by ``gain`` towards the
+        ratio of ``tight`` (the refined box) to ``found`` (the cascade's)."""
+        new = [float(np.clip(t / f, 0.4, 1.6)) for t, f in zip(tight[2:], found[2:])]
+        self.ratio = tuple((1 - gain) * r + gain * n for r, n in zip(self.ratio, new))
+
+    def _plausible(self, tight: ArrayLike, found: ArrayLike) -> bool:
+        """A refined box whose width and height ratios to the cascade's box stay within
+        ``max_ratio_change`` of the track's first: GrabCut in a noisy crop sometimes keeps only
+        the car's windows or takes the road in, and one such box would set the range. The
+        ratios are compared with those at :meth:`init` (the whole-frame detector's refined box),
+        not the running ones, so that a run of slightly short boxes cannot walk the size off."""
+        k = self.max_ratio_change
+        return all(1.0 / k <= (t / f) / r <= k for t, f, r in zip(tight[2:], found[2:], self.ratio0))
+
+    def camera_moved(self, homography: ArrayLike) -> None:
+        """The camera turned between the last frame and the next one: ``homography`` (3 x 3)
+        maps the last frame's pixels to the next one's (``K R K^-1`` for a rotation ``R``;
+        the drone knows its attitude). The filter's box is moved with it (its centre mapped,
+        its size kept), so that the filter's velocity is the car's own motion and the window
+        is searched where the car now is, not where the drone's pitching left it."""
+        if self.filter is None:
+            return
+        Hm = np.asarray(homography, float).reshape(3, 3)
+        cx, cy = self.filter.x[0], self.filter.x[1]
+        p = Hm @ np.array([cx, cy, 1.0])
+        if not np.all(np.isfinite(p)) or abs(p[2]) < 1e-9:
+            return
+        self.filter.x[0], self.filter.x[1] = p[0] / p[2], p[1] / p[2]
+
+    def init(self, image: ArrayLike, box: ArrayLike) -> TrackResult:
+        """Start on ``box`` (x, y, w, h) px, the filter at rest. The window's own detection of
+        it sets the ratio of ``box``'s width and height to the cascade's (its grouped box is
+        about 1.5 times the car's tight box in height): every later detection is scaled by it,
+        so that the boxes of a track keep the measure of the first (the reference generator
+        reads the range from their heights)."""
+        img = check_image(image)
+        b = clip_box(box, img.shape)
+        self.ratio = (1.0, 1.0)
+        found = self._find(img, b)
+        if found is not None:
+            self._set_ratio(b, found)
+        self.ratio0 = self.ratio
+        self.filter = BoxKalman(b, accel_px=self.accel_px, measure_px=self.measure_px)
+        self.frames, self.misses, self.detections, self.box = 0, 0, 0, b
+        return self._result(img, frozenset())
+
+    def update(self, image: ArrayLike) -> TrackResult:
+        """Predict; on a detector frame detect in the window, associate and correct (or coast)."""
+        if self.filter is None:
+            raise ValueError("tracker not initialised: call init(image, box) first")
+        img = check_image(image)
+        self.frames += 1
+        self.filter.predict()
+        self.filter.x[6:8] *= self.size_rate_decay      # the size changes mostly with a refined box
+        flags: set = set()
+        if self.frames % self.every == 0:
+            pred = self.filter.box
+            found = self._find(img, pred) if pred[2] > 1 and pred[3] > 1 else None
+            self.detections += found is not None
+            tight = self._tight(img, found) if found is not None and self.detections % self.refine_every == 0 \
+                else None
+            if tight is not None and self._plausible(tight, found):
+                self.filter.correct(tight)
+                self._set_ratio(tight, found, self.ratio_gain)
+                self.misses = 0
+                flags.add("refined")
+            elif found is not None and self.refine is None:
+                self.filter.correct(found)                  # a detector block's own boxes
+                self.misses = 0
+            elif found is not None:
+                self.filter.correct_centre(self._scan_box_inverse(found))
+                self.misses = 0
+            else:
+                self.misses += 1
+                self.filter.x[6:8] = 0.0
+                flags.add("coasting")
+        else:
+            flags.add("predicted")
+        return self._result(img, frozenset(flags))
