@@ -255,8 +255,8 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
                    help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
                         "cascade:FILE | module:Class (repeatable; default: default)")
     p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
-    p.add_argument("--track", default=None, metavar="NAME",
-                   help=f"also score a tracker on the clip's cars: {', '.join(TRACKER_NAMES)}")
+    p.add_argument("--track", default=None, action="append", metavar="NAME",
+                   help=f"also score a tracker on the clip's cars (repeatable): {', '.join(TRACKER_NAMES)}")
     p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
     p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
     p.add_argument("--out", default=None, metavar="DIR",

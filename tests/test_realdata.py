@@ -258,6 +258,21 @@ def test_score_real_clip_with_tracker_and_contact_sheet(tmp_path, plugin, capsys
     assert "| clip.avi | camshift | 2 |" in capsys.readouterr().out
 
 
+def test_score_real_scores_several_trackers_in_one_run(tmp_path, plugin, capsys):
+    clip = tmp_path / "clip.avi"
+    _synthetic_clip(clip)
+    out = tmp_path / "out"
+    assert main(["score-real", "--video", str(clip), "--detector", f"{plugin}:Blind", "--min-car-px", "20",
+                 "--track", "camshift", "--track", "mosse", "--out", str(out)]) == 0
+    res = json.loads((out / "score_real.json").read_text())
+    by = res["tracking_by_tracker"]
+    assert set(by) == {"camshift", "mosse"} and res["tracking"] == by["camshift"]    # the first, as with one
+    assert by["mosse"]["clip.avi"]["tracker"] == "mosse" and by["mosse"]["clip.avi"]["ms_per_frame"] > 0
+    text = capsys.readouterr().out
+    assert "| clip.avi | camshift | 2 |" in text and "| clip.avi | mosse | 2 |" in text
+    assert text.count("| clip | tracker |") == 1                                   # one table, a row each
+
+
 def test_tracker_by_name_names_the_allowed():
     from matfly_core.vision.realdata.tracking import tracker_by_name
     from matfly_core.blocks import check_block

@@ -3,7 +3,7 @@
 Sources (any mix, each repeatable): ``--positives DIR`` / ``--negatives DIR`` (crops, one car
 or none each), ``--images DIR`` (photos with YOLO or VOC labels), ``--video FILE`` (a
 fixed-camera clip; truth from a background model, drawn on a contact sheet). Detectors:
-``--detector SPEC`` (repeatable, :mod:`.detectors`) and ``--cascade FILE``. ``--track NAME``
+``--detector SPEC`` (repeatable, :mod:`.detectors`) and ``--cascade FILE``. ``--track NAME`` (repeatable)
 scores a tracker on the clip's cars (:mod:`.tracking`). Prints a table; ``--out DIR`` writes
 ``score_real.json`` (and the clip's contact sheet) there.
 
@@ -132,9 +132,11 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
     detectors = {}
     for s in specs:
         detectors[_unique(detector_label(s), set(detectors))] = detector_by_spec(s)
-    if args.track is not None:
+    tracks = list(dict.fromkeys(args.track or []))
+    if tracks:
         from .tracking import tracker_by_name
-        tracker_by_name(args.track)            # a bad name fails before any work
+        for name in tracks:
+            tracker_by_name(name)              # a bad name fails before any work
         if not args.video:
             raise ValueError("--track needs a clip: give --video FILE")
     if args.out is not None:
@@ -148,15 +150,20 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
     results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
                            "background": args.background, "frame_width": args.frame_width, "every": args.every, "limit": args.limit,
                            "detectors": specs}
-    if args.track is not None:
+    by_tracker = {}
+    if tracks:
         from .tracking import score_tracking
-        results["tracking"] = {c["name"]: score_tracking(c["path"], c["truth"], args.track, args.min_car_px,
-                                                          c["roi"]) for c in clips}
+        by_tracker = {t: {c["name"]: score_tracking(c["path"], c["truth"], t, args.min_car_px, c["roi"])
+                          for c in clips} for t in tracks}
+        results["tracking"] = by_tracker[tracks[0]]
+        if len(tracks) > 1:
+            results["tracking_by_tracker"] = by_tracker
     if not args.quiet:
         print(format_table(results))
-        if args.track is not None:
+        if tracks:
             from .tracking import format_tracking
-            print(format_tracking(results["tracking"]))
+            lines = [format_tracking(r).splitlines() for r in by_tracker.values()]
+            print("\n".join(lines[0] + [row for more in lines[1:] for row in more[2:]]))
     if args.out is not None:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)

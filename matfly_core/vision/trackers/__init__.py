@@ -11,6 +11,8 @@ tracker with one rule, :meth:`matfly_core.vision.track.SelectorCriteria.check`.
 - :mod:`.opencv_trackers`: OpenCV's CSRT, KCF, MIL, MOSSE and MedianFlow, wrapped;
 - :mod:`.kalman`: a constant-velocity Kalman filter on a box (checked against ``cv2.KalmanFilter``);
 - :mod:`.by_detection`: tracking by detection with that filter, IoU gating, coasting;
+- :mod:`.window_detection`: tracking by detection in a search window around the filter's
+  prediction (the cascade, moved with the camera's turn, the size from the refined box);
 - :mod:`.compare`: the trackers side by side on one rendered sequence (chapter 05).
 """
 from .registry import (DEFAULT_TRACKER, PAPER_TRACKER, TRACKERS, TrackerSpec, check_tracker_name, make_tracker,

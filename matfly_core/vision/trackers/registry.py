@@ -116,7 +116,8 @@ def _specs() -> dict[str, TrackerSpec]:
                                       "filter's prediction between", _by_detection(3, 4),
                                       SelectorCriteria(min_mass_fraction=0.0))
     out["window"] = TrackerSpec("window", "tracking by detection in a search window: the detector's cascade "
-                                "around the Kalman filter's prediction, every frame", _in_window(1, 10),
+                                "around the Kalman filter's prediction (moved with the camera's turn) every "
+                                "frame, the size from its refined box every 4th", _in_window(1, 10),
                                 SelectorCriteria(min_mass_fraction=0.0))
     return out
 

@@ -87,26 +87,33 @@ class WindowDetectionTracker:
     filter's prediction (see the module doc).
 
     detector: the flight's detector (the book's default: its cascades are scanned in the
-    window; another detector block is run on the crop); every: detect on every
+    window and its refinement, GrabCut, gives the size; another detector block is run on the
+    whole frame and its boxes near the prediction taken as they are); every: detect on every
     ``every``-th frame (1: every frame), predict on the others; margin: the window is the
-    predicted box grown by this share of its size on each side (default 0.75: the car's
-    image moves by up to ~10 px per frame in the lane change and the drone's pitch, an
-    eighth of a 45 px box); min_scale, max_scale: the detection heights scanned, as shares
-    of the predicted one (0.75..1.4: the car's image grows or shrinks by a few % a frame);
-    window_px: the predicted box is scanned at this height, px (default 34: the cascade's
-    window is 24 px high, so 0.7 x 34 is its smallest size); min_neighbors: raw windows a
-    detection needs (default 4: in a window of a few box sizes there is little to mistake
-    the car for); gate_iou: the least IoU of a detection with the prediction to be the
-    target (default 0.3); max_coast: frames without a detection before the confidence
-    reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``: the filter's noise
-    (:class:`BoxKalman`; 1 px / frame^2 and 4 px).
+    predicted box grown by this share of its size on each side (default 1.0); min_scale,
+    max_scale: the detection heights scanned, as shares of the predicted one (0.7..1.8: the
+    car's image grows fast when it brakes in front of the drone); window_px: the predicted
+    box is scanned at this height, px (default 34: the cascade's window is 24 px high, 0.7 x
+    34); min_neighbors: raw windows a detection needs (default 4: in a window of a few box
+    sizes there is little to mistake the car for); gate_iou: the least IoU of a detection
+    with the prediction to be the target (default 0.3); max_coast: frames without a detection
+    before the confidence reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``:
+    the filter's noise on the centre (:class:`BoxKalman`; 3 px / frame^2, 4 px).
+
+    The size: every ``refine_every``-th detection (default 4) is refined as the whole-frame
+    detector refines its box (GrabCut); a refined box whose height's ratio to the cascade's
+    box stays within ``max_ratio_change`` (1.25) of that at :meth:`init` moves the box's width and
+    height by ``size_gain`` (0.3) towards its own (an average over about 13 frames, 0.65 s:
+    the reference generator reads the range from the height, and GrabCut's heights through
+    noise 6 jump by +-15 % from one refinement to the next), and the cascade-to-box ratio by
+    ``ratio_gain`` (0.3). Between refinements the cascade's box corrects the centre only.
     """
 
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
                  measure_px: float = 4.0, refine_every: int = 4, ratio_gain: float = 0.3,
-                 max_ratio_change: float = 1.25, size_rate_decay: float = 0.8) -> None:
+                 max_ratio_change: float = 1.25, size_gain: float = 0.3) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
@@ -127,7 +134,7 @@ class WindowDetectionTracker:
         self.window_px, self.min_neighbors, self.gate_iou = float(window_px), min_neighbors, float(gate_iou)
         self.max_coast, self.confidence_floor = max_coast, float(confidence_floor)
         self.accel_px, self.measure_px = accel_px, measure_px
-        self.size_rate_decay = float(size_rate_decay)
+        self.size_gain = float(size_gain)
         self.refine_every, self.ratio_gain, self.max_ratio_change = refine_every, float(ratio_gain), float(max_ratio_change)
         inner = getattr(detector, "detector", detector)
         params = getattr(inner, "params", None)
@@ -192,13 +199,14 @@ class WindowDetectionTracker:
         self.ratio = tuple((1 - gain) * r + gain * n for r, n in zip(self.ratio, new))
 
     def _plausible(self, tight: ArrayLike, found: ArrayLike) -> bool:
-        """A refined box whose width and height ratios to the cascade's box stay within
-        ``max_ratio_change`` of the track's first: GrabCut in a noisy crop sometimes keeps only
+        """A refined box whose height's ratio to the cascade box's stays within
+        ``max_ratio_change`` of the track's first (the width is not checked: a car seen
+        obliquely in the lane change is wider than the cascade's window, not higher): GrabCut in a noisy crop sometimes keeps only
         the car's windows or takes the road in, and one such box would set the range. The
         ratios are compared with those at :meth:`init` (the whole-frame detector's refined box),
         not the running ones, so that a run of slightly short boxes cannot walk the size off."""
         k = self.max_ratio_change
-        return all(1.0 / k <= (t / f) / r <= k for t, f, r in zip(tight[2:], found[2:], self.ratio0))
+        return 1.0 / k <= (tight[3] / found[3]) / self.ratio0[1] <= k
 
     def camera_moved(self, homography: ArrayLike) -> None:
         """The camera turned between the last frame and the next one: ``homography`` (3 x 3)
@@ -239,7 +247,7 @@ class WindowDetectionTracker:
         img = check_image(image)
         self.frames += 1
         self.filter.predict()
-        self.filter.x[6:8] *= self.size_rate_decay      # the size changes mostly with a refined box
+        self.filter.x[6:8] = 0.0                 # the size changes only with a refined box
         flags: set = set()
         if self.frames % self.every == 0:
             pred = self.filter.box
@@ -248,7 +256,9 @@ class WindowDetectionTracker:
             tight = self._tight(img, found) if found is not None and self.detections % self.refine_every == 0 \
                 else None
             if tight is not None and self._plausible(tight, found):
-                self.filter.correct(tight)
+                self.filter.correct_centre(tight)
+                g = self.size_gain
+                self.filter.x[2:4] = (1 - g) * self.filter.x[2:4] + g * np.asarray(tight[2:], float)
                 self._set_ratio(tight, found, self.ratio_gain)
                 self.misses = 0
                 flags.add("refined")
