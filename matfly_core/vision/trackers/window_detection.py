@@ -100,7 +100,7 @@ class WindowDetectionTracker:
     before the confidence reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``:
     the filter's noise on the centre (:class:`BoxKalman`; 3 px / frame^2, 4 px).
 
-    The size: every ``refine_every``-th detection (default 4) is refined as the whole-frame
+    The size: every ``refine_every``-th detection (default 3) is refined as the whole-frame
     detector refines its box (GrabCut); a refined box whose height's ratio to the cascade's
     box stays within ``max_ratio_change`` (1.25) of that at :meth:`init` moves the box's width and
     height by ``size_gain`` (0.3) towards its own (an average over about 13 frames, 0.65 s:
@@ -112,8 +112,8 @@ class WindowDetectionTracker:
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
-                 measure_px: float = 4.0, refine_every: int = 4, ratio_gain: float = 0.3,
-                 max_ratio_change: float = 1.25, size_gain: float = 0.3) -> None:
+                 measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
+                 max_ratio_change: float = 1.25, size_gain: float = 0.5) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
