@@ -14,8 +14,10 @@ files (video, replay and plot are written after the flight and timed apart by
 - one row per block (scene update, render, detect, track, reference, control, dynamics):
   milliseconds per 20 Hz frame (the 200 Hz control and 1 kHz dynamics summed per frame).
 - the same flight with the default tracker (:data:`matfly_core.vision.trackers.DEFAULT_TRACKER`)
-  when it is not CAMShift, and with MedianFlow (the tracker that completed every noisy
-  flight of the choice study, README "Choosing the flight's tracker"): wall time paired
+  when it is not CAMShift, with MedianFlow (the tracker that completed every noisy
+  flight of the first choice study, README "Choosing the flight's tracker") and with
+  tracking by detection in a window (``window``, the one that holds the noisy colourless
+  cars, README "Tracking by detection in a window"): wall time paired
   against the CAMShift flight of the same run (peer), target at least 8x faster than real
   time (33 s / 8 = 4.1 s: the CAMShift flight's 8.2x on the idle machine, which a tracker
   that replaces it must keep);
@@ -71,7 +73,7 @@ def run(quick: bool = False) -> list[Row]:
         pass
     duration = 8.0 if quick else 33.0
     rows: list[Row] = []
-    modes = [("cascade", t) for t in dict.fromkeys([PAPER_TRACKER, DEFAULT_TRACKER, "medianflow"])]
+    modes = [("cascade", t) for t in dict.fromkeys([PAPER_TRACKER, DEFAULT_TRACKER, "medianflow", "window"])]
     modes = (modes if DEFAULT_CASCADE.is_file() else []) + [("ground_truth", PAPER_TRACKER)]
     camshift_wall = None
     for vision, tracker in modes:
