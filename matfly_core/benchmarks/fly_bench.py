@@ -95,8 +95,8 @@ def run(quick: bool = False) -> list[Row]:
         for name in BLOCK_NAMES:
             rows.append(Row("fly", case, f"{name} per frame", s["timings_ms_per_frame"][name], "ms",
                             extra={"total_s": s["timings_s"][name]}))
-    rows += outputs_rows(modes[0], duration)
-    rows += command_rows(modes[0], duration)
+    rows += outputs_rows(modes[0][0], duration)
+    rows += command_rows(modes[0][0], duration)
     return rows
 
 
