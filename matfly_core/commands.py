@@ -168,10 +168,15 @@ def _detectors(sub: argparse._SubParsersAction) -> None:
                         "when train wrote it (its .report.json is there; --force overwrites any); never a folder, "
                         "nor inside the dataset")
     p.add_argument("--force", action="store_true", help="overwrite --out even when train did not write it")
-    p.add_argument("--recipe", default=None, choices=["default"],
+    p.add_argument("--recipe", default=None, choices=["default", "hog"],
                    help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
-                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); the other training options "
+                        "views within 60 deg of end-on, mirrored, 6 stages of 0.1); hog: the HOG family "
+                        "(matfly_core.detect.hog_training.HOG_TRAINING: HOG 32x24 + a linear SVM, hard negatives, "
+                        "an OpenCV HOG file that score-real takes as hog:FILE); the other training options "
                         "but --seed are then not used")
+    p.add_argument("--real-negatives", default=None, metavar="DIR",
+                   help="with --recipe hog: a folder of car-free photographs (PNG/JPEG) added as negatives, "
+                        "hard negatives mined from them too (a separate detector: measure it on other real sources)")
     p.add_argument("--max-offset", type=float, default=None,
                    help="train only on views within this many degrees of end-on (behind or in front; default: all)")
     p.add_argument("--mirror", action="store_true", help="each positive also mirrored left to right")

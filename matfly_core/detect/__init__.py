@@ -7,23 +7,25 @@
 What the package offers here (each imported on first use, so that ``import
 matfly_core.detect.integral`` - or any light submodule - does not pull in the rest):
 
-=========================  =================  ============================================
-name                       from               what
-=========================  =================  ============================================
-``default_detector``       :mod:`.default`    the book's default detector (chapter 04)
-``DefaultDetector``        :mod:`.default`    its class: cascade(s), fusion, refinement
-``DefaultDetectorParams``  :mod:`.default`    how it runs, fuses and refines
-``train_default_cascade``  :mod:`.default`    its cascade's training recipe on a dataset
-``CascadeDetector``        :mod:`.detector`   the numpy sliding-window cascade detector
-``Cv2CascadeDetector``     :mod:`.detector`   ``cv2.CascadeClassifier`` on a cascade XML
-``fuse_boxes``             :mod:`.detector`   a frame's boxes to one (max, average, ...)
-``HogDetector``            :mod:`.hog`        HOG + linear SVM
-``train_hog``              :mod:`.hog`        its training
-``Cascade``                :mod:`.model`      a trained cascade (stages of weak trees)
-``train_detector``         :mod:`.training`   the trainer: Haar, LBP or HOG on a dataset
-``load_cascade``           :mod:`.opencv_xml` an OpenCV cascade XML as a :class:`Cascade`
-``save_cascade``           :mod:`.opencv_xml` a :class:`Cascade` as OpenCV XML
-=========================  =================  ============================================
+=========================  ==================  ============================================
+name                       from                what
+=========================  ==================  ============================================
+``default_detector``       :mod:`.default`     the book's default detector (chapter 04)
+``DefaultDetector``        :mod:`.default`     its class: cascade(s), fusion, refinement
+``DefaultDetectorParams``  :mod:`.default`     how it runs, fuses and refines
+``train_default_cascade``  :mod:`.default`     its cascade's training recipe on a dataset
+``CascadeDetector``        :mod:`.detector`    the numpy sliding-window cascade detector
+``Cv2CascadeDetector``     :mod:`.detector`    ``cv2.CascadeClassifier`` on a cascade XML
+``fuse_boxes``             :mod:`.detector`    a frame's boxes to one (max, average, ...)
+``HogDetector``            :mod:`.hog`         HOG + linear SVM (``cv2.ml``), OpenCV's grouping
+``train_hog``              :mod:`.hog`         its training
+``HogPyramidDetector``     :mod:`.hog_pyramid`  the HOG family: pyramid, NMS (``hog``)
+``train_hog_family``       :mod:`.hog_training` its recipe: hard negatives, real negatives
+``Cascade``                :mod:`.model`       a trained cascade (stages of weak trees)
+``train_detector``         :mod:`.training`    the trainer: Haar, LBP or HOG on a dataset
+``load_cascade``           :mod:`.opencv_xml`  an OpenCV cascade XML as a :class:`Cascade`
+``save_cascade``           :mod:`.opencv_xml`  a :class:`Cascade` as OpenCV XML
+=========================  ==================  ============================================
 
 (The interface every detector has is :class:`matfly_core.blocks.DetectorBlock`. The scoring of a detector on labelled frames is :func:`matfly_core.detect.evaluate.evaluate`:
 its name is its module's, so the package does not hand it out.)
@@ -40,6 +42,7 @@ _WHERE = {
     "CascadeDetector": "detector", "Cv2CascadeDetector": "detector",
     "fuse_boxes": "detector",
     "HogDetector": "hog", "train_hog": "hog",
+    "HogPyramidDetector": "hog_pyramid", "train_hog_family": "hog_training",
     "Cascade": "model",
     "train_detector": "training",
     "load_cascade": "opencv_xml", "save_cascade": "opencv_xml",

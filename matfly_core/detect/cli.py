@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import time
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -91,8 +92,10 @@ def _own_detector(path: Path) -> bool:
 
 def _cmd_train(args: argparse.Namespace) -> int:
     from ..common.io import check_output_file
-    check_output_file(args.out, "train", force=args.force, inputs=(args.dir,), what="detector file",
-                      own=_own_detector)
+    check_output_file(args.out, "train", force=args.force, inputs=(args.dir, args.real_negatives),
+                      what="detector file", own=_own_detector)
+    if args.real_negatives is not None and args.recipe != "hog":
+        raise ValueError(f"--real-negatives {args.real_negatives!r} needs --recipe hog")
     root = _dataset(args.dir)
     from .data import read_labels
     read_labels(root, args.labels)             # a bad labels file fails before minutes of training
@@ -100,6 +103,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
     t0 = time.perf_counter()
+    if args.recipe == "hog":
+        from ..common.io import atomic_write_text
+        from .hog_pyramid import save_hog_model
+        from .hog_training import real_negative_images, train_hog_family
+        if args.real_negatives is not None:
+            real_negative_images(args.real_negatives)      # a bad folder fails before minutes of training
+        (hog, w, b), rep = train_hog_family(root, {"seed": args.seed}, real_negatives=args.real_negatives)
+        rep["seconds"] = time.perf_counter() - t0
+        rep["real_negatives"] = args.real_negatives
+        out = Path(args.out)
+        save_hog_model(hog, w, b, out)
+        atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
+        print(f"[train] written {out} ({rep['seconds']:.1f} s)")
+        return 0
     if args.recipe == "default":
         from .default import train_default_cascade
         obj, rep = train_default_cascade(root, {"seed": args.seed})

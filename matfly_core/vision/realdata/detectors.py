@@ -14,6 +14,11 @@
 ``cascade:FILE``       any OpenCV cascade XML run by ``cv2.CascadeClassifier`` with
                        OpenCV's own defaults (scale 1.1, 3 neighbours, 16 px smallest),
                        every box (``--cascade FILE`` is the same)
+``hog``                the HOG family (:mod:`matfly_core.detect.hog_pyramid`): HOG + a
+                       linear SVM trained on renders only, slid over an image pyramid,
+                       NMS, every box (``data/detectors/hog_following_400x300.yml``,
+                       built by ``assets/build_hog.py``)
+``hog:FILE``           the same on a HOG model you trained (``train --recipe hog``)
 ``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
                        sweep's plug-ins (:mod:`matfly_core.plugins`)
 =====================  ===============================================================
@@ -25,12 +30,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
+__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "HOG_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
 
 #: the cascade trained on the paper's clean set (package data)
 PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
+#: the HOG family's model trained on the randomised renders (package data)
+HOG_DETECTOR_FILE = "detectors/hog_following_400x300.yml"
 #: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
-BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes")
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog")
 
 
 class GroupedBoxes:
@@ -50,7 +57,7 @@ class GroupedBoxes:
 def detector_label(spec: str) -> str:
     """The name a detector is reported under: the spec, with a cascade file by its name."""
     spec = spec.strip()
-    for head in ("cascade:", "default:", "default-boxes:"):
+    for head in ("cascade:", "default:", "default-boxes:", "hog:"):
         if spec.startswith(head):
             return head + Path(spec[len(head):]).name
     return spec
@@ -68,6 +75,13 @@ def detector_by_spec(spec: str) -> Any:
         d = default_detector(path=data_file(PAPER_DETECTOR_FILE))
         d.name = "paper"
         return d if spec == "paper" else GroupedBoxes(d, spec)
+    if spec == "hog" or spec.startswith("hog:"):
+        from ...detect.hog_pyramid import HogPyramidDetector
+        path = data_file(HOG_DETECTOR_FILE) if spec == "hog" else Path(spec[len("hog:"):])
+        if not Path(path).is_file():
+            hint = " (build it: python assets/build_hog.py)" if spec == "hog" else ""
+            raise ValueError(f"HOG model file {str(path)!r} does not exist{hint}")
+        return HogPyramidDetector(Path(path), name=detector_label(spec))
     for head in ("default:", "default-boxes:"):
         if spec.startswith(head):
             d = default_detector(path=Path(spec[len(head):]))
@@ -87,5 +101,5 @@ def detector_by_spec(spec: str) -> Any:
         parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
         return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
     raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, default:FILE, "
-                     "default-boxes:FILE, cascade:FILE, "
+                     "default-boxes:FILE, cascade:FILE, hog:FILE, "
                      "or a detector block of your own as module:Class[(key=value,...)]")
