@@ -135,3 +135,18 @@ def test_train_recipe_hog_and_score_real_by_name(toy, trained, tmp_path, capsys)
     save_hog_model(hog, w, b, out)
     d = detector_by_spec(f"hog:{out}")
     assert isinstance(d, HogPyramidDetector) and detector_label(f"hog:{out}") == "hog:hog.yml"
+
+
+def test_shipped_model_is_the_build_targets_recipe():
+    from matfly_core.common.resources import data_file
+    from matfly_core.detect.hog_pyramid import HOG_FOLLOWING
+    from matfly_core.detect.hog_training import HOG_TRAINING
+    from matfly_core.vision.realdata.detectors import HOG_DETECTOR_FILE, detector_by_spec
+    path = data_file(HOG_DETECTOR_FILE)
+    rep = json.loads(path.with_suffix(".report.json").read_text())
+    assert rep["settings"] == HOG_TRAINING and rep["dataset"]["params"]["variation"] == "randomized"
+    assert rep["geometry"] == {"window": list(HOG_FOLLOWING.window), "cell": HOG_FOLLOWING.cell,
+                               "bins": HOG_FOLLOWING.bins}
+    d = detector_by_spec("hog")
+    assert d.hog.winSize == HOG_FOLLOWING.window and len(d.w) == HOG_FOLLOWING.n_features
+    assert path.stat().st_size < 64_000          # small enough to ship
