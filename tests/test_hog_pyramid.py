@@ -104,6 +104,7 @@ def test_training_is_seeded_saved_as_opencv_hog_and_finds_toy_cars(toy, trained,
     assert all(len(b) == 4 for b in det.detect(rgb))
     boxes, scores = det.detect_scored(rgb)
     assert scores == sorted(scores, reverse=True)
+    assert det.locate(rgb) == (boxes[0] if boxes else None)
 
 
 def test_real_negatives_enter_training(toy, tmp_path):

@@ -183,5 +183,10 @@ class HogPyramidDetector:
     def detect(self, image: np.ndarray) -> list[Box]:
         return self.detect_scored(image)[0]
 
+    def locate(self, image: np.ndarray) -> Box | None:
+        """The strongest box (the one a target selector takes on a first frame), or None."""
+        boxes = self.detect(image)
+        return boxes[0] if boxes else None
+
     def reset(self) -> None:
         """Nothing to forget (one image at a time)."""
