@@ -175,7 +175,7 @@ def _detectors(sub: argparse._SubParsersAction) -> None:
                         "an OpenCV HOG file that score-real takes as hog:FILE); the other training options "
                         "but --seed are then not used")
     p.add_argument("--real-negatives", default=None, metavar="DIR",
-                   help="with --recipe hog: a folder of car-free photographs (PNG/JPEG) added as negatives, "
+                   help="with --recipe hog: a folder of car-free photographs (PNG/JPEG/BMP/PGM) added as negatives, "
                         "hard negatives mined from them too (a separate detector: measure it on other real sources)")
     p.add_argument("--max-offset", type=float, default=None,
                    help="train only on views within this many degrees of end-on (behind or in front; default: all)")

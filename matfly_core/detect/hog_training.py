@@ -32,7 +32,7 @@ from .nms import non_max_suppression
 __all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "IMAGE_SUFFIXES"]
 
 #: image files read as real negatives
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm")
 
 #: the HOG family's recipe (see the module doc): C of the squared-hinge SVM 0.01 (1 and 0.1
 #: were tried on the renders' held-out frames: more false boxes), 6,000 random negative
