@@ -33,6 +33,24 @@ def associate(predicted: ArrayLike, detections: list, gate_iou: float) -> tuple[
     return tuple(int(round(float(v))) for v in best), best_iou
 
 
+def filtered_result(filtered: ArrayLike, shape: tuple, last: Box, misses: int, max_coast: int,
+                    flags: frozenset) -> TrackResult:
+    """The TrackResult of a Kalman-filtered box ``filtered`` (x, y, w, h [px], floats) in an
+    image of ``shape``: rounded to whole pixels and clipped to the image (``last``, flagged
+    "left_image", when it has left it); the confidence falls from 1 to 0 over ``max_coast``
+    frames coasted without a detection (``misses``)."""
+    x, y, w, h = filtered
+    x0, y0 = int(round(x)), int(round(y))
+    b = (x0, y0, max(1, int(round(x + w)) - x0), max(1, int(round(y + h)) - y0))
+    try:
+        b = clip_box(b, shape)
+    except ValueError:
+        b, flags = last, flags | {"left_image"}
+    conf = max(0.0, 1.0 - misses / (max_coast + 1))
+    rr = ((b[0] + b[2] / 2.0, b[1] + b[3] / 2.0), (float(b[2]), float(b[3])), 0.0)
+    return TrackResult(box=b, rotated_rect=rr, mass=0.0, flags=flags, confidence=conf)
+
+
 class DetectionTracker:
     """A tracker block that re-finds the target with a detector.
 
@@ -73,17 +91,9 @@ class DetectionTracker:
         return list(det(image))
 
     def _result(self, image: np.ndarray, flags: frozenset) -> TrackResult:
-        x, y, w, h = self.filter.box
-        x0, y0 = int(round(x)), int(round(y))
-        b = (x0, y0, max(1, int(round(x + w)) - x0), max(1, int(round(y + h)) - y0))
-        try:
-            b = clip_box(b, image.shape)
-        except ValueError:
-            b, flags = self.box, flags | {"left_image"}
-        self.box = b
-        conf = max(0.0, 1.0 - self.misses / (self.max_coast + 1))
-        rr = ((b[0] + b[2] / 2.0, b[1] + b[3] / 2.0), (float(b[2]), float(b[3])), 0.0)
-        return TrackResult(box=b, rotated_rect=rr, mass=0.0, flags=flags, confidence=conf)
+        res = filtered_result(self.filter.box, image.shape, self.box, self.misses, self.max_coast, flags)
+        self.box = res.box
+        return res
 
     def reset(self) -> None:
         """Forget the target and its filter (``init`` starts the next one); the detector is

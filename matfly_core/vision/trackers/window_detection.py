@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..track import Box, TrackResult, check_image, clip_box, iou
+from .by_detection import filtered_result
 from .kalman import BoxKalman
 
 __all__ = ["WindowDetectionTracker", "cascade_in_window"]
@@ -176,17 +177,9 @@ class WindowDetectionTracker:
         return b if ok else None
 
     def _result(self, image: np.ndarray, flags: frozenset) -> TrackResult:
-        x, y, w, h = self.filter.box
-        x0, y0 = int(round(x)), int(round(y))
-        b = (x0, y0, max(1, int(round(x + w)) - x0), max(1, int(round(y + h)) - y0))
-        try:
-            b = clip_box(b, image.shape)
-        except ValueError:
-            b, flags = self.box, flags | {"left_image"}
-        self.box = b
-        conf = max(0.0, 1.0 - self.misses / (self.max_coast + 1))
-        rr = ((b[0] + b[2] / 2.0, b[1] + b[3] / 2.0), (float(b[2]), float(b[3])), 0.0)
-        return TrackResult(box=b, rotated_rect=rr, mass=0.0, flags=flags, confidence=conf)
+        res = filtered_result(self.filter.box, image.shape, self.box, self.misses, self.max_coast, flags)
+        self.box = res.box
+        return res
 
     def reset(self) -> None:
         """Forget the target and its filter."""
