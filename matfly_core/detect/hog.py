@@ -149,17 +149,18 @@ def save_hog(hog, path: str | Path) -> Path:
 
 
 def load_hog(path: str | Path):
+    """cv2.HOGDescriptor with its linear SVM from OpenCV's HOG file; ValueError naming the file."""
     import cv2
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"HOG file {path} does not exist")
+        raise ValueError(f"HOG file {str(path)!r} does not exist")
     hog = cv2.HOGDescriptor()
     try:
         ok = hog.load(str(path))
     except cv2.error:
         ok = False
     if not ok or len(np.asarray(hog.svmDetector).ravel()) != hog.getDescriptorSize() + 1:
-        raise ValueError(f"{path}: not an OpenCV HOG descriptor file with an SVM detector")
+        raise ValueError(f"HOG file {str(path)!r} is not an OpenCV HOG file with a linear SVM")
     return hog
 
 

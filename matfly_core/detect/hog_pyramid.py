@@ -80,18 +80,9 @@ def save_hog_model(hog, w: np.ndarray, b: float, path: str | Path) -> Path:
 
 def load_hog_model(path: str | Path):
     """(cv2.HOGDescriptor with its SVM, w, b) from OpenCV's HOG file; ValueError naming the file."""
-    import cv2
-    path = Path(path)
-    if not path.is_file():
-        raise ValueError(f"HOG model file {str(path)!r} does not exist")
-    hog = cv2.HOGDescriptor()
-    try:
-        ok = hog.load(str(path))
-    except cv2.error:
-        ok = False
-    det = np.asarray(hog.svmDetector if ok else [], np.float32).ravel()
-    if not ok or len(det) != hog.getDescriptorSize() + 1:
-        raise ValueError(f"HOG model file {str(path)!r} is not an OpenCV HOG file with a linear SVM")
+    from .hog import load_hog
+    hog = load_hog(path)
+    det = np.asarray(hog.svmDetector, np.float32).ravel()
     return hog, det[:-1].copy(), float(det[-1])
 
 
