@@ -44,7 +44,8 @@ def _rerun_command() -> str:
 
 def _stop(server: subprocess.Popen) -> None:
     """Stop the viewer's server and every process it started (the ``rerun`` script runs the
-    viewer's binary as its child: its whole session is signalled)."""
+    viewer's binary as its child, so the whole process group, started with
+    ``start_new_session``, is signalled)."""
     import signal
     for sig, wait in ((signal.SIGTERM, 10.0), (signal.SIGKILL, 10.0)):
         try:
