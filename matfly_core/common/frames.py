@@ -14,6 +14,8 @@ to coordinates in frame a: ``p_a = T_a_b @ p_b``.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -86,19 +88,40 @@ def wrap_angle(angle: float) -> float:
     return float((angle + np.pi) % (2.0 * np.pi) - np.pi)
 
 
+def _orthonormality(r: list) -> tuple[float, float]:
+    """max |R R^T - I| and det R of a 3x3 matrix given as nested lists (plain floats: the
+    loop checks three poses a frame, and numpy's matmul and det cost more than the sums)."""
+    (a, b, c), (d, e, f), (g, h, i) = r
+    rows = ((a, b, c), (d, e, f), (g, h, i))
+    err = 0.0
+    for j in range(3):
+        x0, x1, x2 = rows[j]
+        for k in range(j, 3):
+            y0, y1, y2 = rows[k]
+            dev = abs(x0 * y0 + x1 * y1 + x2 * y2 - (1.0 if j == k else 0.0))
+            if dev > err:
+                err = dev
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    return err, det
+
+
+def _check_rotation_rows(r: list, name: str, tol: float) -> None:
+    """ValueError unless the 3x3 matrix ``r`` (nested lists of floats) is a rotation."""
+    if not all(math.isfinite(v) for row in r for v in row):
+        raise ValueError(f"{name} must be finite, got {r} (contains NaN or inf)")
+    err, det = _orthonormality(r)
+    if err > tol or abs(det - 1.0) > tol:
+        raise ValueError(
+            f"{name} is not a rotation matrix (|R R^T - I| = {err:.3g}, det = {det:.6g}); "
+            f"allowed: orthonormal with det = +1 within {tol:g}")
+
+
 def check_rotation(R: ArrayLike, name: str = "rotation", tol: float = 1e-6) -> np.ndarray:
     """Return ``R`` as a float 3x3 array, or raise ValueError if it is not a rotation."""
     R = np.asarray(R, dtype=float)
     if R.shape != (3, 3):
         raise ValueError(f"{name} must be a 3x3 matrix, got shape {R.shape}")
-    if not np.all(np.isfinite(R)):
-        raise ValueError(f"{name} must be finite, got {R.tolist()} (contains NaN or inf)")
-    err = np.abs(R @ R.T - np.eye(3)).max()
-    det = np.linalg.det(R)
-    if err > tol or abs(det - 1.0) > tol:
-        raise ValueError(
-            f"{name} is not a rotation matrix (|R R^T - I| = {err:.3g}, det = {det:.6g}); "
-            f"allowed: orthonormal with det = +1 within {tol:g}")
+    _check_rotation_rows(R.tolist(), name, tol)
     return R
 
 
@@ -107,11 +130,13 @@ def check_transform(T: ArrayLike, name: str = "pose", tol: float = 1e-6) -> np.n
     T = np.asarray(T, dtype=float)
     if T.shape != (4, 4):
         raise ValueError(f"{name} must be a 4x4 homogeneous transform, got shape {T.shape}")
-    if not np.all(np.isfinite(T)):
-        raise ValueError(f"{name} must be finite, got a matrix containing NaN or inf: {T.tolist()}")
-    if np.abs(T[3] - np.array([0.0, 0.0, 0.0, 1.0])).max() > tol:
-        raise ValueError(f"{name} bottom row must be [0, 0, 0, 1], got {T[3].tolist()}")
-    check_rotation(T[:3, :3], name=f"{name} rotation block", tol=tol)
+    rows = T.tolist()
+    if not all(math.isfinite(v) for row in rows for v in row):
+        raise ValueError(f"{name} must be finite, got a matrix containing NaN or inf: {rows}")
+    b0, b1, b2, b3 = rows[3]
+    if max(abs(b0), abs(b1), abs(b2), abs(b3 - 1.0)) > tol:
+        raise ValueError(f"{name} bottom row must be [0, 0, 0, 1], got {rows[3]}")
+    _check_rotation_rows([rows[0][:3], rows[1][:3], rows[2][:3]], f"{name} rotation block", tol)
     return T
 
 

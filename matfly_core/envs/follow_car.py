@@ -194,8 +194,8 @@ class FollowCarEnv(gym.Env):
 
     def _observation(self) -> Any:
         run, cfg = self.run, self.config
-        if self.mode == "state":
-            p, v = self._car(run.t)
+        if self.mode == "state":            # the car when the drone is where it is: the frame, or the end
+            p, v = self._car(run.t if run.end is None else float(run.end.t))
             s = run.state
             return observe("state", s, None, None, cfg.width, cfg.height,
                            (p[0] - s[0], p[1] - s[1], p[2] - s[2]), v)

@@ -11,7 +11,9 @@ Pinhole model, for a point p_c = (x, y, z) in camera coordinates (z > 0):
 """
 from __future__ import annotations
 
+import copy
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -105,8 +107,12 @@ class Camera:
         return invert_transform(self.pose)
 
     def with_pose(self, pose: ArrayLike) -> "Camera":
-        """A copy of this camera at a new world-from-camera pose (4x4)."""
-        return dataclasses.replace(self, pose=np.asarray(pose, dtype=float))
+        """A copy of this camera at a new world-from-camera pose (4x4): only the pose is
+        checked again (the rest was checked when this camera was made)."""
+        T = check_transform(np.asarray(pose, dtype=float), name="camera pose")
+        cam = copy.copy(self)
+        object.__setattr__(cam, "pose", T.copy())
+        return cam
 
     def resized(self, width: int, height: int) -> "Camera":
         """A copy with another image size, same field of view and pose."""
@@ -206,7 +212,11 @@ class CameraMount:
 
     @property
     def T_body_camera(self) -> np.ndarray:
-        """4x4 body-from-camera transform."""
+        """4x4 body-from-camera transform (a new array)."""
+        return self._T_body_camera.copy()
+
+    @functools.cached_property
+    def _T_body_camera(self) -> np.ndarray:
         T = np.eye(4)
         T[:3, :3] = rot_y(np.radians(self.tilt_deg)) @ R_BODY_FROM_CAMERA
         T[:3, 3] = self.offset
@@ -214,7 +224,7 @@ class CameraMount:
 
     def camera_pose(self, T_world_body: ArrayLike) -> np.ndarray:
         """World-from-camera pose (4x4) for a drone at world-from-body pose ``T_world_body``."""
-        return check_transform(T_world_body, name="drone pose") @ self.T_body_camera
+        return check_transform(T_world_body, name="drone pose") @ self._T_body_camera
 
     def place(self, camera: Camera, T_world_body: ArrayLike) -> Camera:
         """``camera`` posed on a drone at ``T_world_body``."""

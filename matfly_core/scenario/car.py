@@ -78,6 +78,7 @@ open-loop sine-with-dwell test of UN R140 / FMVSS 126, see the chapter).
 """
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field, fields
 from functools import lru_cache
@@ -564,8 +565,43 @@ class CarTrajectory:
 
     def pose(self, t: float) -> np.ndarray:
         """World-from-car pose (4x4) at time t: origin at the footprint centre on the road,
-        x forward, z up (what ``World.set_pose`` and the viewer take)."""
-        return self.poses([float(t)])[0]
+        x forward, z up (what ``World.set_pose`` and the viewer take).
+
+        The same numbers as ``poses([t])[0]``, computed in plain floats (the loop asks for a
+        pose every frame, and one ``np.interp`` per channel costs more than the whole
+        interpolation): the sample is found by bisection and each channel interpolated with
+        ``np.interp``'s own formula, ``slope * (t - t_j) + f_j``."""
+        t = float(t)
+        cached = self.__dict__.get("_pose_lists")
+        if cached is None or cached[0] is not self.yaw or cached[1] is not self.x:
+            chans = (self.x, self.y, self.z, self._unwrapped_yaw(), self.pitch, self.roll)
+            cached = (self.yaw, self.x, self.t.tolist(), [np.asarray(c, float).tolist() for c in chans])
+            self.__dict__["_pose_lists"] = cached
+        ts, chans = cached[2], cached[3]
+        if t != t:
+            raise ValueError(f"time must be a number (s), got {t!r}")
+        j = bisect.bisect_right(ts, t) - 1
+        if j < 0:
+            vals = [c[0] for c in chans]
+        elif j >= len(ts) - 1 or ts[j] == t:
+            vals = [c[j] for c in chans]
+        else:
+            t0, t1, vals = ts[j], ts[j + 1], []
+            for c in chans:
+                slope = (c[j + 1] - c[j]) / (t1 - t0)
+                v = slope * (t - t0) + c[j]
+                if v != v:                                  # np.interp's fallbacks
+                    v = slope * (t - t1) + c[j + 1]
+                    if v != v and c[j] == c[j + 1]:
+                        v = c[j]
+                vals.append(v)
+        x, y, z, yaw, pitch, roll = vals
+        cy, sy, cp, sp, cr, sr = (math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch),
+                                  math.cos(roll), math.sin(roll))
+        return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, x],
+                         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr, y],
+                         [-sp, cp * sr, cp * cr, z],
+                         [0.0, 0.0, 0.0, 1.0]])
 
     def footprint(self, t: ArrayLike | None = None) -> np.ndarray:
         """Footprint corners (N, 4, 2) in world x, y (front-left, front-right, rear-right,

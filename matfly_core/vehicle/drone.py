@@ -161,10 +161,15 @@ def hover_state(x: float = 0.0, y: float = 0.0, z: float = 4.0, yaw: float = 0.0
 def body_pose(state: Sequence[float]) -> np.ndarray:
     """World-from-body pose (4, 4) of a 12-state: rotation Rz(psi) Ry(theta) Rx(phi), the
     position (x, y, z) [m]."""
-    T = np.eye(4)
-    T[:3, :3] = euler_zyx_to_matrix(state[6], state[7], state[8])
-    T[:3, 3] = state[0:3]
-    return T
+    x, y, z, phi, th, psi = (float(state[i]) for i in (0, 1, 2, 6, 7, 8))
+    if not all(math.isfinite(v) for v in (phi, th, psi)):
+        euler_zyx_to_matrix(phi, th, psi)          # raises, naming the angle
+    # euler_zyx_to_matrix's entries, in plain floats (the loop asks for a pose every frame)
+    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(th), math.sin(th), math.cos(psi), math.sin(psi)
+    return np.array([[cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf, x],
+                     [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf, y],
+                     [-st, ct * sf, ct * cf, z],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 def check_state(state: ArrayLike) -> np.ndarray:
