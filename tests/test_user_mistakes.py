@@ -267,8 +267,11 @@ def test_a_writer_killed_by_a_signal_leaves_no_temporary(tmp_path):
         out.mkdir()
         (out / ".matfly-output.json").write_text('{"command": "fly", "version": "0"}')
         (out / "summary.json").write_text("old run")
+        # the child takes SIGINT as a terminal would give it: a test run started in the
+        # background of a shell inherits SIGINT ignored, and Python then keeps it ignored
         proc = subprocess.Popen([sys.executable, "-c", script, str(out)], stdout=subprocess.PIPE, text=True,
-                                env=os.environ | {"PYTHONPATH": str(ROOT)})
+                                env=os.environ | {"PYTHONPATH": str(ROOT)},
+                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         assert proc.stdout.readline().strip() == "writing"
         assert len(list(tmp_path.glob(f".{out.name}.tmp-*"))) == 1
         proc.send_signal(sig)

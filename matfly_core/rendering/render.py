@@ -64,6 +64,8 @@ faster after :func:`tune_malloc`.
 """
 from __future__ import annotations
 
+import functools
+
 import sys
 import weakref
 from dataclasses import dataclass
@@ -600,11 +602,18 @@ class Renderer:
 
 
 def _sky_gradient(sky) -> np.ndarray:
-    """(256, 3) uint8 colours from the horizon (level 0) to the zenith (level 255)."""
+    """(256, 3) uint8 colours from the horizon (level 0) to the zenith (level 255), read-only."""
+    return _gradient(tuple(float(v) for v in sky.horizon), tuple(float(v) for v in sky.zenith))
+
+
+@functools.lru_cache(maxsize=32)
+def _gradient(horizon: tuple, zenith: tuple) -> np.ndarray:
     t = np.linspace(0.0, 1.0, _SKY_LEVELS)[:, None]
-    h = np.asarray(sky.horizon, dtype=float)
-    z = np.asarray(sky.zenith, dtype=float)
-    return np.clip(np.rint(h + t * (z - h)), 0, 255).astype(np.uint8)
+    h = np.asarray(horizon, dtype=float)
+    z = np.asarray(zenith, dtype=float)
+    g = np.clip(np.rint(h + t * (z - h)), 0, 255).astype(np.uint8)
+    g.flags.writeable = False
+    return g
 
 
 _DEFAULT = Renderer()
