@@ -269,9 +269,11 @@ def _clip_near(tri: np.ndarray, src: np.ndarray, near: float) -> tuple[np.ndarra
     odd = np.where(one, np.argmax(behind, axis=1), np.argmin(behind, axis=1))
     tri = tri[np.arange(len(tri))[:, None], _ROTATIONS[odd]]
     a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
-    one3 = one[:, None]
-    p = _cut(np.where(one3, b, a), np.where(one3, a, b), near)     # on edge A-B
-    q = _cut(np.where(one3, c, a), np.where(one3, a, c), near)     # on edge A-C
+    # the cut points P on A-B and Q on A-C, both in one call: each edge from its front end
+    one3 = one[None, :, None]
+    bc = tri[:, 1:].transpose(1, 0, 2)                          # (2, n, 3): B, C
+    front, back = np.where(one3, bc, a), np.where(one3, a, bc)
+    p, q = _cut(front.reshape(-1, 3), back.reshape(-1, 3), near).reshape(2, -1, 3)
     first = np.where(one[:, None, None], np.stack([p, b, c], axis=1), np.stack([a, p, q], axis=1))
     second = np.stack([p[one], c[one], q[one]], axis=1)
     return np.concatenate([first, second]), np.concatenate([src, src[one]])
@@ -320,41 +322,53 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     keys.fill(_EMPTY)
 
     # 1. vertices to the camera frame: p_c = R^T (p_w - t), then their pixels
-    #    (written out per coordinate: three contiguous arrays, no BLAS call)
+    #    (written out per coordinate, no BLAS call, into the rows of one array: a
+    #    triangle's corners are then one gather each, all three coordinates at once)
     R, t = camera.pose[:3, :3], camera.pose[:3, 3]
     dx, dy, dz = Vw[0] - t[0], Vw[1] - t[1], Vw[2] - t[2]
-    X = R[0, 0] * dx + R[1, 0] * dy + R[2, 0] * dz
-    Y = R[0, 1] * dx + R[1, 1] * dy + R[2, 1] * dz
-    Z = R[0, 2] * dx + R[1, 2] * dy + R[2, 2] * dz
+    n_vert = Vw.shape[1]
+    P = np.empty((3, n_vert))
+    P[0] = R[0, 0] * dx + R[1, 0] * dy + R[2, 0] * dz
+    P[1] = R[0, 1] * dx + R[1, 1] * dy + R[2, 1] * dz
+    P[2] = R[0, 2] * dx + R[1, 2] * dy + R[2, 2] * dz
+    X, Y, Z = P
+    UV = np.empty((2, n_vert))
     with np.errstate(divide="ignore", invalid="ignore"):
-        U = f * X / Z + cx          # only used where Z >= near
-        V = f * Y / Z + cy
+        UV[0] = f * X / Z + cx      # only used where Z >= near
+        UV[1] = f * Y / Z + cy
 
     # 2. frustum culling with outcodes: one bit per frustum plane a vertex is outside of;
     #    a triangle whose three vertices share a bit lies entirely outside that plane
     kx, ky = cx / f, cy / f
-    code = ((Z < near) * np.uint8(1) | (Z > far) * np.uint8(2)
-            | (X > kx * Z) * np.uint8(4) | (X < -kx * Z) * np.uint8(8)
-            | (Y > ky * Z) * np.uint8(16) | (Y < -ky * Z) * np.uint8(32))
-    if face_idx is None:
-        i0, i1, i2 = faces
-        src = np.flatnonzero((code[i0] & code[i1] & code[i2]) == 0)
-    else:
-        i0, i1, i2 = faces[:, face_idx]
-        src = face_idx[(code[i0] & code[i1] & code[i2]) == 0]
-    i0, i1, i2 = faces[0, src], faces[1, src], faces[2, src]
+    kxz, kyz = kx * Z, ky * Z
+    out = np.empty((6, n_vert), dtype=bool)                 # row k is bit k of the outcode
+    np.less(Z, near, out=out[0])
+    np.greater(Z, far, out=out[1])
+    np.greater(X, kxz, out=out[2])
+    np.less(X, -kxz, out=out[3])
+    np.greater(Y, kyz, out=out[4])
+    np.less(Y, -kyz, out=out[5])
+    code = np.packbits(out, axis=0, bitorder="little")[0]
+    tri_faces = faces if face_idx is None else faces[:, face_idx]
+    inside = np.bitwise_and.reduce(code[tri_faces], axis=0) == 0
+    src = np.flatnonzero(inside) if face_idx is None else face_idx[inside]
+    corner = faces[:, src]                                  # (3, n) vertex indices
 
     # the plane n . p = d of each triangle (camera frame), n = (p1 - p0) x (p2 - p0)
-    x0, y0, z0 = X[i0], Y[i0], Z[i0]
-    ax, ay, az = X[i1] - x0, Y[i1] - y0, Z[i1] - z0
-    bx, by, bz = X[i2] - x0, Y[i2] - y0, Z[i2] - z0
-    nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-    d = nx * x0 + ny * y0 + nz * z0
+    p0 = P[:, corner[0]]
+    (x0, y0, z0), (ax, ay, az), (bx, by, bz) = p0, P[:, corner[1]] - p0, P[:, corner[2]] - p0
+    plane = np.empty((4, len(src)))
+    plane[0] = ay * bz - az * by
+    plane[1] = az * bx - ax * bz
+    plane[2] = ax * by - ay * bx
+    nx, ny, nz = plane[:3]
+    plane[3] = nx * x0 + ny * y0 + nz * z0
+    d = plane[3]
     # back faces of closed meshes (d > 0: the camera is behind the plane) and edge-on
     # triangles (d == 0: zero area on screen) are dropped
     keep = (d != 0) & ~(face_closed[src] & (d > 0))
-    src, i0, i1, i2 = src[keep], i0[keep], i1[keep], i2[keep]
-    nx, ny, nz, d = nx[keep], ny[keep], nz[keep], d[keep]
+    src, corner, plane = src[keep], corner[:, keep], plane[:, keep]
+    nx, ny, nz, d = plane
     if len(src) == 0:
         return
 
@@ -364,21 +378,20 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     pc = nz / d - pa * cx - pb * cy
 
     # 3. near-plane clipping, only for the triangles that cross it; 4. projection
-    crossing = ((code[i0] | code[i1] | code[i2]) & 1) != 0
+    crossing = (np.bitwise_or.reduce(code[corner], axis=0) & 1) != 0
     whole = ~crossing
-    u = [U[i0[whole]], U[i1[whole]], U[i2[whole]]]
-    v = [V[i0[whole]], V[i1[whole]], V[i2[whole]]]
+    uv = UV[:, corner[:, whole]]                            # (2, 3, n): u and v of each corner
     local = np.flatnonzero(whole)               # which kept triangle each screen triangle is
     if crossing.any():
         ci = np.flatnonzero(crossing)
-        corners = [np.stack([X[i[ci]], Y[i[ci]], Z[i[ci]]], axis=1) for i in (i0, i1, i2)]
-        tri = np.stack(corners, axis=1)
+        tri = P[:, corner[:, ci]].transpose(2, 1, 0)        # (n, corner, xyz)
         tri, ci = _clip_near(tri, ci, near)
-        uc = f * tri[:, :, 0] / tri[:, :, 2] + cx
-        vc = f * tri[:, :, 1] / tri[:, :, 2] + cy
-        u = [np.concatenate([u[k], uc[:, k]]) for k in range(3)]
-        v = [np.concatenate([v[k], vc[:, k]]) for k in range(3)]
+        uvc = np.empty((2, 3, len(ci)))
+        uvc[0] = (f * tri[:, :, 0] / tri[:, :, 2] + cx).T
+        uvc[1] = (f * tri[:, :, 1] / tri[:, :, 2] + cy).T
+        uv = np.concatenate([uv, uvc], axis=2)
         local = np.concatenate([local, ci])
+    u, v = list(uv[0]), list(uv[1])
 
     # 6. rows: with v0 <= v1 <= v2, rows i with v0 <= i + 0.5 < v2
     _sort_by_v(u, v)

@@ -71,19 +71,23 @@ class BatchedQuadrotor:
         jx, jy = Jr * om_r / Ixx, Jr * om_r / Iyy
         bx, by, bz = u_phi / Ixx, u_theta / Iyy, u_psi / Izz
 
-        def f(phi, th, psi, q0, q1, q2):
-            cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(th), sin(th), cos(psi), sin(psi)
+        def f(E, q0, q1, q2):
+            (cf, ct, cp), (sf, st, sp) = cos(E), sin(E)       # E: the three Euler angles (3, N)
             k = sf * q1 + cf * q2
-            return (a * (cf * st * cp + sf * sp), a * (cf * st * sp - sf * cp), a * cf * ct - g,
+            cst = cf * st                                     # the scalar model's cf * st, once
+            return (a * (cst * cp + sf * sp), a * (cst * sp - sf * cp), a * cf * ct - g,
                     q0 + k * st / ct, cf * q1 - sf * q2, k / ct,
                     kx * q1 * q2 + jx * q1 + bx, ky * q0 * q2 - jy * q0 + by, kz * q0 * q1 + bz)
 
         h, h2 = dt, 0.5 * dt
         R = S[6:12]                                   # the rotational state: Euler angles, body rates
-        A = np.array(f(*R))                           # (9, N): accelerations, Euler rates, body-rate rates
-        B = np.array(f(*(R + h2 * A[3:])))
-        C = np.array(f(*(R + h2 * B[3:])))
-        D = np.array(f(*(R + h * C[3:])))
+        A = np.array(f(R[:3], *R[3:]))                # (9, N): accelerations, Euler rates, body-rate rates
+        Rb = R + h2 * A[3:]
+        B = np.array(f(Rb[:3], *Rb[3:]))
+        Rc = R + h2 * B[3:]
+        C = np.array(f(Rc[:3], *Rc[3:]))
+        Rd = R + h * C[3:]
+        D = np.array(f(Rd[:3], *Rd[3:]))
         h6, hh6 = h / 6.0, h * h / 6.0
         out = np.empty_like(S)
         out[0:3] = S[0:3] + h * S[3:6] + hh6 * (A[0:3] + B[0:3] + C[0:3])
