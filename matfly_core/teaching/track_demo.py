@@ -182,6 +182,14 @@ class FrameSequence:
     def __len__(self) -> int:
         return len(self.rgb)
 
+    def head(self, n: int) -> "FrameSequence":
+        """The first ``n`` frames (all of them when ``n`` >= the length)."""
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise ValueError(f"head takes a whole number of frames >= 1, got {n!r}")
+        n = int(n)
+        return FrameSequence(self.times[:n], self.rgb[:n], self.truth[:n], self.visible[:n], self.cameras[:n],
+                             self.car_id, self.other_id, None if self.other_pixels is None else self.other_pixels[:n])
+
     def truth_array(self) -> np.ndarray:
         """(N, 4) float array of the true boxes, NaN where there is none."""
         return np.array([b if b is not None else (np.nan,) * 4 for b in self.truth], dtype=float)
