@@ -165,3 +165,14 @@ def test_run_tracker_backends_agree_and_never_redetect(crossing_sequence):
     np.testing.assert_array_equal(a.boxes, b.boxes)
     assert a.count("tracker") == len(seq) and a.detector_calls == 0
     assert a.iou.min() > 0.4
+
+
+def test_head_keeps_the_first_frames_of_every_field(crossing_sequence):
+    seq = crossing_sequence
+    short = seq.head(3)
+    assert len(short) == 3 and short.times.tolist() == seq.times[:3].tolist()
+    assert short.truth == seq.truth[:3] and short.rgb[2] is seq.rgb[2] and len(short.cameras) == 3
+    assert short.other_id == seq.other_id and list(short.other_pixels) == list(seq.other_pixels[:3])
+    assert len(seq.head(10 ** 6)) == len(seq)
+    with pytest.raises(ValueError, match="head"):
+        seq.head(0)
