@@ -19,7 +19,7 @@ from typing import Optional
 import numpy as np
 
 from ..vehicle.drone import QuadParams
-from .controller import FlightController, FlightGains, IntegralBacksteppingAxis
+from .controller import FlightController, FlightGains, IntegralBacksteppingAxis, attitude_torques
 
 __all__ = ["BatchedFlightController"]
 
@@ -84,18 +84,9 @@ class BatchedFlightController:
         """The attitude PD on the roll and pitch references [rad] and the yaw error [rad]
         with the yaw-rate reference [rad/s], then the mixer inverse of the thrust ``u_T``
         [N]: the rotor speeds (4, N) [rad/s] and whether each column saturated."""
-        g = self.gains.attitude
         _, _, _, k_t, k_rp, k_y, lo, hi = self.scalar._k
-        phi, th, pr, qr, rr = S[6], S[7], S[9], S[10], S[11]
-        cf, sf = np.cos(phi), np.sin(phi)
-        ct, st = np.cos(th), np.sin(th)
-        k = sf * qr + cf * rr
-        dphi = pr + k * st / ct
-        dth = cf * qr - sf * rr
-        dpsi = k / ct
-        u_phi = g.kp_phi * (phi_ref - phi) - g.kd_phi * dphi
-        u_theta = g.kp_theta * (theta_ref - th) - g.kd_theta * dth
-        u_psi = g.kp_psi * e_psi + g.kd_psi * (yaw_rate_ref - dpsi)
+        u_phi, u_theta, u_psi = attitude_torques(self.gains.attitude, S[6], S[7], S[9], S[10], S[11], phi_ref,
+                                                 theta_ref, e_psi, yaw_rate_ref, np.cos, np.sin)
         t_, r_, q_, y_ = u_T * k_t, u_phi * k_rp, u_theta * k_rp, u_psi * k_y
         sq = np.stack([t_ - q_ - y_, t_ - r_ + y_, t_ + q_ - y_, t_ + r_ + y_])
         sat = sat | np.any((sq < lo) | (sq > hi), axis=0)

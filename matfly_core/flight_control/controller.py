@@ -39,7 +39,7 @@ __all__ = [
     "AttitudeGains", "BacksteppingGains", "PIDGains", "FlightGains", "Reference",
     "IntegralBacksteppingAxis", "PIDAxis", "FlightController", "ControlOutput",
     "FlightLog", "simulate", "StandoffReference", "PathSamples", "synthetic_car_path",
-    "settling_time", "backstepping_as_pid",
+    "settling_time", "backstepping_as_pid", "attitude_torques",
 ]
 
 
@@ -230,6 +230,24 @@ def backstepping_as_pid(c_a: float, c_b: float, lam: float) -> PIDGains:
 
 
 # -------------------------------------------------------------------- the controller
+def attitude_torques(g: "AttitudeGains", phi, th, p, q, r, phi_ref, theta_ref, e_psi, yaw_rate_ref,
+                     cos=math.cos, sin=math.sin) -> tuple:
+    """The attitude PD's torques (u_phi, u_theta, u_psi) [N m] for the roll and pitch [rad],
+    the body rates p, q, r [rad/s], the roll and pitch references [rad], the yaw error
+    ``e_psi`` [rad] and the yaw-rate reference [rad/s]: the Euler-angle rates from the body
+    rates (ZYX kinematics), then a PD on each axis. Plain floats with ``math``'s cos and sin,
+    or numpy arrays (one drone a column) with ``np.cos`` and ``np.sin``: the same arithmetic."""
+    cf, sf = cos(phi), sin(phi)
+    ct, st = cos(th), sin(th)
+    k = sf * q + cf * r
+    dphi = p + k * st / ct
+    dth = cf * q - sf * r
+    dpsi = k / ct
+    return (g.kp_phi * (phi_ref - phi) - g.kd_phi * dphi,
+            g.kp_theta * (theta_ref - th) - g.kd_theta * dth,
+            g.kp_psi * e_psi + g.kd_psi * (yaw_rate_ref - dpsi))
+
+
 class FlightController:
     """Position + attitude controller: ``update(state, reference, dt) -> rotor speeds``
     (the loop's controller block, :class:`matfly_core.blocks.ControllerBlock`).
@@ -322,19 +340,9 @@ class FlightController:
         references [rad] and the yaw error ``e_psi`` [rad] with the yaw-rate reference
         [rad/s], then the mixer inverse for the thrust ``u_T`` [N]; the 4 rotor speeds
         [rad/s]; sets ``last`` (``sat``: the thrust was already clipped)."""
-        g = self.gains.attitude
         _, _, _, k_t, k_rp, k_y, lo, hi = self._k
-        phi, th, pr, qr, rr = s[6], s[7], s[9], s[10], s[11]
-        cf, sf = math.cos(phi), math.sin(phi)
-        ct, st = math.cos(th), math.sin(th)
-        # Euler-angle rates from body rates (ZYX kinematics)
-        k = sf * qr + cf * rr
-        dphi = pr + k * st / ct
-        dth = cf * qr - sf * rr
-        dpsi = k / ct
-        u_phi = g.kp_phi * (phi_ref - phi) - g.kd_phi * dphi
-        u_theta = g.kp_theta * (theta_ref - th) - g.kd_theta * dth
-        u_psi = g.kp_psi * e_psi + g.kd_psi * (yaw_rate_ref - dpsi)
+        u_phi, u_theta, u_psi = attitude_torques(self.gains.attitude, s[6], s[7], s[9], s[10], s[11],
+                                                 phi_ref, theta_ref, e_psi, yaw_rate_ref)
         # mixer inverse (chapter 06), each Omega_i^2 clipped to the rotor limits
         t_, r_, q_, y_ = u_T * k_t, u_phi * k_rp, u_theta * k_rp, u_psi * k_y
         w = []
