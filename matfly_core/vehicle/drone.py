@@ -227,6 +227,7 @@ class Quadrotor:
         # the last rotor speeds given to step() and their inputs: the loop holds a command
         # for 5 dynamics steps
         self._held: tuple[list, tuple] = ([], ())
+        self._stage_constants: tuple = (None, ())
         self.reset()
 
     def reset(self) -> None:
@@ -345,6 +346,13 @@ class Quadrotor:
         return [a + h6 * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
                 for a, b1, b2, b3, b4 in zip(s, k1, k2, k3, k4)]
 
+    def _constants(self, inputs: tuple) -> tuple:
+        """The stage derivative's constants for the held ``inputs`` (thrust, torques, rotors' net speed)."""
+        m, g, Ixx, Iyy, Izz, Jr = self._c
+        u_T, u_phi, u_theta, u_psi, om_r = inputs
+        return (u_T / m, g, (Iyy - Izz) / Ixx, (Izz - Ixx) / Iyy, (Ixx - Iyy) / Izz, Jr * om_r / Ixx, Jr * om_r / Iyy,
+                u_phi / Ixx, u_theta / Iyy, u_psi / Izz)
+
     def _rk4_full(self, s, inputs, h):
         """The RK4 step of the full model, unrolled (the hot loop; same result as
         ``_rk4(s, inputs, h, self._deriv)`` to rounding, checked by the tests).
@@ -353,18 +361,17 @@ class Quadrotor:
         evaluates the rotational part; with stage accelerations a1..a4 RK4 reduces to
         x' = x + h v + h^2/6 (a1 + a2 + a3),  v' = v + h/6 (a1 + 2 a2 + 2 a3 + a4).
         """
-        m, g, Ixx, Iyy, Izz, Jr = self._c
-        u_T, u_phi, u_theta, u_psi, om_r = inputs
-        a = u_T / m
+        pre = self._stage_constants
+        if pre[0] is not inputs:                  # the loop holds a command for several steps
+            pre = self._stage_constants = (inputs, self._constants(inputs))
+        a, g, kx, ky, kz, jx, jy, bx, by, bz = pre[1]
         cos, sin = math.cos, math.sin
-        kx, ky, kz = (Iyy - Izz) / Ixx, (Izz - Ixx) / Iyy, (Ixx - Iyy) / Izz
-        jx, jy = Jr * om_r / Ixx, Jr * om_r / Iyy
-        bx, by, bz = u_phi / Ixx, u_theta / Iyy, u_psi / Izz
 
         def f(phi, th, psi, p, q, r):
             cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(th), sin(th), cos(psi), sin(psi)
             k = sf * q + cf * r
-            return (a * (cf * st * cp + sf * sp), a * (cf * st * sp - sf * cp), a * cf * ct - g,
+            cst = cf * st
+            return (a * (cst * cp + sf * sp), a * (cst * sp - sf * cp), a * cf * ct - g,
                     p + k * st / ct, cf * q - sf * r, k / ct,
                     kx * q * r + jx * q + bx, ky * p * r - jy * p + by, kz * p * q + bz)
 

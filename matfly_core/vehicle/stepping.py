@@ -128,7 +128,8 @@ class Stepper:
                     s_new = step(s, cmd, h)
                 except (ZeroDivisionError, OverflowError, ValueError):
                     s_new = _NAN12
-                if (not cos(s_new[6]) * cos(s_new[7]) > cos_lim or not cos(s_new[7]) > 1e-9
+                c7 = cos(s_new[7])
+                if (not cos(s_new[6]) * c7 > cos_lim or not c7 > 1e-9
                         or s_new[2] < ground_z or (j == n_sub - 1 and not isfinite(sum(s_new)))):
                     t_end = t + c * hc + (j + 1) * h
                     if isfinite(sum(s_new)):
