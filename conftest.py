@@ -18,3 +18,24 @@ else:
     settings.register_profile("matfly", derandomize=True, database=None, deadline=None)
     settings.register_profile("explore", derandomize=False, database=None, deadline=None)
     settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "matfly"))
+
+#: the slowest test files (each runs every chapter, or a browser, or a cluster), started first:
+#: ``make test`` hands whole files to its two workers in collection order (pytest-xdist's
+#: ``--dist loadfile``), and one of these taken up last would run on alone at the end
+_SLOW_FIRST = ("tests/test_grading.py", "tests/test_site.py", "tests/test_jupyterlab.py",
+               "tests/test_rerun_picture.py", "tests/test_sweep_cluster.py", "tests/test_grading_cli.py",
+               "book/10_comparing_configurations.ipynb", "book/05_camshift.ipynb")
+
+
+def pytest_collection_modifyitems(session, config, items):
+    from pathlib import Path
+    root = Path(__file__).resolve().parent
+    rank = {name: k for k, name in enumerate(_SLOW_FIRST)}
+
+    def slow_first(item) -> int:
+        try:
+            return rank.get(Path(str(item.fspath)).resolve().relative_to(root).as_posix(), len(rank))
+        except ValueError:                  # a file outside the checkout
+            return len(rank)
+
+    items.sort(key=slow_first)              # stable: every file keeps its own order
