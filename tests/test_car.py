@@ -284,3 +284,14 @@ def test_bad_speed_profile_and_run_input():
         car.simulate(duration=-1.0)
     with pytest.raises(ValueError, match="lookahead_time"):
         car.DriverParams(lookahead_time=0.0)
+
+
+def test_a_pose_in_plain_floats_is_the_arrays_pose_bit_for_bit(esp_on):
+    """``pose(t)`` (bisection and np.interp's formula in floats) against ``poses([t])[0]``
+    (np.interp on arrays): the same numbers, at samples, between them and outside the run."""
+    rng = np.random.default_rng(0)
+    times = np.concatenate([rng.uniform(-1.0, esp_on.t[-1] + 1.0, 400), esp_on.t[:40], [esp_on.t[-1]]])
+    for t in times:
+        np.testing.assert_array_equal(esp_on.pose(t), esp_on.poses([t])[0])
+    with pytest.raises(ValueError, match="time"):
+        esp_on.pose(float("nan"))

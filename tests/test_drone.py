@@ -211,3 +211,17 @@ def test_bad_inputs():
         Q.step(s, w, 1e-3, model="nope")
     with pytest.raises(ValueError, match="finite"):
         Q.unmix(float("nan"), 0, 0, 0)
+
+
+def test_body_pose_in_plain_floats_is_the_rotation_matrix_bit_for_bit():
+    """body_pose's plain-float rotation against euler_zyx_to_matrix (numpy), entry for entry."""
+    from matfly_core.common.frames import euler_zyx_to_matrix
+    from matfly_core.vehicle.drone import body_pose
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        s = rng.uniform(-3.0, 3.0, 12).tolist()
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = euler_zyx_to_matrix(s[6], s[7], s[8]), s[:3]
+        np.testing.assert_array_equal(body_pose(s), T)
+    with pytest.raises(ValueError, match="pitch"):
+        body_pose([0.0] * 7 + [math.inf] + [0.0] * 4)
