@@ -18,6 +18,11 @@ leaves out: the flight log (``info`` has ``t``, ``seen``, ``distance_m``, and at
 episode's end ``status``, ``episode_return`` and ``episode_steps``, not the flight's
 summary), rendering, the ``image`` and ``vector`` observations (they rasterise: use
 ``vectorization_mode="async"``) and motor lag.
+
+What a reset costs: a world seed met for the first time builds its scenario (about 55 ms for
+``object_tracking``, 0.6 s for ``speed_change``'s hilly road); the batch keeps the last 64. With
+``randomize`` (the default) every episode draws a new world seed, as the scalar environment does;
+``randomize=False`` or ``reset(options={"world_seed": s})`` keeps one world and makes resets cheap.
 """
 from __future__ import annotations
 
