@@ -198,7 +198,8 @@ def execute_notebook_in_subprocess(nb: NotebookNode, cwd: str | os.PathLike, **k
         src, out = Path(tmp) / "in.ipynb", Path(tmp) / "out.ipynb"
         nbformat.write(nb, src)
         args = json.dumps({"cwd": str(cwd), **kw})
-        code = ("import json, sys; from matfly_core.teaching.notebooks import _run_file; "
+        code = ("import json, sys; from matfly_core.common.imports import skip_unused_imports; "
+                "skip_unused_imports(); from matfly_core.teaching.notebooks import _run_file; "
                 "_run_file(sys.argv[1], sys.argv[2], json.loads(sys.argv[3]))")
         proc = subprocess.run([sys.executable, "-c", code, str(src), str(out), args],
                               capture_output=True, text=True)
