@@ -92,12 +92,11 @@ def _orthonormality(r: list) -> tuple[float, float]:
     """max |R R^T - I| and det R of a 3x3 matrix given as nested lists (plain floats: the
     loop checks three poses a frame, and numpy's matmul and det cost more than the sums)."""
     (a, b, c), (d, e, f), (g, h, i) = r
-    rows = ((a, b, c), (d, e, f), (g, h, i))
     err = 0.0
     for j in range(3):
-        x0, x1, x2 = rows[j]
+        x0, x1, x2 = r[j]
         for k in range(j, 3):
-            y0, y1, y2 = rows[k]
+            y0, y1, y2 = r[k]
             dev = abs(x0 * y0 + x1 * y1 + x2 * y2 - (1.0 if j == k else 0.0))
             if dev > err:
                 err = dev

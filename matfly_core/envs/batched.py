@@ -41,11 +41,9 @@ from ..loop.sim import start_state
 from ..rendering.camera import Camera, CameraMount
 from ..vehicle.batched import BatchedQuadrotor
 from ..vehicle.stepping import RunStatus, Stepper
-from .follow_car import FollowCarEnv
+from .follow_car import FollowCarEnv, episode_start, offset_start
 
 __all__ = ["BatchedFollowCarEnv"]
-
-_LOW, _HIGH = np.array([-2.0, -1.0, -0.5]), np.array([2.0, 1.0, 0.5])    # FollowCarEnv's start offsets [m]
 
 
 @dataclass
@@ -141,25 +139,12 @@ class BatchedFollowCarEnv(VectorEnv):
         return self._observations(np.arange(n), {}), infos
 
     def _reset_one(self, i: int, seed: Optional[int], options: Optional[dict]) -> dict:
-        options = dict(options or {})
-        unknown = set(options) - {"world_seed", "start_offset"}
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; allowed: world_seed, start_offset")
         if seed is not None or self._rng[i] is None:
             self._rng[i], _ = seeding.np_random(seed)
-        rng = self._rng[i]
-        world_seed, offset = self.config.seed, np.zeros(3)
-        if self.proto.randomize:
-            world_seed = int(rng.integers(0, 2 ** 31 - 1))
-            offset = rng.uniform(_LOW, _HIGH)
-        world_seed = int(options.get("world_seed", world_seed))
-        offset = np.asarray(options.get("start_offset", offset), float).reshape(3)
+        world_seed, offset = episode_start(self._rng[i], self.config.seed, self.proto.randomize, options)
         track = self._track(world_seed)
         self.track_of[i] = track
-        s = list(track.start)
-        if np.any(offset != 0.0):
-            s = [s[0] + float(offset[0]), s[1] + float(offset[1]), s[2] + float(offset[2])] + s[3:]
-        self.S[:, i] = s
+        self.S[:, i] = offset_start(list(track.start), offset) if np.any(offset != 0.0) else track.start
         mask = np.zeros(self.num_envs, dtype=bool)
         mask[i] = True
         self.controller.reset(mask)

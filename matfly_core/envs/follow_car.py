@@ -43,7 +43,7 @@ from .actions import action_space, check_level, controller_for, reference_from_a
 from .observation import ProjectedBoxRenderer, check_mode, image_errors, observation_space, observe
 from .reward import RewardWeights, reward, reward_terms
 
-__all__ = ["FollowCarEnv", "ENV_ID", "TILT_LIMIT_DEG", "RENDER_VIEWS"]
+__all__ = ["FollowCarEnv", "ENV_ID", "TILT_LIMIT_DEG", "RENDER_VIEWS", "episode_start", "offset_start"]
 
 ENV_ID = "matfly/FollowCar-v0"
 #: the tilt that ends an episode [deg]: the speed_change envelope (the fixed camera looks
@@ -51,6 +51,29 @@ ENV_ID = "matfly/FollowCar-v0"
 TILT_LIMIT_DEG = 25.0
 RENDER_VIEWS = ("onboard", "chase")
 _MIN_SIZE, _MAX_SIZE = (64, 48), (800, 600)
+
+
+def episode_start(rng: np.random.Generator, world_seed: int, randomize: bool,
+                  options: Optional[dict]) -> tuple[int, np.ndarray]:
+    """A reset's world seed and the drone's start offset [m] (see the module doc): drawn from
+    ``rng`` when ``randomize`` (the world seed, then up to +-2 m along the road, +-1 m across,
+    +-0.5 m up), else ``world_seed`` and none; ``options`` (``world_seed``, ``start_offset``)
+    override either."""
+    options = dict(options or {})
+    unknown = set(options) - {"world_seed", "start_offset"}
+    if unknown:
+        raise ValueError(f"unknown reset option(s) {sorted(unknown)}; allowed: world_seed, start_offset")
+    offset = np.zeros(3)
+    if randomize:
+        world_seed = int(rng.integers(0, 2 ** 31 - 1))
+        offset = rng.uniform([-2.0, -1.0, -0.5], [2.0, 1.0, 0.5])
+    return (int(options.get("world_seed", world_seed)),
+            np.asarray(options.get("start_offset", offset), float).reshape(3))
+
+
+def offset_start(state: list, offset: np.ndarray) -> list:
+    """The 12-state ``state`` moved by ``offset`` (3,) [m]."""
+    return [state[0] + float(offset[0]), state[1] + float(offset[1]), state[2] + float(offset[2])] + state[3:]
 
 
 class FollowCarEnv(gym.Env):
@@ -103,21 +126,11 @@ class FollowCarEnv(gym.Env):
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None) -> tuple[Any, dict]:
         super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = set(options) - {"world_seed", "start_offset"}
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; allowed: world_seed, start_offset")
-        world_seed, offset = self.config.seed, np.zeros(3)
-        if self.randomize:
-            world_seed = int(self.np_random.integers(0, 2 ** 31 - 1))
-            offset = self.np_random.uniform([-2.0, -1.0, -0.5], [2.0, 1.0, 0.5])
-        world_seed = int(options.get("world_seed", world_seed))
-        offset = np.asarray(options.get("start_offset", offset), float).reshape(3)
+        world_seed, offset = episode_start(self.np_random, self.config.seed, self.randomize, options)
         cfg, blocks = self._blocks_for(world_seed)
         self.run = run = FlightRun(cfg, blocks, occlusion=False)
         if np.any(offset != 0.0):
-            s = start_state(cfg, blocks.scenario)
-            run.state = [s[0] + float(offset[0]), s[1] + float(offset[1]), s[2] + float(offset[2])] + s[3:]
+            run.state = offset_start(start_state(cfg, blocks.scenario), offset)
         self.hover = math.sqrt(self.params.m * self.params.g / (4.0 * self.params.b))
         self._obs_box = run.observe().box
         self._return = 0.0

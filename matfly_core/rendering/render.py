@@ -65,7 +65,6 @@ faster after :func:`tune_malloc`.
 from __future__ import annotations
 
 import functools
-
 import sys
 import weakref
 from dataclasses import dataclass
