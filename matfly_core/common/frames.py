@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 __all__ = [
-    "rot_x", "rot_y", "rot_z", "euler_zyx_to_matrix", "matrix_to_euler_zyx",
+    "rot_x", "rot_y", "rot_z", "euler_zyx_to_matrix", "euler_zyx_pose", "zyx_rows", "matrix_to_euler_zyx",
     "transform", "invert_transform", "transform_points", "check_rotation",
     "check_transform", "R_BODY_FROM_CAMERA", "wrap_angle",
 ]
@@ -56,14 +56,25 @@ def euler_zyx_to_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
     for name, v in (("roll", roll), ("pitch", pitch), ("yaw", yaw)):
         if not np.isfinite(v):
             raise ValueError(f"{name} must be a finite angle in radians, got {v!r}")
-    cf, sf = np.cos(roll), np.sin(roll)
-    ct, st = np.cos(pitch), np.sin(pitch)
-    cp, sp = np.cos(yaw), np.sin(yaw)
-    return np.array([
-        [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
-        [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
-        [-st, ct * sf, ct * cf],
-    ])
+    return np.array(zyx_rows(np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)))
+
+
+def zyx_rows(cf, sf, ct, st, cp, sp) -> tuple:
+    """The three rows of Rz(yaw) Ry(pitch) Rx(roll) from the cosines and sines of roll (cf,
+    sf), pitch (ct, st) and yaw (cp, sp): plain floats, or numpy arrays for many rotations
+    at once (each entry then an array), with the same arithmetic either way."""
+    return ((cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf),
+            (sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf),
+            (-st, ct * sf, ct * cf))
+
+
+def euler_zyx_pose(x: float, y: float, z: float, roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """World-from-body pose (4, 4) of a position [m] and ZYX Euler angles [rad] given as
+    finite plain floats (the loop's drone and car poses, a frame each): the same numbers as
+    :func:`euler_zyx_to_matrix`, without numpy's per-call cost."""
+    cos, sin = math.cos, math.sin
+    r0, r1, r2 = zyx_rows(cos(roll), sin(roll), cos(pitch), sin(pitch), cos(yaw), sin(yaw))
+    return np.array([(*r0, x), (*r1, y), (*r2, z), (0.0, 0.0, 0.0, 1.0)])
 
 
 def matrix_to_euler_zyx(R: ArrayLike) -> tuple[float, float, float]:

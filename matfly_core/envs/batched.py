@@ -36,6 +36,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
+from ..common.frames import zyx_rows
 from ..flight_control.batched import BatchedFlightController
 from ..loop.sim import start_state
 from ..rendering.camera import Camera, CameraMount
@@ -282,12 +283,11 @@ class BatchedFollowCarEnv(VectorEnv):
         (:class:`~matfly_core.envs.observation.ProjectedFrame`, batched)."""
         cfg = self.config
         S = self.S[:, idx]
-        phi, th, psi = S[6], S[7], S[8]
-        cf, sf, ct, st, cp, sp = np.cos(phi), np.sin(phi), np.cos(th), np.sin(th), np.cos(psi), np.sin(psi)
+        (cf, ct, cp), (sf, st, sp) = np.cos(S[6:9]), np.sin(S[6:9])
         R_wb = np.empty((len(idx), 3, 3))
-        R_wb[:, 0, 0], R_wb[:, 0, 1], R_wb[:, 0, 2] = cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf
-        R_wb[:, 1, 0], R_wb[:, 1, 1], R_wb[:, 1, 2] = sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf
-        R_wb[:, 2, 0], R_wb[:, 2, 1], R_wb[:, 2, 2] = -st, ct * sf, ct * cf
+        for i, row in enumerate(zyx_rows(cf, sf, ct, st, cp, sp)):
+            for j, entry in enumerate(row):
+                R_wb[:, i, j] = entry
         T_bc = self.T_body_camera
         R_wc = R_wb @ T_bc[:3, :3]
         t_wc = R_wb @ T_bc[:3, 3] + S[0:3].T

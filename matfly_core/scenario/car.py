@@ -87,6 +87,8 @@ from typing import Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..common.frames import euler_zyx_pose, zyx_rows
+
 __all__ = [
     "G", "CarParams", "DriverParams", "EspParams", "SpeedProfile", "Gate", "GATES",
     "Path", "lane_change_centre_line", "lane_change_path", "CarTrajectory", "simulate",
@@ -548,17 +550,11 @@ class CarTrajectory:
         yaw = self._interp(self._unwrapped_yaw(), t)
         pitch = self._interp(self.pitch, t)
         roll = self._interp(self.roll, t)
-        cy, sy, cp, sp, cr, sr = np.cos(yaw), np.sin(yaw), np.cos(pitch), np.sin(pitch), np.cos(roll), np.sin(roll)
         T = np.zeros((len(t), 4, 4))
-        T[:, 0, 0] = cy * cp
-        T[:, 0, 1] = cy * sp * sr - sy * cr
-        T[:, 0, 2] = cy * sp * cr + sy * sr
-        T[:, 1, 0] = sy * cp
-        T[:, 1, 1] = sy * sp * sr + cy * cr
-        T[:, 1, 2] = sy * sp * cr - cy * sr
-        T[:, 2, 0] = -sp
-        T[:, 2, 1] = cp * sr
-        T[:, 2, 2] = cp * cr
+        for i, row in enumerate(zyx_rows(np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
+                                         np.cos(yaw), np.sin(yaw))):
+            for j, entry in enumerate(row):
+                T[:, i, j] = entry
         T[:, :3, 3] = self.position(t)
         T[:, 3, 3] = 1.0
         return T
@@ -596,12 +592,7 @@ class CarTrajectory:
                         v = c[j]
                 vals.append(v)
         x, y, z, yaw, pitch, roll = vals
-        cy, sy, cp, sp, cr, sr = (math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch),
-                                  math.cos(roll), math.sin(roll))
-        return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, x],
-                         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr, y],
-                         [-sp, cp * sr, cp * cr, z],
-                         [0.0, 0.0, 0.0, 1.0]])
+        return euler_zyx_pose(x, y, z, roll, pitch, yaw)
 
     def footprint(self, t: ArrayLike | None = None) -> np.ndarray:
         """Footprint corners (N, 4, 2) in world x, y (front-left, front-right, rear-right,

@@ -47,7 +47,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..common.frames import euler_zyx_to_matrix
+from ..common.frames import euler_zyx_pose, euler_zyx_to_matrix
 
 __all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAMES", "hover_state",
            "body_pose"]
@@ -164,12 +164,7 @@ def body_pose(state: Sequence[float]) -> np.ndarray:
     x, y, z, phi, th, psi = (float(state[i]) for i in (0, 1, 2, 6, 7, 8))
     if not all(math.isfinite(v) for v in (phi, th, psi)):
         euler_zyx_to_matrix(phi, th, psi)          # raises, naming the angle
-    # euler_zyx_to_matrix's entries, in plain floats (the loop asks for a pose every frame)
-    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(th), math.sin(th), math.cos(psi), math.sin(psi)
-    return np.array([[cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf, x],
-                     [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf, y],
-                     [-st, ct * sf, ct * cf, z],
-                     [0.0, 0.0, 0.0, 1.0]])
+    return euler_zyx_pose(x, y, z, phi, th, psi)
 
 
 def check_state(state: ArrayLike) -> np.ndarray:
