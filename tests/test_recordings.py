@@ -357,15 +357,76 @@ def test_a_failing_writer_stops_the_flight_with_one_line(tmp_path):
 
 
 def test_a_writer_process_that_fails_stops_the_flight_with_one_line():
-    """The bag's writer runs in a process of its own (rosbags encodes in Python): its
-    failure reaches the loop the same way, one line naming it."""
-    from matfly_core.loop.recordings.process import ProcessWriter
+    """The recorders run in a process of their own: a failure there reaches the loop the
+    same way, one line naming the recorder."""
+    from matfly_core.loop.recordings.process import ProcessWriter, RecorderSpec
     cfg = FlightConfig(vision="ground_truth", duration=DURATION)
     with pytest.raises(RecordingError) as err:
-        with RecordingSink([ProcessWriter(_FailsAt, (3,), "disk", "somewhere.bin")]) as sink:
+        with RecordingSink([ProcessWriter([RecorderSpec("disk", _FailsAt, (3,), "somewhere.bin")],
+                                          (cfg.height, cfg.width, 3))]) as sink:
             fly(cfg, default_blocks(cfg), sinks=[sink])
     msg = str(err.value)
     assert "\n" not in msg and "the disk recording (somewhere.bin) failed: OSError" in msg and "No space left" in msg
+
+
+class _Digests:
+    """A recorder that writes each frame's index, the SHA-256 of its raw image and of its
+    JPEG to ``path`` (one line a frame), slowly, so that the loop waits on the queue."""
+
+    def __init__(self, path, delay):
+        self.path, self.delay, self.lines = path, delay, []
+
+    def __call__(self, sample):
+        import hashlib
+        import time
+        time.sleep(self.delay)
+        self.lines.append(f"{sample.k} {hashlib.sha256(sample.image.tobytes()).hexdigest()} "
+                          f"{hashlib.sha256(sample.jpeg()).hexdigest()}")
+
+    def close(self):
+        self.path.write_text("\n".join(self.lines) + "\n")
+
+
+def test_the_writer_process_gets_every_frame_as_the_loop_made_it(tmp_path):
+    """The raw images cross to the writer's process through shared memory (a ring of
+    queue + 2 slots, reused every few frames here): each frame the child saw, and the JPEG
+    it encoded, are the loop's own (compared with hashes of the loop's images and
+    ``encode_jpeg`` in this process), in order, with a writer slower than the loop; two
+    recorders in the one process see the same frames."""
+    import hashlib
+
+    from matfly_core.loop.recordings.process import ProcessWriter, RecorderSpec
+    from matfly_core.loop.recordings.stream import encode_jpeg
+    cfg = FlightConfig(vision="ground_truth", duration=1.0)
+    ours = []
+
+    class Keep:
+        def __call__(self, s):
+            ours.append(f"{s.k} {hashlib.sha256(s.image.tobytes()).hexdigest()} "
+                        f"{hashlib.sha256(encode_jpeg(s.image)).hexdigest()}")
+
+        def close(self):
+            pass
+
+    specs = [RecorderSpec("a", _Digests, (tmp_path / "a.txt", 0.01)), RecorderSpec("b", _Digests, (tmp_path / "b.txt", 0.0))]
+    writer = ProcessWriter(specs, (cfg.height, cfg.width, 3), maxsize=2)
+    with RecordingSink([Keep(), writer]) as sink:
+        fly(cfg, default_blocks(cfg), sinks=[sink])
+    assert len(ours) == 21
+    assert (tmp_path / "a.txt").read_text().splitlines() == ours == (tmp_path / "b.txt").read_text().splitlines()
+    assert set(writer.cpu_s) == {"a", "b"} and writer.elapsed_s == {"a": None, "b": None}
+
+
+def test_frame_ring_bad_input():
+    from matfly_core.loop.recordings.frame_ring import FrameRing
+    with pytest.raises(ValueError, match="at least 3 slots, not 2"):
+        FrameRing(2, (4, 5, 3))
+    ring = FrameRing(3, (4, 5, 3))
+    with pytest.raises(ValueError, match=r"shape \(4, 6, 3\) does not fit the ring's \(4, 5, 3\)"):
+        ring.write(np.zeros((4, 6, 3), np.uint8))
+    frames = [np.full((4, 5, 3), i, np.uint8) for i in range(4)]
+    assert [ring.write(f) for f in frames] == [0, 1, 2, 0]
+    assert (ring.read(0) == 3).all() and (ring.read(1) == 1).all()
 
 
 def test_sinks_see_every_frame_in_order():
@@ -449,12 +510,7 @@ def test_fly_command_records_and_names_a_failing_writer(tmp_path, capsys, monkey
     def full_disk(self, sample):
         raise OSError(28, "No space left on device")
 
-    from matfly_core.loop.recordings import process
-    writer_for = process.writer_for
-    # the rerun writer on a thread of this process, so that the patched recorder is the one
-    # that runs (a writer process failing the same way: test_a_writer_process_that_fails...)
-    monkeypatch.setattr(process, "writer_for", lambda name, make, args, path, in_process:
-                        writer_for(name, make, args, path, in_process and name != "rerun"))
+    # the writer process is forked from this one, so the patched recorder is the one that runs there
     monkeypatch.setattr(rerun_recorder.RerunRecorder, "__call__", full_disk)
     assert cli.main(args[:-1] + [str(tmp_path / "h")]) == 1
     err = capsys.readouterr().err.strip()

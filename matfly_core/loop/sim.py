@@ -586,7 +586,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
                 write_marker(tmp, "fly")
                 replace_dir(tmp, out)
             raise
-        cpu = {w.name: w.cpu_s for w in sink.writers if w.name != "video"}    # each writer's CPU [s]
+        cpu = {n: c for n, c in sink.cpu_s.items() if n != "video"}    # each recording's CPU [s]
         if cpu:
             res.summary["recordings_cpu_s"] = cpu
         try:

@@ -1,9 +1,9 @@
 """Recordings of a flight in the tools robotics people open: Rerun (``.rrd``) and ROS 2 bags
 (MCAP storage, with a Foxglove layout), each written from the same per-frame stream
 (:mod:`.stream`, one sample a :class:`~matfly_core.loop.flight_log.FrameRecord` of the loop) by a
-writer beside the loop (:mod:`.background`, :mod:`.process`) that :class:`RecordingSink`
-feeds (with the onboard video, :mod:`.video`), and read back into the flight's arrays by
-:func:`read`.
+writer process beside the loop (:mod:`.process`; threads where no process may be started,
+:mod:`.background`) that :class:`RecordingSink` feeds (with the onboard video, :mod:`.video`),
+and read back into the flight's arrays by :func:`read`.
 
 In a flight folder (``sim.write_flight`` with ``FlightConfig.record``, ``fly --record``)::
 
@@ -18,8 +18,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Iterable
 
-__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "open_recorders", "read", "RecordingError",
-           "RecordingSink"]
+__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "recorder_specs", "open_recorders", "read",
+           "RecordingError", "RecordingSink"]
 
 from .background import RecordingError
 from .sink import RecordingSink
@@ -47,31 +47,44 @@ def check_formats(formats: Any) -> tuple:
     return tuple(f for f in FORMATS if f in names)
 
 
-def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
-    """One recorder a format, writing into ``folder`` (:data:`FILE_NAMES`), each in its
-    own process (:mod:`.process`; a :class:`~.background.BackgroundWriter` thread where no
-    process may be started) unless ``background`` is False. ``info``:
-    the flight's :class:`~.stream.FlightInfo`. Close them with :func:`.background.close_all`."""
-    from .background import close_all
-    from .process import writer_for
+def recorder_specs(formats: Iterable[str], folder: str | Path, info: Any) -> list:
+    """The :class:`~.process.RecorderSpec` of each format of ``formats``, writing into
+    ``folder`` (:data:`FILE_NAMES`; the bag's Foxglove layout is written here, beside it).
+    ``info``: the flight's :class:`~.stream.FlightInfo`."""
+    import dataclasses
+
+    from .process import RecorderSpec
     folder = Path(folder)
+    specs = []
+    for name in check_formats(tuple(formats)):
+        path = folder / FILE_NAMES[name]
+        if name == "rerun":
+            from .rerun import RerunRecorder
+            specs.append(RecorderSpec(name, RerunRecorder, (path, info), path))
+        else:
+            from .foxglove import write_layout
+            from .rosbag import RosbagRecorder
+            write_layout(folder / "foxglove_layout.json", info)
+            specs.append(RecorderSpec(name, RosbagRecorder, (path, dataclasses.replace(info, world=None)), path))
+    return specs
+
+
+def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
+    """The recorders of ``formats`` writing into ``folder`` (:func:`recorder_specs`): beside
+    the loop, all in one process of their own (:func:`.process.writers_for`; a
+    :class:`~.background.BackgroundWriter` thread each where no process may be started),
+    unless ``background`` is False (the recorders themselves). Close them with
+    :func:`.background.close_all`."""
+    from .process import writers_for
+    specs = recorder_specs(formats, folder, info)
+    if background:
+        return writers_for(specs, (info.height, info.width, 3))
     out: list = []
     try:
-        for name in check_formats(tuple(formats)):
-            path = folder / FILE_NAMES[name]
-            if name == "rerun":
-                from .rerun import RerunRecorder
-                make, what = RerunRecorder, info
-            else:
-                import dataclasses
-
-                from .foxglove import write_layout
-                from .rosbag import RosbagRecorder
-                write_layout(folder / "foxglove_layout.json", info)
-                make, what = RosbagRecorder, dataclasses.replace(info, world=None)  # type: ignore[assignment]  # no meshes in a bag
-            # both encode their messages in Python: each in a process of its own, off the loop's core
-            out.append(writer_for(name, make, (path, what), path, in_process=True) if background else make(path, what))
+        for spec in specs:
+            out.append(spec.make(*spec.args))
     except BaseException:
+        from .background import close_all
         close_all(out)
         raise
     return out

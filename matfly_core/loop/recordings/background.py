@@ -37,7 +37,8 @@ class BackgroundWriter:
         self.path = getattr(recorder, "path", None)
         self._queue: queue.Queue = queue.Queue(maxsize=maxsize)
         self.error: BaseException | None = None
-        self.cpu_s = 0.0                 # CPU time of the writer's thread [s], known once closed
+        self.names = (name,)
+        self.cpu_s: dict = {}            # {name: CPU time of the writer's thread [s]}, known once closed
         self._closed = False
         self._thread = threading.Thread(target=self._run, name=f"matfly-{name}-writer", daemon=True)
         self._thread.start()
@@ -61,7 +62,12 @@ class BackgroundWriter:
             self.recorder.close()
         except BaseException as exc:  # noqa: BLE001
             self._fail(exc)
-        self.cpu_s = time.thread_time() - c0
+        self.cpu_s = {self.name: time.thread_time() - c0}
+
+    @property
+    def elapsed_s(self) -> dict:
+        """{name: the recorder's own ``elapsed`` [s] or None}."""
+        return {self.name: getattr(self.recorder, "elapsed", None)}
 
     def _raise(self) -> None:
         exc = self.error

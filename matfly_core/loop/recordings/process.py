@@ -1,15 +1,27 @@
-"""A writer in a process of its own, for a recorder whose encoding is Python (the ROS 2 bag:
-rosbags serialises every message in Python). A thread beside the loop shares the loop's
-interpreter lock, so Python work there still takes turns with the loop; a process has its
-own and runs on another core. Same interface and failure rules as
+"""The flight's writers in one process of their own, beside the loop.
+
+The recordings encode their messages in Python (rosbags serialises every message, Rerun's
+archetypes are built in Python) and the onboard video pipes every raw frame to ffmpeg: on a
+thread of the loop's process that work takes turns with the loop for the interpreter lock and
+lands its system calls on the loop's core. :class:`ProcessWriter` runs every recorder of a
+flight (:class:`RecorderSpec`: the Rerun file, the bag, the video) in one child process, each
+frame handed over once: the raw image through shared memory (:mod:`.frame_ring`; pickled where
+the child is spawned), the rest of the frame's sample pickled through a bounded queue. The
+child encodes the frame's JPEG once for every recorder, so the loop's process neither encodes
+nor copies a frame into a pipe.
+
+Same interface and failure rules as
 :class:`~matfly_core.loop.recordings.background.BackgroundWriter`: ``writer(sample)`` queues
-(bounded), ``close()`` writes the rest and closes the recording, a failure stops the flight
-with :class:`~matfly_core.loop.recordings.background.RecordingError` naming the writer.
+(bounded: a slow writer slows the loop instead of filling the memory), ``close()`` writes the
+rest and closes every recording, a recorder's failure stops the flight with
+:class:`~matfly_core.loop.recordings.background.RecordingError` naming it (the others are still
+closed whole).
 
 The child is forked before the flight's threads start (spawned where the platform does not
-fork; the caller's script is never run again there: :mod:`matfly_core.common.spawned`), ignores Ctrl-C (the loop stops it, so that it closes its file) and stops by itself
-when the loop's process is gone. Inside a daemonic process (a Dask worker) no child can be
-started: :func:`writer_for` then gives a thread.
+fork; the caller's script is never run again there: :mod:`matfly_core.common.spawned`), ignores
+Ctrl-C (the loop stops it, so that it closes its files) and stops by itself when the loop's
+process is gone. Inside a daemonic process (a Dask worker) no child can be started:
+:func:`writers_for` then gives a thread a recorder.
 """
 from __future__ import annotations
 
@@ -17,50 +29,78 @@ import dataclasses
 import multiprocessing
 import os
 import signal
-from typing import Any, Callable
+from typing import Any, Callable, Optional, Sequence
 
 from ...common.spawned import CONTEXT, start_child
 from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError
-from .stream import JPEG_QUALITY, FrameSample
+from .frame_ring import FrameRing
+from .stream import FrameSample
 
-__all__ = ["ProcessWriter", "writer_for"]
+__all__ = ["RecorderSpec", "ProcessWriter", "writers_for"]
 
 _FIELDS = tuple(f.name for f in dataclasses.fields(FrameSample) if not f.name.startswith("_") and f.name != "image")
 
 
-def _rebuilt(fields: dict, jpeg: bytes) -> FrameSample:
-    """The child's FrameSample: every field, the image as its JPEG bytes only (what the
-    recordings write; ``image`` is None)."""
-    sample = FrameSample(image=None, **fields)
-    sample._jpeg[JPEG_QUALITY] = jpeg
-    return sample
+@dataclasses.dataclass(frozen=True)
+class RecorderSpec:
+    """A recorder to start in the writer: ``make(*args)`` (picklable; it has
+    ``__call__(sample)`` and ``close()``), ``name`` naming it in errors and figures ("rerun",
+    "rosbag", "video"), ``path`` the file it writes (named in errors)."""
+
+    name: str
+    make: Callable
+    args: tuple
+    path: Any = None
+
+
+#: the forked child's frame ring (None in the loop's process and in a spawned child)
+_RING: FrameRing | None = None
+
+
+def _rebuilt(fields: dict, slot: Optional[int], image: Any) -> FrameSample:
+    """The child's FrameSample: its raw image from the ring's ``slot`` (forked) or as
+    pickled (``image``, spawned); its JPEG is encoded there, once, when a recorder asks."""
+    return FrameSample(image=_RING.read(slot) if slot is not None else image, **fields)
 
 
 class _Shipped:
-    """A FrameSample on its way to a child: pickled (by the queue's feeder thread, beside the
-    loop) as its fields and its JPEG bytes, encoded there once for every writer (OpenCV's
-    encoder releases the interpreter lock), so the raw image never crosses the pipe."""
+    """A FrameSample on its way to the child: its fields and the ring slot the loop copied
+    the image into (without a ring, the image itself)."""
 
-    def __init__(self, sample: FrameSample) -> None:
-        self.sample = sample
+    def __init__(self, sample: FrameSample, slot: Optional[int]) -> None:
+        self.sample, self.slot = sample, slot
 
     def __reduce__(self) -> tuple:
         s = self.sample
-        return _rebuilt, ({f: getattr(s, f) for f in _FIELDS}, s.jpeg())
+        return _rebuilt, ({f: getattr(s, f) for f in _FIELDS}, self.slot, s.image if self.slot is None else None)
 
 
-def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) -> None:
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())
+
+
+def _child(specs: Sequence[RecorderSpec], samples: Any, report: Any, parent: int, ring: FrameRing | None) -> None:
     import queue
     import time
+    global _RING
+    _RING = ring
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)
-    c0 = time.process_time()
-    error = None
-    try:
-        recorder = make(*args)
-    except BaseException as exc:  # noqa: BLE001
-        report.send(("error", type(exc).__name__, str(exc)))
-        return
+    cpu = {s.name: 0.0 for s in specs}
+    recorders: dict = {}
+    failed: set = set()
+
+    def run(spec: RecorderSpec, what: Callable) -> None:
+        c0 = time.thread_time()
+        try:
+            what()
+        except BaseException as exc:  # noqa: BLE001 - reported to the loop, which stops
+            failed.add(spec.name)
+            report.send(("error", spec.name, type(exc).__name__, _one_line(exc)))
+        cpu[spec.name] += time.thread_time() - c0
+
+    for spec in specs:
+        run(spec, lambda spec=spec: recorders.__setitem__(spec.name, spec.make(*spec.args)))
     while True:
         try:
             item = samples.get(timeout=1.0)
@@ -70,32 +110,39 @@ def _child(make: Callable, args: tuple, samples: Any, report: Any, parent: int) 
             continue
         if item is None:
             break
-        if error is None:
-            try:
-                recorder(item)
-            except BaseException as exc:  # noqa: BLE001 - reported to the loop, which stops
-                error = exc
-                report.send(("error", type(exc).__name__, str(exc)))
-    try:
-        recorder.close()
-    except BaseException as exc:  # noqa: BLE001
-        if error is None:
-            report.send(("error", type(exc).__name__, str(exc)))
-    report.send(("closed", time.process_time() - c0))
+        for spec in specs:
+            if spec.name not in failed:
+                run(spec, lambda spec=spec: recorders[spec.name](item))
+    for spec in specs:
+        if spec.name in recorders:
+            run(spec, recorders[spec.name].close)
+    report.send(("closed", cpu, {n: getattr(r, "elapsed", None) for n, r in recorders.items()}))
 
 
 class ProcessWriter:
-    """``make(*args)`` (a recorder class and its arguments, picklable) run in a child
-    process; ``name`` names it in errors; ``path`` is the recording's path."""
+    """The recorders ``specs`` run in one child process, each frame handed to each in turn.
 
-    def __init__(self, make: Callable, args: tuple, name: str, path: Any = None, maxsize: int = QUEUE_FRAMES) -> None:
-        self.name, self.path = name, path
+    ``frame_shape``: the (H, W, 3) shape of the flight's images; they travel through a
+    :class:`FrameRing` of ``maxsize + 2`` slots where the child is forked. Once closed,
+    ``cpu_s`` maps each recorder's name to its CPU time in the child [s] and ``elapsed_s``
+    to its own ``elapsed`` (None where it has none)."""
+
+    def __init__(self, specs: Sequence[RecorderSpec], frame_shape: Sequence[int],
+                 maxsize: int = QUEUE_FRAMES) -> None:
+        self.specs = tuple(specs)
+        if not self.specs:
+            raise ValueError("a writer process needs at least one recorder")
+        self.names = tuple(s.name for s in self.specs)
+        self._paths = {s.name: s.path for s in self.specs}
+        self._ring = FrameRing(maxsize + 2, frame_shape) if CONTEXT.get_start_method() == "fork" else None
         self._samples = CONTEXT.Queue(maxsize=maxsize)
         self._report, child_end = CONTEXT.Pipe(duplex=False)
         self.error: tuple | None = None
-        self.cpu_s = 0.0
+        self.cpu_s: dict = {}
+        self.elapsed_s: dict = {}
         self._closed = False
-        self._proc = start_child(_child, (make, args, self._samples, child_end, os.getpid()), f"matfly-{name}-writer")
+        self._proc = start_child(_child, (self.specs, self._samples, child_end, os.getpid(), self._ring),
+                                 f"matfly-{'-'.join(self.names)}-writer")
         child_end.close()
 
     def _poll(self) -> None:
@@ -107,12 +154,17 @@ class ProcessWriter:
             if msg[0] == "error" and self.error is None:
                 self.error = msg[1:]
             elif msg[0] == "closed":
-                self.cpu_s = msg[1]
+                self.cpu_s, self.elapsed_s = msg[1], msg[2]
 
     def _raise(self) -> None:
-        kind, text = self.error
-        where = f" ({self.path})" if self.path is not None else ""
-        raise RecordingError(f"the {self.name} recording{where} failed: {kind}: {' '.join(text.split())}")
+        name, kind, text = self.error
+        path = self._paths.get(name)
+        where = f" ({path})" if path is not None else ""
+        raise RecordingError(f"the {name} recording{where} failed: {kind}: {text}")
+
+    def _ended(self) -> None:
+        self.error = (" and ".join(self.names), "ProcessError",
+                      f"the writer's process ended (exit code {self._proc.exitcode})")
 
     def __call__(self, sample: FrameSample) -> None:
         """Queue ``sample`` for the child (blocks while the queue is full)."""
@@ -120,12 +172,13 @@ class ProcessWriter:
         if self.error is not None:
             self._raise()
         if not self._proc.is_alive():
-            self.error = ("ProcessError", f"the writer's process ended (exit code {self._proc.exitcode})")
+            self._ended()
             self._raise()
-        self._samples.put(_Shipped(sample))
+        slot = self._ring.write(sample.image) if self._ring is not None else None
+        self._samples.put(_Shipped(sample, slot))
 
     def close(self) -> None:
-        """Write what is queued, close the recording, wait for the child."""
+        """Write what is queued, close every recording, wait for the child."""
         if not self._closed:
             self._closed = True
             if self._proc.is_alive():
@@ -134,14 +187,25 @@ class ProcessWriter:
             self._poll()
             self._samples.close()
             if self._proc.exitcode not in (0, None) and self.error is None:
-                self.error = ("ProcessError", f"the writer's process ended (exit code {self._proc.exitcode})")
+                self._ended()
         if self.error is not None:
             self._raise()
 
 
-def writer_for(name: str, make: Callable, args: tuple, path: Any, in_process: bool) -> Any:
-    """A :class:`ProcessWriter` when ``in_process`` and this process may start one (not a
-    daemonic process), else a :class:`BackgroundWriter` thread."""
+def writers_for(specs: Sequence[RecorderSpec], frame_shape: Sequence[int], in_process: bool = True) -> list:
+    """The writers of ``specs``: one :class:`ProcessWriter` for all when ``in_process`` and
+    this process may start one (not a daemonic process), else a
+    :class:`BackgroundWriter` thread a recorder (none for no specs)."""
+    if not specs:
+        return []
     if in_process and not multiprocessing.current_process().daemon:
-        return ProcessWriter(make, args, name, path)
-    return BackgroundWriter(make(*args), name)
+        return [ProcessWriter(specs, frame_shape)]
+    out: list = []
+    try:
+        for s in specs:
+            out.append(BackgroundWriter(s.make(*s.args), s.name))
+    except BaseException:
+        from .background import close_all
+        close_all(out)
+        raise
+    return out

@@ -3,8 +3,9 @@
 ``fly(config, blocks, sinks=[sink])`` hands :class:`RecordingSink` each frame's
 :class:`~matfly_core.loop.flight_log.FrameRecord`; the sink makes it into one
 :class:`~matfly_core.loop.recordings.stream.FrameSample` (:func:`~.stream.sample_from_record`:
-the image copied and JPEG-encoded once for all) and queues it to every writer, each on a
-thread (or process) beside the loop (:mod:`.background`, :mod:`.process`). Closing it closes
+the image copied) and queues it to the writers: one process beside the loop for every recorder
+(:mod:`.process`, which encodes the JPEG once for all), or a thread a recorder where no process
+may be started (:mod:`.background`). Closing it closes
 every writer; used as a context manager it closes them however the flight ends, so what they
 wrote stays readable up to the last frame.
 """
@@ -29,23 +30,20 @@ class RecordingSink:
     @classmethod
     def open(cls, config: Any, blocks: Any, folder: str | Path, video: bool = True) -> "RecordingSink":
         """The writers of a flight folder ``folder``: the recordings of ``config.record``
-        (:func:`matfly_core.loop.recordings.open_recorders`) and, with ``video``, ``onboard.mp4``
-        (:class:`~.video.OnboardVideo` on a writer thread). ``blocks``: the filled-in
-        ``sim.Blocks``."""
-        from . import open_recorders
-        from .background import BackgroundWriter
+        (:func:`matfly_core.loop.recordings.recorder_specs`) and, with ``video``,
+        ``onboard.mp4`` (:class:`~.video.OnboardVideo`), all in one process beside the loop
+        (:func:`~.process.writers_for`: threads where no process may be started).
+        ``blocks``: the filled-in ``sim.Blocks``."""
+        from . import recorder_specs
+        from .process import RecorderSpec, writers_for
         from .stream import flight_info
         from .video import OnboardVideo
         folder = Path(folder)
-        writers = open_recorders(config.record, folder, flight_info(config, blocks)) if config.record else []
-        try:
-            if video:
-                writers.append(BackgroundWriter(OnboardVideo(folder / "onboard.mp4", 1.0 / config.vision_dt),
-                                                "video"))
-        except BaseException:
-            close_all(writers)
-            raise
-        return cls(writers)
+        specs = recorder_specs(config.record, folder, flight_info(config, blocks)) if config.record else []
+        if video:
+            path = folder / "onboard.mp4"
+            specs.append(RecorderSpec("video", OnboardVideo, (path, 1.0 / config.vision_dt), path))
+        return cls(writers_for(specs, (int(blocks.camera.height), int(blocks.camera.width), 3)))
 
     def __call__(self, record: Any) -> None:
         if self.writers:
@@ -54,9 +52,14 @@ class RecordingSink:
                 w(sample)
 
     @property
+    def cpu_s(self) -> dict:
+        """Each recorder's CPU time [s] by name (known once closed)."""
+        return {n: c for w in self.writers for n, c in getattr(w, "cpu_s", {}).items()}
+
+    @property
     def video_s(self) -> float:
         """The time spent drawing and encoding the onboard video [s] (known once closed)."""
-        return sum(getattr(w.recorder, "elapsed", 0.0) for w in self.writers if w.name == "video")
+        return sum(float(getattr(w, "elapsed_s", {}).get("video") or 0.0) for w in self.writers)
 
     def close(self) -> None:
         """Close every writer (each one, even when another fails); raise the first failure."""
