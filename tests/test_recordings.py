@@ -533,3 +533,28 @@ def test_image_markers_outline_both_boxes(flight):
         if has_vec:
             x, y, w, h = log["box_estimate"][k]
             assert np.allclose(pts[-2:], [(K[0, 2], K[1, 2]), (x + w / 2, y + h / 2)])
+
+
+def test_a_flight_is_the_same_with_one_or_two_opencv_threads():
+    """write_flight flies with OpenCV on one thread while its writers have the other core
+    (``common.opencv_threads``): a cascade flight's boxes, decisions and states are those of
+    the same flight on two threads (the thread count is a choice of speed only), and the
+    count before is restored."""
+    import cv2
+
+    from matfly_core.common.opencv_threads import opencv_threads
+    cfg = FlightConfig(vision="cascade", duration=3.0)
+    blocks = default_blocks(cfg)
+    before = cv2.getNumThreads()
+    logs = []
+    for n in (1, 2):
+        with opencv_threads(n):
+            assert cv2.getNumThreads() == n
+            logs.append(fly(cfg, default_blocks(cfg, blocks)).log)
+        assert cv2.getNumThreads() == before
+    for key in ("box_estimate", "source", "drone_state", "reference", "detection"):
+        a, b = np.asarray(logs[0][key]), np.asarray(logs[1][key])
+        assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), key
+    with pytest.raises(ValueError, match="integer >= 1, not 0"):
+        with opencv_threads(0):
+            pass

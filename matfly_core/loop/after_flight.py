@@ -86,6 +86,11 @@ class AfterFlightFiles:
             self._proc = start_child(_child, (str(self.folder), child_end, os.getpid()), "matfly-after-flight")
             child_end.close()
 
+    @property
+    def drawing(self) -> bool:
+        """True while a drawing process of its own runs beside the flight."""
+        return self._proc is not None
+
     @classmethod
     def start(cls, folder: str | Path, plot: bool = True, replay: bool = True) -> "AfterFlightFiles":
         """Start the drawing process for ``folder`` (none when neither file is asked for)."""

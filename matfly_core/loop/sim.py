@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 import os
 import time
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Callable, Iterator, Optional, Sequence
@@ -568,6 +568,7 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
     without recordings nothing is left."""
     from ..common.io import check_output_dir
     from ..common.limits import check_frames_fit
+    from ..common.opencv_threads import opencv_threads
     from .after_flight import AfterFlightFiles
     from .recordings import RecordingSink
     out = check_output_dir(out, "fly", force=force, what="flight folder",
@@ -578,7 +579,9 @@ def write_flight(config: FlightConfig, out: str | os.PathLike, blocks: Blocks | 
         drawn = AfterFlightFiles.start(tmp, plot=plot, replay=replay)     # warms up while the drone flies
         try:
             with RecordingSink.open(config, b, tmp, video=video) as sink:
-                res = fly(config, b, sinks=[sink], progress=progress)
+                # the second core is the writers' and the drawing's: OpenCV keeps to the loop's
+                with opencv_threads(1) if sink.writers or drawn.drawing else nullcontext():
+                    res = fly(config, b, sinks=[sink], progress=progress)
                 drawn.submit(res)                   # drawn while the recordings close
         except BaseException:
             drawn.cancel()
