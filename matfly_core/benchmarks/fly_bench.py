@@ -24,15 +24,15 @@ files (video, replay and plot are written after the flight and timed apart by
 - the same flight with ground-truth vision (no detector, no CAMShift), for comparison.
 - every output on, paired: the flight written with every output (log, summary, onboard.mp4,
   replay.html, trajectory.png and the recordings ``rerun`` + ``rosbag``, written beside the
-  loop by :mod:`matfly_core.loop.recordings`: the video on a thread, each recording in a
-  process of its own, the plot and the replay in a process started with the flight,
+  loop by :mod:`matfly_core.loop.recordings`: the recordings and the video in one writer
+  process, the plot and the replay in a process started with the flight,
   :mod:`matfly_core.loop.after_flight`) against the same flight with none, flown
   alternately in this run (the median of each); target <= 1.25x (the outputs may cost a
   quarter of the flight, so a study or a chapter keeps them on). Also the recordings
   alone (video, replay and plot off), the same two as CPU time of this process and its
   children (every thread, ffmpeg, the writer and drawing processes: it tells the outputs'
   cost when the machine is shared, where wall time does not),
-  and each writer thread's CPU time per frame.
+  and each recorder's CPU time per frame in the writer (its start and close included).
 - the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
   files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
   400 x 300 (6.6 s for the 33 s flight) and 2x at 800 x 600 (16.5 s), so that a flight with

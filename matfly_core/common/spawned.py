@@ -4,7 +4,7 @@ again.
 
 A forked child starts with every module the flight has already loaded (numpy, OpenCV,
 trimesh, the library: about a second of CPU per child saved on this 2-core machine, where the
-children share the second core), and it is forked before the flight's writer threads start.
+children share the second core), and it is forked before the flight's queue threads start.
 Where there is no ``fork`` (macOS' default is spawn, Windows has none), a child is spawned: a
 fresh interpreter, which normally imports the parent's ``__main__`` first, running a script's
 top-level code once more (a student's script that calls ``write_flight`` without the ``if
