@@ -48,7 +48,7 @@ def test_paper_gains_are_the_printed_ones_and_frozen():
 
 
 @pytest.mark.parametrize("bad", [dict(kp_x=math.nan), dict(ki_psi=math.inf), dict(x_error="volume"),
-                                 dict(range_cue="width"), dict(ff_alpha=0.0), dict(max_offset_m=0.0)])
+                                 dict(range_cue="width"), dict(ground_z_m=math.nan), dict(ff_alpha=0.0), dict(max_offset_m=0.0)])
 def test_bad_gains_raise(bad):
     with pytest.raises(ValueError):
         ReferenceGains(**bad)
@@ -109,6 +109,50 @@ def test_range_from_size_and_target_estimate_match_the_pinhole_projection():
     assert out.range_m == pytest.approx(true_range, rel=0.03)
     assert out.target[0] == pytest.approx(target0[0], abs=0.4)
     assert out.target[1] == pytest.approx(target0[1], abs=0.4)
+
+
+def ground_box_of(contact, s, height_px_scale=1.0):
+    """A box whose bottom edge's middle is the projection of the ground point ``contact``
+    (the wheels on the road, z = 0) and whose top is the projection of the point 1.4 m
+    above it, its height scaled by ``height_px_scale`` about the bottom (a box too tall)."""
+    T = pose_from_xyz_euler(s[0], s[1], s[2], s[6], s[7], s[8])
+    cam = MOUNT.place(CAM, T)
+    pts = np.array([contact, np.asarray(contact) + [0.0, 0.0, 1.4]], float)
+    uv, _ = cam.project(pts)
+    (ub, vb), (_, vt) = uv
+    h = (vb - vt) * height_px_scale
+    return (ub - h / 2, vb - h, h, h)
+
+
+def test_ground_range_follows_the_ground_distance_of_the_box_bottom():
+    """The "ground" cue: calibrated on a first box 15 m ahead (d_ref), the horizontal range
+    it reads elsewhere is the true horizontal distance to the wheels' ground point (from
+    ``Camera.project``, a second path from world to pixels) plus the first box's offset,
+    whatever the drone's attitude and height; a box 30 % too tall (its bottom edge kept)
+    reads the same range, where the height cue reads it 30 % short."""
+    contact0 = np.array([15.0, 0.0, 0.0])
+    s0 = state(0, 0, 4.0)
+    gen = ReferenceGenerator(CAM, MOUNT, ReferenceGains(range_cue="ground"))
+    out0 = gen.step(s0, ground_box_of(contact0, s0))
+    C0 = gen._ray(list(s0), 0.0, 0.0)[0]
+    d0 = math.hypot(*(contact0[:2] - C0[:2]))
+    offset = 15.0 - d0
+    for s1, contact in ((state(4.0, 1.5, 5.0, roll=math.radians(4), pitch=math.radians(7), yaw=0.1),
+                         np.array([22.0, 0.5, 0.0])),
+                        (state(2.0, -1.0, 3.2, pitch=math.radians(-5)), np.array([14.0, -2.0, 0.0]))):
+        gen.target_xy = None                              # re-acquire (no filter memory, no gate)
+        out = gen.step(s1, ground_box_of(contact, s1))
+        C = gen._ray(list(s1), 0.0, 0.0)[0]
+        elev = math.atan2(out.target[2] - C[2], math.hypot(*(np.asarray(out.target[:2]) - C[:2])))
+        horizontal = out.range_m * math.cos(elev)
+        assert horizontal == pytest.approx(math.hypot(*(contact[:2] - C[:2])) + offset, abs=0.02)
+        gen.target_xy = None
+        tall = gen.step(s1, ground_box_of(contact, s1, 1.3))
+        assert tall.range_m == pytest.approx(out.range_m, rel=0.02)
+    height = ReferenceGenerator(CAM, MOUNT, ReferenceGains(range_cue="height"))
+    height.step(s0, ground_box_of(contact0, s0))
+    height.target_xy = None
+    assert height.step(s0, ground_box_of(contact0, s0, 1.3)).range_m == pytest.approx(out0.range_m / 1.3, rel=0.02)
 
 
 def test_derotation_removes_the_drone_attitude_from_the_image_errors():

@@ -64,7 +64,10 @@ from ..block_data import Reference, ReferenceOutput
 from ..rendering.camera import Camera, CameraMount
 from ..common.frames import euler_zyx_to_matrix
 
-__all__ = ["ReferenceGains", "ReferenceGenerator", "ReferenceOutput", "F_PAPER_PX", "PAPER_AREA_REF"]
+__all__ = ["ReferenceGains", "ReferenceGenerator", "ReferenceOutput", "F_PAPER_PX", "PAPER_AREA_REF", "RANGE_CUES"]
+
+#: what the reference generator can read the range from (ReferenceGains.range_cue)
+RANGE_CUES = ("area", "height", "ground")
 
 #: focal length of the paper's 800 x 600, 45 degree camera [px]
 F_PAPER_PX = Camera.paper().focal_px
@@ -72,7 +75,8 @@ F_PAPER_PX = Camera.paper().focal_px
 PAPER_AREA_REF = 30000.0
 
 _FLOATS = ("kp_psi", "ki_psi", "kp_theta", "ki_theta", "kp_x", "ki_x", "kp_y", "ki_y",
-           "kp_z", "ki_z", "kd_z", "ff_alpha", "ff_beta", "integral_limit", "coast_s", "max_offset_m", "trail_speed", "ff_max_accel", "range_gate")
+           "kp_z", "ki_z", "kd_z", "ff_alpha", "ff_beta", "integral_limit", "coast_s", "max_offset_m", "trail_speed", "ff_max_accel", "range_gate",
+           "ground_z_m")
 
 
 @dataclass(frozen=True)
@@ -123,10 +127,18 @@ class ReferenceGains:
     the paper)."""
     range_cue: str = "height"
     """what the range is read from: "area" (``range = r_ref sqrt(A_ref / A)``, the paper's
-    cue) or "height" (``r_ref h_ref / h``, the default: the box height does not grow when
+    cue), "height" (``r_ref h_ref / h``, the default: the box height does not grow when
     the car is seen obliquely, while the width takes the car's side in; in the lane change
     the drone lags sideways, sees the car at up to 25 degrees, and the area cue then reads
-    the range 25 % short, the height cue a few %)."""
+    the range 25 % short, the height cue a few %) or "ground" (where the ray through the
+    middle of the box's bottom edge meets the flat ground, ``ground_z_m``, seen from the
+    drone's own height and attitude: the range then does not depend on the box's size, only
+    on where its bottom edge lies; a box 20 % too tall reads the range 20 % short with the
+    height cue, a few % with this one. It needs flat ground: on a hilly road the slope in
+    front of the drone reads as range)."""
+    ground_z_m: float = 0.0
+    """the height of the flat ground the "ground" range cue assumes [m] (the world's z of
+    the road of object_tracking and two_cars)."""
     derotate: bool = True
     """measure e_u, e_v in the level virtual camera (True) or raw (False, the paper)."""
     feedforward: bool = True
@@ -178,8 +190,8 @@ class ReferenceGains:
         if not (0.0 < self.ff_alpha <= 1.0 and 0.0 <= self.ff_beta <= 2.0):
             raise ValueError(f"ff_alpha must be in (0, 1] and ff_beta in [0, 2], got "
                              f"{self.ff_alpha!r}, {self.ff_beta!r}")
-        if self.range_cue not in ("area", "height"):
-            raise ValueError(f"range_cue must be 'area' or 'height', got {self.range_cue!r}")
+        if self.range_cue not in RANGE_CUES:
+            raise ValueError(f"range_cue must be one of {', '.join(RANGE_CUES)}, got {self.range_cue!r}")
         if self.x_error not in ("distance", "area"):
             raise ValueError(f"x_error must be 'distance' or 'area', got {self.x_error!r}")
 
@@ -247,6 +259,7 @@ class ReferenceGenerator:
         self.area_ref: float | None = (None if self.area_ref_800 is None
                                        else self.area_ref_800 / self.scale_area)
         self.range_ref: float | None = None
+        self.ground_offset: float | None = None       # the "ground" cue's calibration [m]
         self.target_xy: np.ndarray | None = None
         self.target_v = np.zeros(2)
         self.target_z = math.nan
@@ -287,7 +300,11 @@ class ReferenceGenerator:
             return self._coast(s)
         x, y, w, h = (float(v) for v in b)
         sight = self._sight(s, x, y, w, h)
-        rng = self._range(sight, w * h if self.gains.range_cue == "area" else h * h, self._cut(x, y, w, h))
+        cue = self.gains.range_cue
+        if cue == "ground":
+            rng = self._ground_range(s, sight, x + w / 2.0, y + h, self._cut(x, y, w, h))
+        else:
+            rng = self._range(sight, w * h if cue == "area" else h * h, self._cut(x, y, w, h))
         d_left = self._follow_target(sight, rng)
         theta_r = self._attitude_part(sight)
         e_x, e_y = self._position_errors(s, sight, w * h, d_left)
@@ -345,6 +362,37 @@ class ReferenceGenerator:
             else:
                 self.gated = 0
         return rng
+
+    def _ground_range(self, s: list[float], sight: "_Sight", u: float, v: float, cut: bool) -> float:
+        """The slant range [m] along the box centre's ray from where the ray through the box's
+        bottom-edge pixel (``u``, ``v``) meets the ground z = ``ground_z_m``: its horizontal
+        distance, plus the offset that makes the first box read ``d_ref`` (the car's half length
+        and the box's own margin below the wheels), through the centre ray's elevation. A ray at
+        or above the horizon, or a box cut by the image edge, keeps the predicted range (as the
+        other cues' gate does)."""
+        C, ray = self._ray(s, u, v)
+        down = -ray[2]
+        cos_e = max(math.cos(sight.elev), 1e-3)
+        if down > 1e-3:
+            d_ground = (C[2] - self.gains.ground_z_m) / down * math.hypot(ray[0], ray[1])
+            if self.ground_offset is None:
+                self.ground_offset = self.d_ref - d_ground      # from the first box [m]
+            measured = (d_ground + self.ground_offset) / cos_e
+        else:
+            measured = math.inf
+        if self.ground_offset is None:                           # the first box looks above the horizon
+            self.ground_offset = 0.0
+            measured = self.d_ref / cos_e
+        if self.target_xy is not None and self.lost_for <= self.gains.coast_s:
+            pred = self.target_xy + self.target_v * self.dt
+            rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / cos_e
+            g = self.gains
+            if (cut or not math.isfinite(measured) or abs(measured - rng_pred) > g.range_gate * rng_pred) \
+                    and self.gated < g.gate_frames:
+                self.gated += 1
+                return rng_pred
+            self.gated = 0
+        return measured if math.isfinite(measured) else self.d_ref / cos_e
 
     def _follow_target(self, sight: "_Sight", rng: float) -> float:
         """Update the target estimate (alpha-beta filter on the horizontal position) from

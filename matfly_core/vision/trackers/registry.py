@@ -32,7 +32,9 @@ class TrackerSpec:
     (:attr:`matfly_core.flight_control.reference.ReferenceGains.range_cue`): "area" for a CAMShift window
     (its height is the colour blob's, view-dependent; its area 1.46 x the car's), "height"
     for a box as tight as the detector's (its width takes the car's side in when the car is
-    seen obliquely in the lane change, its height does not).
+    seen obliquely in the lane change, its height does not), "ground" for a box whose
+    size is unsure but whose bottom edge sits on the wheels (the ray through it meets the
+    flat road: no size at all).
 
     Measured with MedianFlow (33 s object_tracking, stand-off RMS): white car, clean camera,
     world 0: 4.85 m with the area cue, 4.53 m with the height cue; white car through noise
@@ -115,10 +117,15 @@ def _specs() -> dict[str, TrackerSpec]:
     out["detection_k3"] = TrackerSpec("detection_k3", "tracking by detection on every 3rd frame, the Kalman "
                                       "filter's prediction between", _by_detection(3, 4),
                                       SelectorCriteria(min_mass_fraction=0.0))
+    # the range from the box's bottom edge on the flat road: its size through noise is off by up to a
+    # fifth, which the height cue reads as range (world 10 / 11, noise 6 / blur 1, stand-off RMS:
+    # white 0.79 / 2.54 m with the height cue, 0.58 / 0.64 m with the ground cue; silver 2.70 / 2.06
+    # and 0.48 / 0.52 m)
     out["window"] = TrackerSpec("window", "tracking by detection in a search window: the detector's cascade "
                                 "around the Kalman filter's prediction (moved with the camera's turn) every "
-                                "frame, the size from its refined box every 4th", _in_window(1, 10),
-                                SelectorCriteria(min_mass_fraction=0.0))
+                                "frame, the size from its refined box every 3rd, the range from the box's "
+                                "bottom edge on the ground", _in_window(1, 10),
+                                SelectorCriteria(min_mass_fraction=0.0), range_cue="ground")
     return out
 
 
