@@ -20,8 +20,10 @@ __all__ = ["TrackerSpec", "TRACKERS", "tracker_names", "tracker_spec", "make_tra
 
 #: the paper's tracker (chapter 05)
 PAPER_TRACKER = "camshift"
-#: the flights' default tracker, chosen by the sweep in the README ("Choosing the flight's tracker")
-DEFAULT_TRACKER = "camshift"
+#: the flights' default tracker, chosen by the sweeps in the README ("Choosing the flight's tracker",
+#: "The targets, measured on worlds 0-9"): it held 160 of 160 flights of worlds 0-9 (six paints and
+#: two car models, clean and through noise 6 / blur 1), the paper's CAMShift 105
+DEFAULT_TRACKER = "window"
 
 
 @dataclass(frozen=True)
