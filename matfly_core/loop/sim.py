@@ -70,10 +70,11 @@ def _default_tracker() -> str:
 
 
 def default_reference_gains(vision: str, tracker: Optional[str] = None) -> ReferenceGains:
-    """The book's reference gains for a vision mode and tracker (None: the paper's CAMShift):
-    the same loops, the range read from the box height with ground-truth boxes and with the
-    trackers whose box is as tight as the detector's, from the box area with CAMShift windows
-    (the tracker's ``range_cue``, :class:`matfly_core.vision.trackers.TrackerSpec`).
+    """The book's reference gains for a vision mode and tracker (None: the flights' default,
+    :data:`matfly_core.vision.trackers.DEFAULT_TRACKER`): the same loops, the range read from
+    the box height with ground-truth boxes and with the trackers whose box is as tight as the
+    detector's, from the box area with CAMShift windows, from the box's bottom edge on the
+    road with ``window`` (the tracker's ``range_cue``, :class:`matfly_core.vision.trackers.TrackerSpec`).
 
     The tight box's height barely changes when the car is seen obliquely (its width takes
     the car's side in); a CAMShift window's height is the vertical spread of the body's
@@ -86,8 +87,8 @@ def default_reference_gains(vision: str, tracker: Optional[str] = None) -> Refer
         raise ValueError(f"unknown vision mode {vision!r}; allowed: {', '.join(VISION_MODES)}")
     if vision == "ground_truth":
         return ReferenceGains()
-    from ..vision.trackers import PAPER_TRACKER, tracker_spec
-    return ReferenceGains(range_cue=tracker_spec(tracker or PAPER_TRACKER).range_cue)
+    from ..vision.trackers import DEFAULT_TRACKER, tracker_spec
+    return ReferenceGains(range_cue=tracker_spec(tracker or DEFAULT_TRACKER).range_cue)
 
 
 def loop_flight_gains() -> FlightGains:
