@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 __all__ = [
-    "rot_x", "rot_y", "rot_z", "euler_zyx_to_matrix", "euler_zyx_pose", "zyx_rows", "matrix_to_euler_zyx",
+    "rot_x", "rot_y", "rot_z", "euler_zyx_to_matrix", "euler_zyx_matrices", "euler_zyx_pose", "zyx_rows",
+    "matrix_to_euler_zyx",
     "transform", "invert_transform", "transform_points", "check_rotation",
     "check_transform", "R_BODY_FROM_CAMERA", "wrap_angle",
 ]
@@ -66,6 +67,15 @@ def zyx_rows(cf, sf, ct, st, cp, sp) -> tuple:
     return ((cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf),
             (sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf),
             (-st, ct * sf, ct * cf))
+
+
+def euler_zyx_matrices(roll: ArrayLike, pitch: ArrayLike, yaw: ArrayLike) -> np.ndarray:
+    """The rotations (N, 3, 3) of N ZYX Euler angle triples [rad], given as three arrays of
+    N: :func:`zyx_rows` on the arrays, the same numbers as :func:`euler_zyx_to_matrix` of
+    each triple."""
+    roll, pitch, yaw = (np.asarray(a, float) for a in (roll, pitch, yaw))
+    rows = zyx_rows(np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw))
+    return np.moveaxis(np.array(rows), -1, 0)
 
 
 def euler_zyx_pose(x: float, y: float, z: float, roll: float, pitch: float, yaw: float) -> np.ndarray:

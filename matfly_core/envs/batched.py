@@ -36,7 +36,7 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from ..common.frames import zyx_rows
+from ..common.frames import euler_zyx_matrices
 from ..flight_control.batched import BatchedFlightController
 from ..loop.sim import start_state
 from ..rendering.camera import Camera, CameraMount
@@ -283,11 +283,7 @@ class BatchedFollowCarEnv(VectorEnv):
         (:class:`~matfly_core.envs.observation.ProjectedFrame`, batched)."""
         cfg = self.config
         S = self.S[:, idx]
-        (cf, ct, cp), (sf, st, sp) = np.cos(S[6:9]), np.sin(S[6:9])
-        R_wb = np.empty((len(idx), 3, 3))
-        for i, row in enumerate(zyx_rows(cf, sf, ct, st, cp, sp)):
-            for j, entry in enumerate(row):
-                R_wb[:, i, j] = entry
+        R_wb = euler_zyx_matrices(S[6], S[7], S[8])
         T_bc = self.T_body_camera
         R_wc = R_wb @ T_bc[:3, :3]
         t_wc = R_wb @ T_bc[:3, 3] + S[0:3].T

@@ -87,7 +87,7 @@ from typing import Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..common.frames import euler_zyx_pose, zyx_rows
+from ..common.frames import euler_zyx_matrices, euler_zyx_pose
 
 __all__ = [
     "G", "CarParams", "DriverParams", "EspParams", "SpeedProfile", "Gate", "GATES",
@@ -551,10 +551,7 @@ class CarTrajectory:
         pitch = self._interp(self.pitch, t)
         roll = self._interp(self.roll, t)
         T = np.zeros((len(t), 4, 4))
-        for i, row in enumerate(zyx_rows(np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch),
-                                         np.cos(yaw), np.sin(yaw))):
-            for j, entry in enumerate(row):
-                T[:, i, j] = entry
+        T[:, :3, :3] = euler_zyx_matrices(roll, pitch, yaw)
         T[:, :3, 3] = self.position(t)
         T[:, 3, 3] = 1.0
         return T
