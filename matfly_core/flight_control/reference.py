@@ -341,26 +341,28 @@ class ReferenceGenerator:
     def _range(self, sight: "_Sight", size: float, cut: bool) -> float:
         """The slant range [m] from the box ``size`` (area or height^2, px^2), calibrated
         on the first box, gated against the predicted range."""
-        g, elev = self.gains, sight.elev
         if self.area_ref is None:
             self.area_ref = size
         if self.range_ref is None:
             # the reference area is seen at d_ref horizontally, along this first ray
-            self.range_ref = self.d_ref / max(math.cos(elev), 1e-3)
-        rng = self.range_ref * math.sqrt(self.area_ref / size)
+            self.range_ref = self.d_ref / max(math.cos(sight.elev), 1e-3)
+        return self._gated(sight, self.range_ref * math.sqrt(self.area_ref / size), cut)
+
+    def _gated(self, sight: "_Sight", rng: float, cut: bool) -> float:
+        """``rng`` [m], or the range predicted from the target estimate while there is one: a
+        box cut by the image edge is too small, and a range jumping by more than range_gate in
+        one frame is a window that lags a fast image motion (the eye-in-hand camera pitches):
+        the prediction is kept for that frame (at most gate_frames frames in a row, then the
+        measurement is believed again)."""
+        g = self.gains
         if self.target_xy is not None and self.lost_for <= g.coast_s:
             C = sight.C
             pred = self.target_xy + self.target_v * self.dt
-            rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / max(math.cos(elev), 1e-3)
-            # a box cut by the image edge is too small, and a range jumping by more than
-            # range_gate in one frame is a window that lags a fast image motion (the
-            # eye-in-hand camera pitches): keep the predicted range for this frame
-            # (at most gate_frames frames in a row, then the measurement is believed again)
+            rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / max(math.cos(sight.elev), 1e-3)
             if (cut or abs(rng - rng_pred) > g.range_gate * rng_pred) and self.gated < g.gate_frames:
-                rng = rng_pred
                 self.gated += 1
-            else:
-                self.gated = 0
+                return rng_pred
+            self.gated = 0
         return rng
 
     def _ground_range(self, s: list[float], sight: "_Sight", u: float, v: float, cut: bool) -> float:
@@ -370,7 +372,7 @@ class ReferenceGenerator:
         and the box's own margin below the wheels), through the centre ray's elevation. A ray at
         or above the horizon, or a box cut by the image edge, keeps the predicted range (as the
         other cues' gate does)."""
-        C, ray = self._ray(s, u, v)
+        C, ray = self._ray(s, u, v)                              # C: the camera centre, sight.C
         down = -ray[2]
         cos_e = max(math.cos(sight.elev), 1e-3)
         if down > 1e-3:
@@ -383,16 +385,8 @@ class ReferenceGenerator:
         if self.ground_offset is None:                           # the first box looks above the horizon
             self.ground_offset = 0.0
             measured = self.d_ref / cos_e
-        if self.target_xy is not None and self.lost_for <= self.gains.coast_s:
-            pred = self.target_xy + self.target_v * self.dt
-            rng_pred = math.hypot(pred[0] - C[0], pred[1] - C[1]) / cos_e
-            g = self.gains
-            if (cut or not math.isfinite(measured) or abs(measured - rng_pred) > g.range_gate * rng_pred) \
-                    and self.gated < g.gate_frames:
-                self.gated += 1
-                return rng_pred
-            self.gated = 0
-        return measured if math.isfinite(measured) else self.d_ref / cos_e
+        rng = self._gated(sight, measured, cut)                  # an infinite range is always gated
+        return rng if math.isfinite(rng) else self.d_ref / cos_e
 
     def _follow_target(self, sight: "_Sight", rng: float) -> float:
         """Update the target estimate (alpha-beta filter on the horizontal position) from
