@@ -18,8 +18,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Iterable
 
-__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "recorder_specs", "open_recorders", "read",
-           "RecordingError", "RecordingSink"]
+__all__ = ["FORMATS", "FILE_NAMES", "check_formats", "recorder_specs", "read", "RecordingError",
+           "RecordingSink"]
 
 from .background import RecordingError
 from .sink import RecordingSink
@@ -67,27 +67,6 @@ def recorder_specs(formats: Iterable[str], folder: str | Path, info: Any) -> lis
             write_layout(folder / "foxglove_layout.json", info)
             specs.append(RecorderSpec(name, RosbagRecorder, (path, dataclasses.replace(info, world=None)), path))
     return specs
-
-
-def open_recorders(formats: Iterable[str], folder: str | Path, info: Any, background: bool = True) -> list:
-    """The recorders of ``formats`` writing into ``folder`` (:func:`recorder_specs`): beside
-    the loop, all in one process of their own (:func:`.process.writers_for`; a
-    :class:`~.background.BackgroundWriter` thread each where no process may be started),
-    unless ``background`` is False (the recorders themselves). Close them with
-    :func:`.background.close_all`."""
-    from .process import writers_for
-    specs = recorder_specs(formats, folder, info)
-    if background:
-        return writers_for(specs, (info.height, info.width, 3))
-    out: list = []
-    try:
-        for spec in specs:
-            out.append(spec.make(*spec.args))
-    except BaseException:
-        from .background import close_all
-        close_all(out)
-        raise
-    return out
 
 
 def read(path: str | Path, images: bool = False) -> dict:

@@ -32,7 +32,7 @@ import signal
 from typing import Any, Callable, Optional, Sequence
 
 from ...common.spawned import CONTEXT, start_child
-from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError
+from .background import QUEUE_FRAMES, BackgroundWriter, RecordingError, close_all
 from .frame_ring import FrameRing
 from .stream import FrameSample
 
@@ -123,9 +123,10 @@ class ProcessWriter:
     """The recorders ``specs`` run in one child process, each frame handed to each in turn.
 
     ``frame_shape``: the (H, W, 3) shape of the flight's images; they travel through a
-    :class:`FrameRing` of ``maxsize + 2`` slots where the child is forked. Once closed,
-    ``cpu_s`` maps each recorder's name to its CPU time in the child [s] and ``elapsed_s``
-    to its own ``elapsed`` (None where it has none)."""
+    :class:`FrameRing` of ``maxsize + 2`` slots where the child is forked (``copies_image``:
+    the image is then copied out of the loop's buffer before ``writer(sample)`` returns). Once
+    closed, ``cpu_s`` maps each recorder's name to its CPU time in the child [s] and
+    ``elapsed_s`` to its own ``elapsed`` (None where it has none)."""
 
     def __init__(self, specs: Sequence[RecorderSpec], frame_shape: Sequence[int],
                  maxsize: int = QUEUE_FRAMES) -> None:
@@ -135,6 +136,7 @@ class ProcessWriter:
         self.names = tuple(s.name for s in self.specs)
         self._paths = {s.name: s.path for s in self.specs}
         self._ring = FrameRing(maxsize + 2, frame_shape) if CONTEXT.get_start_method() == "fork" else None
+        self.copies_image = self._ring is not None
         self._samples = CONTEXT.Queue(maxsize=maxsize)
         self._report, child_end = CONTEXT.Pipe(duplex=False)
         self.error: tuple | None = None
@@ -205,7 +207,6 @@ def writers_for(specs: Sequence[RecorderSpec], frame_shape: Sequence[int], in_pr
         for s in specs:
             out.append(BackgroundWriter(s.make(*s.args), s.name))
     except BaseException:
-        from .background import close_all
         close_all(out)
         raise
     return out

@@ -26,6 +26,8 @@ class RecordingSink:
 
     def __init__(self, writers: Sequence[Any]) -> None:
         self.writers = list(writers)
+        # the frame is copied once: by the writer process into its ring, else here for the threads
+        self._copy = not all(getattr(w, "copies_image", False) for w in self.writers)
 
     @classmethod
     def open(cls, config: Any, blocks: Any, folder: str | Path, video: bool = True) -> "RecordingSink":
@@ -47,7 +49,7 @@ class RecordingSink:
 
     def __call__(self, record: Any) -> None:
         if self.writers:
-            sample = sample_from_record(record)
+            sample = sample_from_record(record, copy_image=self._copy)
             for w in self.writers:
                 w(sample)
 

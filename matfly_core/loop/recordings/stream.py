@@ -116,18 +116,20 @@ def _box(b: Any) -> Optional[tuple]:
     return None if b is None else tuple(float(v) for v in b)
 
 
-def sample_from_record(record: Any) -> FrameSample:
+def sample_from_record(record: Any, copy_image: bool = True) -> FrameSample:
     """The :class:`FrameSample` of the loop's frame ``record`` (a
     :class:`~matfly_core.loop.flight_log.FrameRecord`: the state the frame was taken in, the
     rendered frame, the placed camera, the vision's observation, every car's true box, the
     reference generator's output, the cars' poses and the last rotor command). The image is
-    copied: the writers read it on their own threads."""
+    copied (writers read it on their own threads) unless ``copy_image`` is False: for writers
+    that copy it themselves before the loop goes on."""
     from ...vehicle.drone import body_pose
     obs, rout, cam = record.observation, record.reference, record.camera
     ref = rout.reference
     command = record.rotor_command
+    rgb = record.frame.rgb
     return FrameSample(
-        k=int(record.k), t=float(record.t), image=np.array(record.frame.rgb, dtype=np.uint8, copy=True),
+        k=int(record.k), t=float(record.t), image=np.array(rgb, np.uint8) if copy_image else np.asarray(rgb, np.uint8),
         box_estimate=_box(obs.box), box_truth=_box(record.truth),
         boxes_truth=tuple(_box(b) for b in record.truth_boxes), source=str(obs.source), reason=str(obs.reason),
         flags=tuple(sorted(obs.flags)), e_u=float(rout.e_u), e_v=float(rout.e_v),
