@@ -542,3 +542,28 @@ def test_each_effect_against_an_independent_formula():
                      ("jpeg=200", "jpeg_quality"), ("exposure=0", "exposure")):
         with pytest.raises(ValueError, match=msg):
             Effects.parse(bad)
+
+
+def test_unoccluded_count_is_the_object_rendered_alone_in_the_flight_world():
+    """An object's pixels "if nothing else were drawn" (counted from its own spans of the
+    frame) against a second render of a world that holds that object alone, from cameras
+    low and high, near the cars (clipped at the near plane) and with cars cut by the edge."""
+    from matfly_core.scenario.scene import default_world
+    world = default_world()
+    rng = np.random.default_rng(11)
+    cam0 = Camera(160, 120)
+    car = world.object("car").pose[:3, 3]
+    checked = 0
+    for _ in range(12):
+        xyz = car + np.r_[rng.uniform(-12, 2), rng.uniform(-4, 4), rng.uniform(0.3, 9)]
+        cam = CameraMount(tilt_deg=float(rng.uniform(0, 45))).place(
+            cam0, pose_from_xyz_euler(*xyz, yaw=float(rng.uniform(-0.6, 0.6))))
+        frame = render(world, cam)
+        for name in ("car", "cones", "road"):
+            o = world.object(name)
+            alone = World()
+            alone.add(name, o.mesh, o.pose, closed=o.closed)
+            expected = int((render(alone, cam).ids >= 0).sum())
+            assert frame.unoccluded_pixel_count(world.object_ids[name]) == expected, name
+            checked += expected > 0
+    assert checked >= 12

@@ -309,12 +309,13 @@ _LO, _HI = (0, 1) if sys.byteorder == "little" else (1, 0)   # 32-bit halves of 
 
 
 def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
-               face_closed: np.ndarray, camera: Camera, keys: np.ndarray) -> None:
+               face_closed: np.ndarray, camera: Camera, keys: np.ndarray) -> "_Spans | None":
     """Z-buffer the triangles ``faces[face_idx]`` (all when None) of world vertices ``Vw`` (3, V).
 
     faces: (3, F) int32 vertex indices (one row per corner); keys: (H*W,) uint64 output,
     afterwards each pixel holds ``bits(depth) << 32 | face`` of its nearest fragment,
-    or ``_EMPTY``. The numbers in the comments are the steps of the module docstring.
+    or ``_EMPTY``. Returns the spans drawn (None when no triangle covers a pixel). The
+    numbers in the comments are the steps of the module docstring.
     """
     W, H = camera.width, camera.height
     f = camera.focal_px
@@ -371,7 +372,7 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     src, corner, plane = src[keep], corner[:, keep], plane[:, keep]
     nx, ny, nz, d = plane
     if len(src) == 0:
-        return
+        return None
 
     # 5. inverse-depth plane 1/z = a u + b v + c of each triangle (exact for clipped pieces)
     pa = nx / (f * d)
@@ -404,7 +405,7 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     umax = np.maximum(np.maximum(u[0], u[1]), u[2])
     busy = np.flatnonzero((n_rows > 0) & (umax >= 0.5) & (umin <= W - 0.5))
     if len(busy) == 0:
-        return
+        return None
     (ux0, ux1, ux2), (vy0, vy1, vy2) = [c[busy] for c in u], [c[busy] for c in v]
     r0, n_rows, local = r0[busy], n_rows[busy], local[busy]
 
@@ -427,7 +428,7 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     j1 = np.clip(np.ceil(np.maximum(x_long, x_short) - 0.5), 0, W).astype(np.int64)
     has = np.flatnonzero(j1 > j0)
     if len(has) == 0:
-        return
+        return None
     j0, n_px, row, yc = j0[has], (j1 - j0)[has], row[has], yc[has]
     # per span: 1/z at its first pixel centre, its step per pixel d(1/z)/du, its face
     w_first = (qa[has] * (j0 + 0.5) + qb[has] * yc + qc[has]).astype(np.float32)
@@ -459,6 +460,34 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
         halves[:, _HI] = depth.view(np.uint32)
         halves[:, _LO] = np.repeat(face[lo:hi], n)
         np.minimum.at(keys, pixel, key)
+    return _Spans(row, j0, n_px, face)
+
+
+@dataclass(frozen=True)
+class _Spans:
+    """The spans one rasterisation drew: span s covers columns ``j0[s] .. j0[s] + n_px[s] - 1``
+    of row ``row[s]`` with face ``face[s]`` (every fragment, before the depth test)."""
+
+    row: np.ndarray
+    j0: np.ndarray
+    n_px: np.ndarray
+    face: np.ndarray
+
+    def covered_pixels(self, faces: slice, width: int) -> int:
+        """Pixels the faces ``faces`` cover, hidden or not: the union of their spans, row
+        by row (spans sorted by row and start; a span counts its columns past the furthest
+        end of the spans before it in its row)."""
+        pick = np.flatnonzero((self.face >= faces.start) & (self.face < faces.stop))
+        if len(pick) == 0:
+            return 0
+        row, j0 = self.row[pick], self.j0[pick]
+        order = np.lexsort((j0, row))
+        # a row's columns as one number line, rows 'width + 1' apart: no span reaches the next row
+        start = row[order] * (width + 1) + j0[order]
+        end = start + self.n_px[pick][order]
+        reach = np.maximum.accumulate(end)
+        before = np.concatenate([start[:1], reach[:-1]])
+        return int(np.maximum(end - np.maximum(start, before), 0).sum())
 
 
 # ----------------------------------------------------------------------- renderer
@@ -573,7 +602,7 @@ class Renderer:
         g, posed = self._scene(world)
         H, W = camera.height, camera.width
         keys = self._keys(H * W)
-        _rasterise(posed.world_vertices, g.faces, posed.faces_drawn, g.face_closed, camera, keys)
+        spans = _rasterise(posed.world_vertices, g.faces, posed.faces_drawn, g.face_closed, camera, keys)
 
         # decode: the two 32-bit halves of each key are the depth bits and the face;
         # an empty pixel's key holds depth +inf and _NO_FACE
@@ -601,16 +630,12 @@ class Renderer:
             rgb = effects.apply(rgb)
 
         def solo_count(object_id: int) -> int:
-            """Pixels of ``object_id`` rendered alone (same snapshot, same camera)."""
+            """Pixels of ``object_id`` drawn alone (same snapshot, same camera): the union of
+            its own spans of this frame, which do not depend on the other triangles."""
             k = np.flatnonzero(g.object_ids == object_id)
-            if len(k) == 0 or not posed.visible[k[0]]:
-                return 0                        # not in the world, or hidden
-            vs, fs = g.vslices[k[0]], g.fslices[k[0]]
-            buf = self._keys(H * W, "solo")
-            # the object's own vertices and faces only (the same fragments, fewer vertices)
-            _rasterise(posed.world_vertices[:, vs], g.faces[:, fs] - vs.start, None, g.face_closed[fs],
-                       camera, buf)
-            return int(np.count_nonzero(buf != _EMPTY))
+            if len(k) == 0 or not posed.visible[k[0]] or spans is None:
+                return 0                        # not in the world, hidden, or nothing drawn
+            return spans.covered_pixels(g.fslices[k[0]], W)
 
         return Frame(rgb, depth, ids, camera, solo_count)
 
