@@ -36,11 +36,14 @@ files (video, replay and plot are written after the flight and timed apart by
 - the whole ``fly`` command with every output (a fresh process: imports, set-up, flight,
   files) at 400 x 300 and at 800 x 600 (the paper's frame size); targets 5x real time at
   400 x 300 (6.6 s for the 33 s flight) and 2x at 800 x 600 (16.5 s), so that a flight with
-  its recordings is quicker than watching it.
+  its recordings is quicker than watching it; and at 400 x 300 the seconds from the command's
+  start to its first frame rendered (the flight's ``summary["first_frame_after_process_start_s"]``:
+  imports, the scenario and the detector), target 1.5 s (a command that starts at once).
 Quick mode flies 8 s instead of 33 s.
 """
 from __future__ import annotations
 
+import json
 import statistics
 import subprocess
 import sys
@@ -53,6 +56,9 @@ from ..loop.flight_log import BLOCK_NAMES
 from ..loop.sim import FlightConfig, default_blocks, fly, write_flight
 from ..vision.trackers import DEFAULT_TRACKER, PAPER_TRACKER
 from ..vision import DEFAULT_CASCADE
+
+#: the command's start to its first frame [s]
+FIRST_FRAME_S = 1.5
 
 
 def _flight(vision: str, duration: float, tracker: str = "camshift") -> tuple[dict, float, float, float]:
@@ -179,6 +185,9 @@ def command_rows(vision: str, duration: float) -> list[Row]:
             bag = Path(tmp) / "f" / "rosbag"
             if bag.is_dir():
                 sizes["rosbag/"] = sum(p.stat().st_size for p in bag.iterdir())
+            summary = Path(tmp) / "f" / "summary.json"
+            first = json.loads(summary.read_text()).get("first_frame_after_process_start_s") \
+                if summary.is_file() else None
         target = duration / factor
         rows.append(Row("fly", f"fly command {w}x{h} {vision} {duration:g}s, every output", "wall time", wall, "s",
                         "real time", duration, duration / wall, f"< {target:.3g} s ({factor:g}x real time)",
@@ -186,4 +195,9 @@ def command_rows(vision: str, duration: float) -> list[Row]:
                         {"returncode": r.returncode, "bytes": sizes,
                          "mb_per_flight_minute": {k: v / 1e6 * 60.0 / duration for k, v in sizes.items()},
                          "stderr": r.stderr[-500:] if r.returncode else ""}))
+        if (w, h) == (400, 300) and first is not None:
+            # the command's start to its first frame rendered: imports, the scenario, the detector
+            rows.append(Row("fly", f"fly command {w}x{h} {vision}, every output", "first frame", first, "s",
+                            None, None, None, f"< {FIRST_FRAME_S:g} s (a command that starts at once)",
+                            first < FIRST_FRAME_S, {"clock": "the process's start, /proc (10 ms ticks)"}))
     return rows

@@ -44,6 +44,7 @@ from ..blocks import (ControllerBlock, ReferenceBlock, ReferenceOutput, Renderer
                      VisionBlock, check_block)
 from ..rendering.camera import Camera, CameraMount
 from ..common.checks import check_number
+from ..common.process_clock import seconds_since_process_start
 from ..flight_control.controller import FlightController, FlightGains
 from ..vehicle.drone import DragQuadrotor, Quadrotor, body_pose
 from .flight_log import BLOCK_NAMES, FrameRecord, LogBuilder
@@ -357,8 +358,8 @@ class FlightRun:
       here, the controller and the vehicle for one frame (``n_control`` control steps of
       ``dt`` vehicle steps) towards the command; the end of the run if it ended.
 
-    ``occlusion`` False: the log's ``visible_fraction`` is not measured (NaN; it renders the
-    followed car a second time, alone, every frame), the rest is the same.
+    ``occlusion`` False: the log's ``visible_fraction`` is not measured (NaN; it counts the
+    followed car's pixels as if drawn alone, from its spans of the frame), the rest is the same.
     ``state`` is the drone's 12 floats; ``end`` the :class:`~matfly_core.vehicle.stepping.RunEnd`
     once the flight ended (None before); :meth:`result` gives the :class:`FlightResult`.
     """
@@ -387,6 +388,8 @@ class FlightRun:
         self._k = 0
         self._seen: Optional[_Seen] = None
         self.wall0 = time.perf_counter()
+        #: seconds from the process's start to the first frame rendered (None: not yet, or unknown)
+        self.first_frame_s: Optional[float] = None
 
     @property
     def pending_end(self) -> Optional[RunEnd]:
@@ -406,6 +409,8 @@ class FlightRun:
             world, camera = b.scenario.world_at(t), b.mount.place(b.camera, body_pose(self.state))
         with _timed(tm, "render"):
             frame = b.renderer.render(world, camera)
+        if k == 0:
+            self.first_frame_s = seconds_since_process_start()
         with _timed(tm, "truth"):
             truth_boxes, visible = cars.truth(frame, self.occlusion)
         obs = b.vision.observe(frame, cars.target_id)
@@ -466,7 +471,9 @@ class FlightRun:
         """The flight's :class:`FlightResult` (the log and the summary) once it ended."""
         if self.end is None:
             raise RuntimeError("the flight has not ended yet")
-        return finish(self.config, self.blocks, self.log, self.end, time.perf_counter() - self.wall0)
+        res = finish(self.config, self.blocks, self.log, self.end, time.perf_counter() - self.wall0)
+        res.summary["first_frame_after_process_start_s"] = self.first_frame_s
+        return res
 
     def _need_seen(self) -> _Seen:
         if self._seen is None:
@@ -511,7 +518,7 @@ class _Cars:
 
     def truth(self, frame: Any, occlusion: bool = True) -> tuple[list, float]:
         """Every car's true box in ``frame`` and the followed car's visible share (NaN
-        without ``occlusion``: measuring it renders the car a second time, alone)."""
+        without ``occlusion``: measuring it counts the car's pixels as if drawn alone)."""
         boxes = [frame.bbox(i) for i in self.ids]
         if not occlusion:
             return boxes, math.nan

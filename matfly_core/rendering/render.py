@@ -137,7 +137,7 @@ class Frame:
         return int(cols[0]), int(rows[0]), int(cols[-1] - cols[0] + 1), int(rows[-1] - rows[0] + 1)
 
     def unoccluded_pixel_count(self, object_id: int) -> int:
-        """Pixels the object would cover if nothing else were drawn (rendered alone, cached)."""
+        """Pixels the object would cover if nothing else were drawn (from its own spans, cached)."""
         oid = self._check_id(object_id)
         if oid not in self._solo:
             self._solo[oid] = 0 if self._solo_counter is None else int(self._solo_counter(oid))
