@@ -134,6 +134,27 @@ def test_tally_counts_found_off_and_car_free():
     assert s["boxes_off_car_per_frame"] == pytest.approx(2 / 3)     # the box on the ignored car is not off
     assert (s["car_free_with_box"]["k"], s["car_free_with_box"]["n"]) == (1, 1)
     assert s["by_size"] == {"< 24 px": rate(1, 1), "24-48 px": rate(0, 1)}
+    assert s["boxes_off_car_per_frame_covering_a_car"] == 0.0     # (40, 0, 5, 5) and (1, 1, 4, 4) touch no car
+    assert s["boxes_off_car_per_frame_on_no_car"] == pytest.approx(2 / 3)
+
+
+def test_off_car_boxes_split_into_loose_boxes_on_cars_and_boxes_on_none():
+    """By construction: a box twice the car's size round it (IoU 0.25: off the car, covering
+    it), a box round two cars, a box on a third of a car, a box on empty road."""
+    cars = [(20, 20, 10, 10), (60, 20, 10, 10)]
+    boxes = [(15, 15, 20, 20),          # round car 0, twice its size: IoU 0.25, covers it
+             (55, 15, 20, 20),          # the same round car 1
+             (10, 60, 10, 10)]          # road: touches no car
+    t = SourceTally(0.4)
+    t.add(Sample(np.zeros((100, 100, 3), np.uint8), cars, "a"), boxes)
+    t.add(Sample(np.zeros((100, 100, 3), np.uint8), cars, "b"),
+          [(18, 18, 54, 14),            # round both cars: IoU 0.13 with each, covers both
+           (20, 20, 3, 10)])            # a third of car 0 inside a small box: IoU 0.3, covers too little
+    s = t.summary()
+    assert s["found"]["k"] == 0
+    assert s["boxes_off_car_per_frame"] == pytest.approx(5 / 2)
+    assert s["boxes_off_car_per_frame_covering_a_car"] == pytest.approx(3 / 2)
+    assert s["boxes_off_car_per_frame_on_no_car"] == pytest.approx(2 / 2)
 
 
 def test_score_real_crops_with_plugins(crops, plugin, tmp_path, capsys):

@@ -5,7 +5,9 @@ with a box - overall and per car size, each with a binomial interval.
   IoU >= ``min_iou`` (0.4 by default); boxes and cars are paired one to one, best IoU first.
 - **boxes off any car**: a box whose IoU with every car (and every ignored car, see
   :class:`.sources.Sample`) is below ``min_iou``; given per frame, and as the share of
-  frames with at least one.
+  frames with at least one. They are split in two: a box that **covers a car** (at least
+  half of some car's or ignored car's area lies inside it: a loose box round a car, or one
+  round two cars) and a box **on no car** (road, barrier, verge, sky).
 - **car-free with a box**: the share of frames without any car (crops of empty road) on
   which the detector puts a box.
 
@@ -23,7 +25,7 @@ from ...common.binomial import binomial_interval
 from ..track import iou
 from .sources import Sample
 
-__all__ = ["SIZE_BINS", "size_bin", "match_boxes", "SourceTally", "score_samples", "rate", "format_table"]
+__all__ = ["SIZE_BINS", "size_bin", "match_boxes", "covers", "SourceTally", "score_samples", "rate", "format_table"]
 
 #: car widths (px) the figures are split by: [lo, hi)
 SIZE_BINS = ((0, 24), (24, 48), (48, 96), (96, 10 ** 6))
@@ -51,6 +53,15 @@ def match_boxes(boxes: list, cars: list, min_iou: float) -> list[int]:
     return out
 
 
+def covers(box: Any, car: Any, share: float = 0.5) -> bool:
+    """Whether at least ``share`` of ``car``'s area (x, y, w, h px) lies inside ``box``."""
+    bx, by, bw, bh = (float(v) for v in box)
+    cx, cy, cw, ch = (float(v) for v in car)
+    ix = max(0.0, min(bx + bw, cx + cw) - max(bx, cx))
+    iy = max(0.0, min(by + bh, cy + ch) - max(by, cy))
+    return cw > 0 and ch > 0 and ix * iy >= share * cw * ch
+
+
 def rate(k: int, n: int) -> dict:
     """``{"k", "n", "rate", "ci95"}`` of k successes in n trials (rate None when n = 0)."""
     lo, hi = binomial_interval(int(k), int(n))
@@ -66,6 +77,7 @@ class SourceTally:
     frames: int = 0
     frames_with_cars: int = 0
     off_boxes: int = 0
+    off_boxes_covering_car: int = 0                   # of off_boxes: half a car or more inside
     frames_with_off_box: int = 0
     car_free: int = 0
     car_free_with_box: int = 0
@@ -85,6 +97,7 @@ class SourceTally:
         self.frames += 1
         self.frames_with_cars += bool(sample.cars)
         self.off_boxes += len(off)
+        self.off_boxes_covering_car += sum(any(covers(b, c) for c in known) for b in off)
         self.frames_with_off_box += bool(off)
         if not known:
             self.car_free += 1
@@ -100,6 +113,10 @@ class SourceTally:
             "found": rate(sum(found), len(found)),
             "by_size": {},
             "boxes_off_car_per_frame": (self.off_boxes / self.frames) if self.frames else None,
+            "boxes_off_car_per_frame_covering_a_car":
+                (self.off_boxes_covering_car / self.frames) if self.frames else None,
+            "boxes_off_car_per_frame_on_no_car":
+                ((self.off_boxes - self.off_boxes_covering_car) / self.frames) if self.frames else None,
             "frames_with_box_off_car": rate(self.frames_with_off_box, self.frames),
             "car_free_with_box": rate(self.car_free_with_box, self.car_free),
             "misses": [[n, list(b)] for n, b in self.misses],
@@ -133,13 +150,14 @@ def _pct(r: dict) -> str:
 def format_table(results: dict) -> str:
     """The figures of :func:`matfly_core.vision.realdata.cli.score_real` as a Markdown table: one
     row per detector, source and car size."""
-    head = ("| detector | source | car width | found (95 % CI) | boxes off any car / frame "
-            "| car-free with a box (95 % CI) |")
+    head = ("| detector | source | car width | found (95 % CI) | boxes off any car / frame (covering a car "
+            "/ on no car) | car-free with a box (95 % CI) |")
     lines = [head, "|---|---|---|---|---|---|"]
     for det, sources in results["detectors"].items():
         for src, s in sources.items():
             off = "-" if s["boxes_off_car_per_frame"] is None or not s["found"]["n"] else \
-                f"{s['boxes_off_car_per_frame']:.2f}"
+                (f"{s['boxes_off_car_per_frame']:.2f} ({s['boxes_off_car_per_frame_covering_a_car']:.2f} / "
+                 f"{s['boxes_off_car_per_frame_on_no_car']:.2f})")
             lines.append(f"| {det} | {src} | all | {_pct(s['found'])} | {off} | {_pct(s['car_free_with_box'])} |")
             if len(s["by_size"]) > 1:
                 for size, r in s["by_size"].items():
