@@ -117,6 +117,22 @@ def test_real_negatives_enter_training(toy, tmp_path):
     assert rep["n_real_negative_images"] == 3 and rep["n_neg_random"] == 2 * SMALL["random_neg"]
 
 
+def test_hard_negatives_beside_the_car_keep_off_it(toy):
+    """Boxes beside the car: against the IoU matrix by hand and NMS applied after the cut; and a
+    training that also mines the positives' frames takes more hard windows in."""
+    from matfly_core.detect.hog_training import boxes_beside
+    car = (10, 10, 20, 20)
+    boxes = [(10, 10, 20, 20), (5, 5, 30, 30), (40, 10, 20, 20), (41, 10, 20, 20), (0, 0, 40, 40), (12, 10, 20, 20)]
+    scores = [9.0, 8.0, 7.0, 6.5, 6.0, 5.0]
+    # IoU with the car: 1, 0.44, 0, 0, 0.25, 0.82 -> beside: boxes 2, 3, 4; NMS drops 3 (IoU 0.90 with 2)
+    assert boxes_beside(boxes, scores, car, 0.3, 0.3, 10) == [(40, 10, 20, 20), (0, 0, 40, 40)]
+    assert boxes_beside(boxes, scores, car, 0.3, 0.3, 1) == [(40, 10, 20, 20)]
+    assert boxes_beside([], [], car, 0.3, 0.3, 5) == []
+    _, plain = train_hog_family(toy, dict(SMALL, seed=4), log=None)
+    _, mined = train_hog_family(toy, dict(SMALL, seed=4, hard_positive_frames=10), log=None)
+    assert mined["hard"][0] > plain["hard"][0]
+
+
 def test_train_recipe_hog_and_score_real_by_name(toy, trained, tmp_path, capsys):
     out = tmp_path / "hog.yml"
     empty = tmp_path / "empty"

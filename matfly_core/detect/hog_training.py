@@ -12,7 +12,11 @@ The recipe (:data:`HOG_TRAINING`), seeded throughout:
    of **hard negatives**: the detector slides over ``hard_images`` car-free renders (and
    every real negative) with NMS, every box scoring above the margin ``-1`` (inside the
    SVM's margin: a false box or nearly one) is a new negative, the ``hard_per_image``
-   strongest of an image, and the SVM is trained again on everything.
+   strongest of an image, and the SVM is trained again on everything. With
+   ``hard_positive_frames`` the detector also slides over that many of the positives'
+   frames, and its boxes there that overlap the car's true box by IoU below
+   ``hard_positive_iou`` are negatives too: a box on part of the car, round it at twice its
+   size, or on the road beside it (windows a car-free render does not hold).
 4. **The operating point**: the detector's strongest margin on each of ``holdout_images``
    car-free renders that no step above saw; the bias is shifted so that at most
    ``false_frames`` of them keep a box (the target's 5 % of car-free frames), and never
@@ -29,7 +33,7 @@ import numpy as np
 from .hog_pyramid import HOG_FOLLOWING, HogGeometry, PyramidParams, hog_for, pyramid_windows
 from .nms import non_max_suppression
 
-__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "IMAGE_SUFFIXES"]
+__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "IMAGE_SUFFIXES"]
 
 #: image files read as real negatives
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm")
@@ -40,7 +44,7 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm")
 #: held-out car-free renders at 5 %
 HOG_TRAINING = dict(max_offset_deg=60.0, min_beta=45.0, mirror=True, fit="pad", C=0.01, random_neg=6000,
                     hard_rounds=2, hard_images=600, hard_per_image=10, hard_margin=-1.0, holdout_images=300,
-                    false_frames=0.05, seed=0)
+                    false_frames=0.05, seed=0, hard_positive_frames=0, hard_positive_iou=0.3)
 
 
 def real_negative_images(folder: str | Path) -> list[tuple[str, np.ndarray]]:
@@ -89,6 +93,25 @@ def _hard_windows(hog, img: np.ndarray, geometry: HogGeometry, pyramid: PyramidP
     return [crop_to_window(img, tuple(boxes[i]), geometry.window, "stretch") for i in keep]
 
 
+def boxes_beside(boxes, scores, car, max_iou: float, nms_iou: float, k: int) -> list[tuple]:
+    """The ``k`` strongest of ``boxes`` (n, 4) px, thinned by NMS at ``nms_iou``, among those
+    whose IoU with ``car`` (x, y, w, h px) is below ``max_iou``."""
+    from .nms import iou_matrix
+    boxes, scores = np.asarray(boxes, float).reshape(-1, 4), np.asarray(scores, float).ravel()
+    beside = iou_matrix(boxes, np.asarray([car], float))[:, 0] < max_iou
+    boxes, scores = boxes[beside], scores[beside]
+    return [tuple(int(v) for v in boxes[i]) for i in non_max_suppression(boxes, scores, nms_iou, max_keep=k)]
+
+
+def _hard_windows_beside(hog, img: np.ndarray, car, geometry: HogGeometry, pyramid: PyramidParams,
+                         margin: float, k: int, max_iou: float) -> list[np.ndarray]:
+    """The windows of :func:`boxes_beside` of the boxes above ``margin`` of a frame with the car."""
+    from .data import crop_to_window
+    boxes, scores = pyramid_windows(hog, img, pyramid, threshold=margin)
+    return [crop_to_window(img, b, geometry.window, "stretch")
+            for b in boxes_beside(boxes, scores, car, max_iou, pyramid.nms_iou, k)]
+
+
 def _strongest(hog, img: np.ndarray, pyramid: PyramidParams) -> float:
     _, scores = pyramid_windows(hog, img, pyramid, threshold=-2.0)
     return float(scores.max()) if len(scores) else -2.0
@@ -101,6 +124,7 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
     overriding some of it), with ``real_negatives`` (a folder of car-free photographs) as
     more negatives. Returns ((cv2.HOGDescriptor, w, b), report dict); the bias holds the
     operating point."""
+    from ..common.io import read_image
     from .data import NegativeImages, load_positives
     from .default import following_positives
     from .linear_svm import svm_decision, train_linear_svm
@@ -126,6 +150,9 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
     neg = _random_windows(neg_imgs, int(t["random_neg"]), geometry, pyramid.min_width, rng)
     if real:
         neg += _random_windows([im for _, im in real], int(t["random_neg"]), geometry, pyramid.min_width, rng)
+    # the positives' own frames (not their mirror images) scanned for boxes beside the car
+    frames_beside = [int(i) for i in rng.permutation([i for i, p in enumerate(pos.paths) if "#" not in p])] \
+        if t["hard_positive_frames"] else []
     Xp, Xn = _features(hog, pos.samples), _features(hog, neg)
     X = np.concatenate([Xp, Xn])
     y = np.concatenate([np.ones(len(Xp)), -np.ones(len(Xn))])
@@ -140,6 +167,10 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
         hard = []
         for img in scan:
             hard += _hard_windows(hog, img, geometry, pyramid, float(t["hard_margin"]), int(t["hard_per_image"]))
+        for i in frames_beside[:int(t["hard_positive_frames"])] if t["hard_positive_frames"] else []:
+            img = read_image(root / pos.paths[i], "gray")
+            hard += _hard_windows_beside(hog, img, pos.boxes[i], geometry, pyramid, float(t["hard_margin"]),
+                                         int(t["hard_per_image"]), float(t["hard_positive_iou"]))
         report["hard"].append(len(hard))
         log(f"[train] hog: hard-negative round {r}: {len(hard)} windows from {len(scan)} images")
         if not hard:
