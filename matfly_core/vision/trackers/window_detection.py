@@ -101,23 +101,19 @@ class WindowDetectionTracker:
     before the confidence reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``:
     the filter's noise on the centre (:class:`BoxKalman`; 3 px / frame^2, 4 px).
 
-    The size: every ``refine_every``-th detection (default 6) is refined as the whole-frame
+    The size: every ``refine_every``-th detection (default 3) is refined as the whole-frame
     detector refines its box (GrabCut); a refined box whose height's ratio to the cascade's
     box stays within ``max_ratio_change`` (1.25) of that at :meth:`init` moves the box's width and
-    height by ``size_gain`` (0.5) towards its own (an average over the last two or three
-    refinements, about 0.6-0.9 s: GrabCut's heights through noise 6 jump by +-15 % from one
-    refinement to the next), and the cascade-to-box ratio by ``ratio_gain`` (0.3). Between
-    refinements the cascade's box corrects the centre only. Every 6th and not every 3rd:
-    the flight reads the range from the box's bottom edge on the road, not from its height,
-    and GrabCut was 45 % of the tracker's time; on worlds 10 and 11 through noise 6 / blur 1,
-    every paint, both held 12 of 12 flights (stand-off RMS 0.48-0.64 m every 3rd, 0.52-0.71 m
-    every 6th) and the tracker's time fell by a third.
+    height by ``size_gain`` (0.3) towards its own (an average over about 13 frames, 0.65 s:
+    the reference generator reads the range from the height, and GrabCut's heights through
+    noise 6 jump by +-15 % from one refinement to the next), and the cascade-to-box ratio by
+    ``ratio_gain`` (0.3). Between refinements the cascade's box corrects the centre only.
     """
 
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
-                 measure_px: float = 4.0, refine_every: int = 6, ratio_gain: float = 0.3,
+                 measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
                  max_ratio_change: float = 1.25, size_gain: float = 0.5) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
