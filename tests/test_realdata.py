@@ -138,6 +138,24 @@ def test_tally_counts_found_off_and_car_free():
     assert s["boxes_off_car_per_frame_on_no_car"] == pytest.approx(2 / 3)
 
 
+def test_off_car_boxes_in_the_region_are_counted_apart_and_scale_with_the_frame():
+    """A region (the left half, by construction): an off-car box centred in it and one centred
+    outside; scaled to twice the width, the region and the boxes scale alike."""
+    from matfly_core.vision.realdata.sources import scale_samples
+    region = ((0, 0), (50, 0), (50, 100), (0, 100))
+    sample = Sample(np.zeros((100, 100, 3), np.uint8), [(10, 10, 10, 10)], "a", region=region)
+    boxes = [(10, 60, 10, 10), (70, 60, 10, 10)]          # centres (15, 65): in; (75, 65): out
+    for smp, f in ((sample, 1), (next(scale_samples(iter([sample]), 200)), 2)):
+        t = SourceTally(0.4)
+        t.add(smp, [tuple(f * v for v in b) for b in boxes])
+        s = t.summary()
+        assert s["boxes_off_car_per_frame"] == 2 and s["boxes_off_car_per_frame_in_region"] == 1
+    assert next(scale_samples(iter([sample]), 200)).region == ((0, 0), (100, 0), (100, 200), (0, 200))
+    t = SourceTally(0.4)
+    t.add(Sample(np.zeros((100, 100, 3), np.uint8), [], "b"), boxes)    # no region: the whole frame
+    assert t.summary()["boxes_off_car_per_frame_in_region"] == 2
+
+
 def test_off_car_boxes_split_into_loose_boxes_on_cars_and_boxes_on_none():
     """By construction: a box twice the car's size round it (IoU 0.25: off the car, covering
     it), a box round two cars, a box on a third of a car, a box on empty road."""

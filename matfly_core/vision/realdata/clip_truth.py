@@ -29,7 +29,7 @@ import numpy as np
 from .sources import Sample
 
 __all__ = ["BackgroundParams", "clip_frames", "clip_length", "moving_boxes", "clip_samples", "contact_sheet",
-           "parse_roi", "split_truth"]
+           "parse_roi", "split_truth", "inside"]
 
 Box = tuple[int, int, int, int]
 
@@ -140,7 +140,8 @@ def parse_roi(text: Optional[str]) -> Optional[Region]:
     return tuple(zip(v[0::2], v[1::2]))
 
 
-def _inside(region: Region, x: float, y: float) -> bool:
+def inside(region: Region, x: float, y: float) -> bool:
+    """Whether the point (x, y) px lies in the polygon ``region`` (its edge included)."""
     import cv2
     return cv2.pointPolygonTest(np.array(region, np.float32).reshape(-1, 1, 2), (float(x), float(y)), False) >= 0
 
@@ -150,7 +151,7 @@ def _counts(box: Box, size: tuple[int, int], min_car_px: int, roi: Optional[Regi
     W, H = size
     if w < min_car_px or x < edge_px or y < edge_px or x + w > W - edge_px or y + h > H - edge_px:
         return False
-    return roi is None or _inside(roi, x + w / 2, y + h / 2)
+    return roi is None or inside(roi, x + w / 2, y + h / 2)
 
 
 def split_truth(boxes: list[Box], size: tuple[int, int], min_car_px: int, roi: Optional[Region],
@@ -170,7 +171,7 @@ def clip_samples(path: str | Path, truth: list[list[Box]], min_car_px: int = 24,
             continue
         H, W = rgb.shape[:2]
         cars, ignore = split_truth(truth[i], (W, H), min_car_px, roi, edge_px)
-        yield Sample(rgb, cars, f"{path}#{i}", ignore, i)
+        yield Sample(rgb, cars, f"{path}#{i}", ignore, i, roi)
 
 
 def contact_sheet(path: str | Path, truth: list[list[Box]], out_png: str | Path, min_car_px: int = 24,

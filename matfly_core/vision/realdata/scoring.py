@@ -7,7 +7,10 @@ with a box - overall and per car size, each with a binomial interval.
   :class:`.sources.Sample`) is below ``min_iou``; given per frame, and as the share of
   frames with at least one. They are split in two: a box that **covers a car** (at least
   half of some car's or ignored car's area lies inside it: a loose box round a car, or one
-  round two cars) and a box **on no car** (road, barrier, verge, sky).
+  round two cars) and a box **on no car** (road, barrier, verge, sky). Where the truth holds
+  only in a region (a clip's ``--roi``: the lanes whose cars the background model is asked
+  for), the boxes off any car whose centre lies in it are also given apart: a box outside
+  may well sit on a car nobody marked (an oncoming one, a far one).
 - **car-free with a box**: the share of frames without any car (crops of empty road) on
   which the detector puts a box.
 
@@ -23,6 +26,7 @@ from typing import Any, Callable, Iterable, Optional
 
 from ...common.binomial import binomial_interval
 from ..track import iou
+from .clip_truth import inside
 from .sources import Sample
 
 __all__ = ["SIZE_BINS", "size_bin", "match_boxes", "covers", "SourceTally", "score_samples", "rate", "format_table"]
@@ -78,6 +82,7 @@ class SourceTally:
     frames_with_cars: int = 0
     off_boxes: int = 0
     off_boxes_covering_car: int = 0                   # of off_boxes: half a car or more inside
+    off_boxes_in_region: int = 0                      # of off_boxes: the centre in the sample's region
     frames_with_off_box: int = 0
     car_free: int = 0
     car_free_with_box: int = 0
@@ -98,6 +103,8 @@ class SourceTally:
         self.frames_with_cars += bool(sample.cars)
         self.off_boxes += len(off)
         self.off_boxes_covering_car += sum(any(covers(b, c) for c in known) for b in off)
+        self.off_boxes_in_region += len(off) if sample.region is None else \
+            sum(inside(sample.region, b[0] + b[2] / 2, b[1] + b[3] / 2) for b in off)
         self.frames_with_off_box += bool(off)
         if not known:
             self.car_free += 1
@@ -117,6 +124,7 @@ class SourceTally:
                 (self.off_boxes_covering_car / self.frames) if self.frames else None,
             "boxes_off_car_per_frame_on_no_car":
                 ((self.off_boxes - self.off_boxes_covering_car) / self.frames) if self.frames else None,
+            "boxes_off_car_per_frame_in_region": (self.off_boxes_in_region / self.frames) if self.frames else None,
             "frames_with_box_off_car": rate(self.frames_with_off_box, self.frames),
             "car_free_with_box": rate(self.car_free_with_box, self.car_free),
             "misses": [[n, list(b)] for n, b in self.misses],
@@ -151,13 +159,13 @@ def format_table(results: dict) -> str:
     """The figures of :func:`matfly_core.vision.realdata.cli.score_real` as a Markdown table: one
     row per detector, source and car size."""
     head = ("| detector | source | car width | found (95 % CI) | boxes off any car / frame (covering a car "
-            "/ on no car) | car-free with a box (95 % CI) |")
+            "/ on no car; in the region) | car-free with a box (95 % CI) |")
     lines = [head, "|---|---|---|---|---|---|"]
     for det, sources in results["detectors"].items():
         for src, s in sources.items():
             off = "-" if s["boxes_off_car_per_frame"] is None or not s["found"]["n"] else \
                 (f"{s['boxes_off_car_per_frame']:.2f} ({s['boxes_off_car_per_frame_covering_a_car']:.2f} / "
-                 f"{s['boxes_off_car_per_frame_on_no_car']:.2f})")
+                 f"{s['boxes_off_car_per_frame_on_no_car']:.2f}; {s['boxes_off_car_per_frame_in_region']:.2f})")
             lines.append(f"| {det} | {src} | all | {_pct(s['found'])} | {off} | {_pct(s['car_free_with_box'])} |")
             if len(s["by_size"]) > 1:
                 for size, r in s["by_size"].items():

@@ -47,13 +47,16 @@ class Sample:
     """One frame of real material: ``rgb`` (H, W, 3) uint8; ``cars``: truth boxes
     (x, y, w, h px) that count; ``ignore``: boxes of cars that neither count as found or
     missed nor make a box on them a false one (too small, cut by the frame edge, outside
-    the region scored); ``name``: where it came from (file, or file#frame)."""
+    the region scored); ``name``: where it came from (file, or file#frame); ``region``: the
+    polygon (x, y) px where the truth holds (a clip's ``--roi``: outside it nobody said where
+    the cars are), None for the whole frame."""
 
     rgb: np.ndarray
     cars: list[Box]
     name: str
     ignore: list[Box] = field(default_factory=list)
     frame_index: Optional[int] = None
+    region: Optional[tuple] = None
 
 
 def check_folder(path: str | Path, what: str) -> Path:
@@ -152,8 +155,9 @@ def scale_samples(samples: Iterator[Sample], width_px: Optional[int]) -> Iterato
         f = width_px / W
         size = (int(width_px), max(1, int(round(H * f))))
         rgb = cv2.resize(s.rgb, size, interpolation=cv2.INTER_AREA if f < 1 else cv2.INTER_LINEAR)
+        region = None if s.region is None else tuple((int(round(x * f)), int(round(y * f))) for x, y in s.region)
         yield Sample(rgb, [_scale_box(b, f) for b in s.cars], s.name, [_scale_box(b, f) for b in s.ignore],
-                     s.frame_index)
+                     s.frame_index, region)
 
 
 def _label_error(path: Path, why: str) -> ValueError:
