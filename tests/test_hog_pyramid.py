@@ -161,7 +161,12 @@ def test_shipped_model_is_the_build_targets_recipe():
     from matfly_core.vision.realdata.detectors import HOG_DETECTOR_FILE, detector_by_spec
     path = data_file(HOG_DETECTOR_FILE)
     rep = json.loads(path.with_suffix(".report.json").read_text())
-    assert rep["settings"] == HOG_TRAINING and rep["dataset"]["params"]["variation"] == "randomized"
+    # settings added to the recipe after the model was built are at the values that take no step
+    # (hard_positive_frames 0: no frame of the positives is scanned): the recipe is the one it was built with
+    later = {k: v for k, v in HOG_TRAINING.items() if k not in rep["settings"]}
+    assert {k: HOG_TRAINING[k] for k in rep["settings"]} == rep["settings"]
+    assert set(later) <= {"hard_positive_frames", "hard_positive_iou"} and later.get("hard_positive_frames", 0) == 0
+    assert rep["dataset"]["params"]["variation"] == "randomized"
     assert rep["geometry"] == {"window": list(HOG_FOLLOWING.window), "cell": HOG_FOLLOWING.cell,
                                "bins": HOG_FOLLOWING.bins}
     d = detector_by_spec("hog")
