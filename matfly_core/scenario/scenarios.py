@@ -30,7 +30,6 @@ from typing import Any, Callable
 import numpy as np
 import trimesh
 from numpy.typing import ArrayLike
-from scipy.interpolate import CubicSpline
 from scipy.spatial import cKDTree
 
 from . import car as _car
@@ -375,6 +374,7 @@ def hilly_road(hill_height: float = 8.7, seed: int = 0) -> HillyRoad:
     <= 7 %), bank up to 0.04 rad towards the inside of the curves, a 7 m wide asphalt
     strip every 2 m, edge lines, and a ground that follows the road's height and falls
     away from it (m)."""
+    from scipy.interpolate import CubicSpline     # here: the other scenarios do without its import (0.1 s)
     rng = np.random.default_rng([int(seed), 11])
     cs = CubicSpline(_ROAD_XY[:, 0], _ROAD_XY[:, 1], bc_type="natural")
     xf = np.arange(_ROAD_XY[0, 0], _ROAD_XY[-1, 0] + 1e-9, 1.0)
