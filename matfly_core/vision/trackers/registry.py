@@ -40,7 +40,8 @@ class TrackerSpec:
 
     Measured with MedianFlow (33 s object_tracking, stand-off RMS): white car, clean camera,
     world 0: 4.85 m with the area cue, 4.53 m with the height cue; white car through noise
-    6 / blur 1, world 10: 3.88 m and 3.63 m."""
+    6 / blur 1, world 10: 3.88 m and 3.63 m, and 0.71 m with the ground cue, which OpenCV's
+    trackers now use (``_specs``)."""
 
     name: str
     about: str
@@ -111,8 +112,16 @@ def _specs() -> dict[str, TrackerSpec]:
              "mil": "OpenCV's MIL (multiple-instance learning, fixed size)",
              "mosse": "OpenCV's legacy MOSSE (correlation filter, fixed size, fastest)",
              "medianflow": "OpenCV's legacy MedianFlow (forward-backward optical flow)"}
+    # OpenCV's trackers read the range from the box's bottom edge on the road (``range_cue``
+    # "ground"): measured on worlds 10 and 11, white, silver and black through noise 6 / blur 1,
+    # 33 s object_tracking (held: ok, >= 98 % of frames with a box, stand-off RMS <= 2 m), the
+    # height cue held 0 of 6 flights with KCF, MOSSE and MedianFlow each (lost at 15-31 s, or
+    # 3.6-9.1 m behind), the ground cue 6, 6 and 5 (0.60-1.18 m; MedianFlow's black car at
+    # world 11 2.39 m); CSRT and MIL (20-30 times slower) were not flown. Tracking by detection
+    # keeps the height of the detector's refined box: `detection_k3` lost all 6 with either cue
+    # (at 9.8-28.4 s: the whole-frame detector misses the noisy colourless cars)
     for kind in OPENCV_TRACKERS:
-        out[kind] = TrackerSpec(kind, about[kind], _opencv(kind), _OPENCV_CRITERIA)
+        out[kind] = TrackerSpec(kind, about[kind], _opencv(kind), _OPENCV_CRITERIA, range_cue="ground")
     out["detection"] = TrackerSpec("detection", "tracking by detection: the detector every frame, a "
                                    "constant-velocity Kalman filter, IoU gating, coasting", _by_detection(1, 10),
                                    SelectorCriteria(min_mass_fraction=0.0))
