@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .hog_pyramid import HOG_FOLLOWING, HogGeometry, PyramidParams, hog_for, pyramid_windows
-from .nms import non_max_suppression
+from .nms import iou_matrix, non_max_suppression
 
 __all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "IMAGE_SUFFIXES"]
 
@@ -85,31 +85,26 @@ def _features(hog, samples) -> np.ndarray:
     return np.stack([hog.compute(np.ascontiguousarray(s)).ravel() for s in samples]).astype(np.float32)
 
 
-def _hard_windows(hog, img: np.ndarray, geometry: HogGeometry, pyramid: PyramidParams, margin: float,
-                  k: int) -> list[np.ndarray]:
-    from .data import crop_to_window
-    boxes, scores = pyramid_windows(hog, img, pyramid, threshold=margin)
-    keep = non_max_suppression(boxes, scores, pyramid.nms_iou, max_keep=k)
-    return [crop_to_window(img, tuple(boxes[i]), geometry.window, "stretch") for i in keep]
-
-
 def boxes_beside(boxes, scores, car, max_iou: float, nms_iou: float, k: int) -> list[tuple]:
     """The ``k`` strongest of ``boxes`` (n, 4) px, thinned by NMS at ``nms_iou``, among those
     whose IoU with ``car`` (x, y, w, h px) is below ``max_iou``."""
-    from .nms import iou_matrix
     boxes, scores = np.asarray(boxes, float).reshape(-1, 4), np.asarray(scores, float).ravel()
     beside = iou_matrix(boxes, np.asarray([car], float))[:, 0] < max_iou
     boxes, scores = boxes[beside], scores[beside]
     return [tuple(int(v) for v in boxes[i]) for i in non_max_suppression(boxes, scores, nms_iou, max_keep=k)]
 
 
-def _hard_windows_beside(hog, img: np.ndarray, car, geometry: HogGeometry, pyramid: PyramidParams,
-                         margin: float, k: int, max_iou: float) -> list[np.ndarray]:
-    """The windows of :func:`boxes_beside` of the boxes above ``margin`` of a frame with the car."""
+def _hard_windows(hog, img: np.ndarray, geometry: HogGeometry, pyramid: PyramidParams, margin: float,
+                  k: int, car=None, max_iou: float = 0.0) -> list[np.ndarray]:
+    """The windows of the ``k`` strongest boxes above ``margin`` after NMS; with ``car``
+    (x, y, w, h px) only those whose IoU with it is below ``max_iou`` (:func:`boxes_beside`)."""
     from .data import crop_to_window
     boxes, scores = pyramid_windows(hog, img, pyramid, threshold=margin)
-    return [crop_to_window(img, b, geometry.window, "stretch")
-            for b in boxes_beside(boxes, scores, car, max_iou, pyramid.nms_iou, k)]
+    if car is None:
+        keep = [tuple(boxes[i]) for i in non_max_suppression(boxes, scores, pyramid.nms_iou, max_keep=k)]
+    else:
+        keep = boxes_beside(boxes, scores, car, max_iou, pyramid.nms_iou, k)
+    return [crop_to_window(img, b, geometry.window, "stretch") for b in keep]
 
 
 def _strongest(hog, img: np.ndarray, pyramid: PyramidParams) -> float:
@@ -167,10 +162,10 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
         hard = []
         for img in scan:
             hard += _hard_windows(hog, img, geometry, pyramid, float(t["hard_margin"]), int(t["hard_per_image"]))
-        for i in frames_beside[:int(t["hard_positive_frames"])] if t["hard_positive_frames"] else []:
+        for i in frames_beside[:int(t["hard_positive_frames"])]:
             img = read_image(root / pos.paths[i], "gray")
-            hard += _hard_windows_beside(hog, img, pos.boxes[i], geometry, pyramid, float(t["hard_margin"]),
-                                         int(t["hard_per_image"]), float(t["hard_positive_iou"]))
+            hard += _hard_windows(hog, img, geometry, pyramid, float(t["hard_margin"]), int(t["hard_per_image"]),
+                                  car=pos.boxes[i], max_iou=float(t["hard_positive_iou"]))
         report["hard"].append(len(hard))
         log(f"[train] hog: hard-negative round {r}: {len(hard)} windows from {len(scan)} images")
         if not hard:
