@@ -578,14 +578,15 @@ class Renderer:
         level += 0.5
         return level.astype(np.intp)
 
-    def _tables(self, world: World, g: _Geometry, posed: _Posed) -> tuple[np.ndarray, np.ndarray]:
-        """Colour (F + 256, 3) and id (F + 256,) tables: the faces, then the sky levels."""
+    def _tables(self, world: World, g: _Geometry, posed: _Posed) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Colour (F + 256, 3), id (F + 256,) and packed colour (:func:`_colour_words`) tables:
+        the faces, then the sky levels."""
         cached = self._table_cache
         if cached is None or cached[0] is not posed or cached[1] != world.sky:
             rgb = np.concatenate([posed.face_rgb, _sky_gradient(world.sky)])
             ids = np.concatenate([g.face_object, np.full(_SKY_LEVELS, -1, np.int32)])
-            cached = self._table_cache = (posed, world.sky, rgb, ids)
-        return cached[2], cached[3]
+            cached = self._table_cache = (posed, world.sky, rgb, ids, _colour_words(rgb))
+        return cached[2], cached[3], cached[4]
 
     # --------------------------------------------------------------- render
     def reset(self) -> None:
@@ -610,7 +611,7 @@ class Renderer:
         depth = halves[:, :, _HI].view(np.float32).copy()
         index = halves[:, :, _LO].astype(np.intp)   # row of the colour and id tables
         sky = index == _NO_FACE
-        rgb_table, id_table = self._tables(world, g, posed)
+        rgb_table, id_table, words = self._tables(world, g, posed)
         sky_rows = np.flatnonzero(sky.any(axis=1))
         if len(sky_rows):                            # sky pixels index the gradient levels
             r0, r1 = sky_rows[0], sky_rows[-1] + 1
@@ -621,8 +622,10 @@ class Renderer:
         look = world.ground_look
         if look is not None:                         # the ground's texture: extra colour rows
             from .ground_look import textured_index
-            index, rgb_table = textured_index(index, rgb_table, g.face_object, world, look)
-        rgb = _colour_pixels(rgb_table, index)
+            index, textured = textured_index(index, rgb_table, g.face_object, world, look)
+            if textured is not rgb_table:
+                words = _colour_words(textured)
+        rgb = _colour_pixels(words, index)
         if look is not None:                         # the cars' shadows on the ground (RGB only)
             from .ground_look import apply_ground_look
             rgb = apply_ground_look(rgb, depth, ids, camera, world, look)
@@ -640,16 +643,19 @@ class Renderer:
         return Frame(rgb, depth, ids, camera, solo_count)
 
 
-def _colour_pixels(rgb_table: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """(H, W, 3) uint8 image of the colour-table rows ``index`` (H, W).
-
-    Each row is looked up as one 32-bit word (its RGB and a zero byte), then OpenCV drops
-    the fourth byte: the same pixels as ``rgb_table[index]``, six times faster than numpy's
-    three-byte rows.
-    """
+def _colour_words(rgb_table: np.ndarray) -> np.ndarray:
+    """The colour table (rows, 3) uint8 as one 32-bit word a row (its RGB and a zero byte)."""
     words = np.zeros((len(rgb_table), 4), dtype=np.uint8)
     words[:, :3] = rgb_table
-    packed = np.take(words.view(np.uint32).reshape(-1), index, mode="clip")
+    return words.view(np.uint32).reshape(-1)
+
+
+def _colour_pixels(words: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """(H, W, 3) uint8 image of the colour-table rows ``index`` (H, W), the table packed by
+    :func:`_colour_words`: each pixel is looked up as one word, then OpenCV drops the fourth
+    byte: the same pixels as ``rgb_table[index]``, six times faster than numpy's three-byte
+    rows."""
+    packed = np.take(words, index, mode="clip")
     return cv2.cvtColor(packed.view(np.uint8).reshape(*index.shape, 4), cv2.COLOR_RGBA2RGB)
 
 
