@@ -96,11 +96,16 @@ def test_every_tracker_holds_a_white_car_through_noise(name):
     if name == "mil":
         # MIL draws its training patches at random (not repeatable from run to run, not even
         # with OpenCV's generator seeded and one thread): a run holds when no more than one
-        # frame in ten slips and the track is not lost; two runs of three must hold (one run
-        # of 40 in a row failed none here, one in a CI run lost the car on its first frames)
-        runs = [_track_ious(name, frames, boxes) for _ in range(3)]
+        # frame in ten slips and the track is not lost; three runs of five must hold. Measured:
+        # from OpenCV's generator seeded 0..199 (one thread), 7 of 200 runs did not hold; the
+        # generator is seeded before each run so that what earlier tests drew from it (GrabCut
+        # seeds it) does not choose the runs' start (two runs of three failed so in a CI run)
+        runs = []
+        for seed in range(1, 6):
+            cv2.setRNGSeed(seed)
+            runs.append(_track_ious(name, frames, boxes))
         held = [np.mean(np.array(r) > floor) >= 0.9 and r[-1] > floor for r in runs]
-        assert sum(held) >= 2, (name, runs)
+        assert sum(held) >= 3, (name, runs)
     else:
         ious = _track_ious(name, frames, boxes)
         assert min(ious) > floor, (name, min(ious))
