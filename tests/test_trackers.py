@@ -371,3 +371,17 @@ def test_selector_vision_tells_the_tracker_how_the_camera_turned():
     (u1, v1), (u2, v2) = cam1.project(p)[0][0], cam2.project(p)[0][0]
     q = rec.seen[0] @ np.array([u1, v1, 1.0])
     assert q[:2] / q[2] == pytest.approx((u2, v2), abs=1e-6)
+
+
+def test_window_tracker_refines_on_a_smaller_crop_than_the_detector():
+    # the tracker's GrabCut crop is capped at refine_max_side; the detector's own stays as shipped
+    from matfly_core.detect.default import default_detector
+    from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
+    det = default_detector()
+    own = det.params.refine.max_side
+    assert WindowDetectionTracker(det).refine.max_side == min(64, own)
+    assert WindowDetectionTracker(det, refine_max_side=None).refine.max_side == own
+    assert det.params.refine.max_side == own
+    for bad in (8, 15.5, True, "64"):
+        with pytest.raises(ValueError, match="refine_max_side"):
+            WindowDetectionTracker(det, refine_max_side=bad)

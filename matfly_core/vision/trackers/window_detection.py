@@ -25,6 +25,7 @@ frame.
 """
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import cv2
@@ -108,17 +109,23 @@ class WindowDetectionTracker:
     the reference generator reads the range from the height, and GrabCut's heights through
     noise 6 jump by +-15 % from one refinement to the next), and the cascade-to-box ratio by
     ``ratio_gain`` (0.3). Between refinements the cascade's box corrects the centre only.
+    ``refine_max_side``: the refinement's crop is shrunk to at most this many px (default 64;
+    None: the detector's own, 128). GrabCut's cost grows with the crop's pixels: a quarter of
+    the pixels, 3.2 ms a call instead of 11.7 ms in a 33 s flight (``cProfile``), and the size is
+    averaged over refinements anyway (chosen on worlds 10 and 11: 12 of 12 noisy flights held,
+    0.49-0.67 m, against 0.48-0.64 m at 128 px).
     """
 
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
                  measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
-                 max_ratio_change: float = 1.25, size_gain: float = 0.5) -> None:
+                 max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = 64) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
-                            ("refine_every", refine_every, 1)):
+                            ("refine_every", refine_every, 1),
+                            ("refine_max_side", 16 if refine_max_side is None else refine_max_side, 16)):
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"{name} must be a whole number >= {lo}, got {v!r}")
         for name, v in (("gate_iou", gate_iou), ("confidence_floor", confidence_floor)):
@@ -140,6 +147,8 @@ class WindowDetectionTracker:
         inner = getattr(detector, "detector", detector)
         params = getattr(inner, "params", None)
         self.refine = getattr(params, "refine", None) if getattr(inner, "cascades", None) else None
+        if self.refine is not None and refine_max_side is not None:
+            self.refine = dataclasses.replace(self.refine, max_side=min(self.refine.max_side, refine_max_side))
         self.filter: BoxKalman | None = None
         self.ratio = self.ratio0 = (1.0, 1.0)
 
