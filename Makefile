@@ -13,7 +13,7 @@ endif
 # pytest workers for make test (2 cores here)
 JOBS ?= 2
 
-.PHONY: setup demo test book bench clean help student grade site
+.PHONY: setup bytecode demo test book bench clean help student grade site
 
 help:
 	@echo "make demo   - the main job, headless: the object-tracking run, results in runs/demo/"
@@ -34,9 +34,16 @@ else
 	$(PY) -m pip install --upgrade --quiet pip
 	$(PY) -m pip install -r environment.txt
 endif
+	$(PY) -m compileall -q matfly_core
 	touch $@
 
-demo: $(STAMP)
+# the library's bytecode, as pip writes it for an installed package (an editable install has
+# none, and with PYTHONDONTWRITEBYTECODE set Python would compile every module at each start:
+# 0.25 s of the command line's start here); only changed modules are compiled again
+bytecode: $(STAMP)
+	$(PY) -m compileall -q matfly_core
+
+demo: bytecode
 	$(PY) -m matfly_core demo --out runs/demo
 
 test: $(STAMP)
@@ -45,7 +52,7 @@ test: $(STAMP)
 book: $(STAMP)
 	$(PY) -m jupyter lab book/
 
-bench: $(STAMP)
+bench: bytecode
 	$(PY) -m pip install --quiet -r environment-bench.txt
 	$(PY) -m pip install --quiet --no-deps -r environment-bench-nodeps.txt
 	$(PY) -m matfly_core bench --out runs/bench

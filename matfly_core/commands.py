@@ -88,7 +88,7 @@ def _demo(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--fps", type=float, default=DEMO['fps'], help="video / animation frame rate")
     p.add_argument("--seed", type=int, default=DEMO['seed'], help="seed of the world's clutter and the flight")
     p.add_argument("--vision", choices=("cascade", "ground_truth"), default="cascade",
-                   help="the flight's vision: the shipped cascade + CAMShift (default) or true boxes")
+                   help="the flight's vision: the shipped detector and the default tracker (default) or true boxes")
     p.add_argument("--duration", type=float, default=None, help="flight length, s (default: the scenario's 33 s)")
     p.add_argument("--preview-only", action="store_true",
                    help="only the world preview (start view, fly-around, 3D scene), no flight")
@@ -278,8 +278,8 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
 def _flight_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scenario", default="object_tracking", help=f"one of {', '.join(SCENARIOS)}")
     p.add_argument("--vision", default="cascade",
-                   help=f"{' | '.join(VISION_MODES)} (default cascade: the shipped cascade + CAMShift, "
-                        "the paper's system; ground_truth: the renderer's true boxes)")
+                   help=f"{' | '.join(VISION_MODES)} (default cascade: the shipped detector and --tracker, "
+                        "the paper's system with --tracker camshift; ground_truth: the renderer's true boxes)")
     p.add_argument("--detector", default=None,
                    help=f"cascade XML for --vision cascade (default: the shipped {DEFAULT_CASCADE_NAME})")
     p.add_argument("--tracker", default=DEFAULT_TRACKER, choices=TRACKER_NAMES, metavar="NAME",

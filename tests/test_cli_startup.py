@@ -96,3 +96,25 @@ def test_the_parser_shows_the_library_defaults():
     assert C.RECORD_FORMATS == FORMATS
     from matfly_core.envs.cloning import CLONE_DEFAULTS
     assert C.LEARN_FOLLOW == CLONE_DEFAULTS
+
+
+def test_modules_without_bytecode_follows_compileall(tmp_path):
+    # reference: the standard library's compileall writes the cache the interpreter reads
+    import compileall
+    import time
+
+    import pytest
+
+    from matfly_core.common.bytecode import modules_without_bytecode
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    for name in ("__init__.py", "a.py", "sub/b.py"):
+        (pkg / name).write_text("X = 1\n")
+    assert modules_without_bytecode(pkg) == ["__init__.py", "a.py", "sub/b.py"]
+    assert compileall.compile_dir(str(pkg), quiet=1)
+    assert modules_without_bytecode(pkg) == []
+    later = time.time() + 5
+    os.utime(pkg / "a.py", (later, later))                     # edited after its bytecode
+    assert modules_without_bytecode(pkg) == ["a.py"]
+    with pytest.raises(ValueError, match="does not exist"):
+        modules_without_bytecode(tmp_path / "none")

@@ -22,6 +22,7 @@ import sys
 import time
 from pathlib import Path
 
+from ..common.bytecode import modules_without_bytecode
 from . import Row
 
 CASES = [["--help"], ["fly", "--help"], ["sweep", "--help"], ["site", "--help"]]
@@ -55,5 +56,6 @@ def run(quick: bool = False) -> list[Row]:
         name = " ".join(case)
         rows.append(Row("cli", name, "wall, median", v, "s", peer="every command's module imported",
                         peer_value=o, ratio=o / v, target=f"< {TARGET_S:g} s", ok=v < TARGET_S,
-                        extra={"interpreter_start_s": b, "added_to_interpreter_s": v - b, "runs": n}))
+                        extra={"interpreter_start_s": b, "added_to_interpreter_s": v - b, "runs": n,
+                               "modules_without_bytecode": len(modules_without_bytecode())}))
     return rows

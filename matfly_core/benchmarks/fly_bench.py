@@ -53,6 +53,7 @@ from pathlib import Path
 
 from . import Row
 from ..loop.flight_log import BLOCK_NAMES
+from ..common.bytecode import modules_without_bytecode
 from ..loop.sim import FlightConfig, default_blocks, fly, write_flight
 from ..vision.trackers import DEFAULT_TRACKER, PAPER_TRACKER
 from ..vision import DEFAULT_CASCADE
@@ -199,5 +200,6 @@ def command_rows(vision: str, duration: float) -> list[Row]:
             # the command's start to its first frame rendered: imports, the scenario, the detector
             rows.append(Row("fly", f"fly command {w}x{h} {vision}, every output", "first frame", first, "s",
                             None, None, None, f"< {FIRST_FRAME_S:g} s (a command that starts at once)",
-                            first < FIRST_FRAME_S, {"clock": "the process's start, /proc (10 ms ticks)"}))
+                            first < FIRST_FRAME_S, {"clock": "the process's start, /proc (10 ms ticks)",
+                                                    "modules_without_bytecode": len(modules_without_bytecode())}))
     return rows
