@@ -379,8 +379,8 @@ def test_window_tracker_refines_on_a_smaller_crop_than_the_detector():
     from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
     det = default_detector()
     own = det.params.refine.max_side
-    assert WindowDetectionTracker(det).refine.max_side == min(64, own)
-    assert WindowDetectionTracker(det, refine_max_side=None).refine.max_side == own
+    assert WindowDetectionTracker(det, refine_max_side=64).refine.max_side == min(64, own)
+    assert WindowDetectionTracker(det).refine.max_side == own
     assert det.params.refine.max_side == own
     for bad in (8, 15.5, True, "64"):
         with pytest.raises(ValueError, match="refine_max_side"):

@@ -109,18 +109,18 @@ class WindowDetectionTracker:
     the reference generator reads the range from the height, and GrabCut's heights through
     noise 6 jump by +-15 % from one refinement to the next), and the cascade-to-box ratio by
     ``ratio_gain`` (0.3). Between refinements the cascade's box corrects the centre only.
-    ``refine_max_side``: the refinement's crop is shrunk to at most this many px (default 64;
-    None: the detector's own, 128). GrabCut's cost grows with the crop's pixels: a quarter of
-    the pixels, 3.2 ms a call instead of 11.7 ms in a 33 s flight (``cProfile``), and the size is
-    averaged over refinements anyway (chosen on worlds 10 and 11: 12 of 12 noisy flights held,
-    0.49-0.67 m, against 0.48-0.64 m at 128 px).
+    ``refine_max_side``: the refinement's crop is shrunk to at most this many px (default None:
+    the detector's own, 128). GrabCut's cost grows with the crop's pixels: at 64 px a call took
+    3.2 ms instead of 11.7 ms in a 33 s flight (``cProfile``), and on worlds 10 and 11 it held 12
+    of 12 noisy flights (0.49-0.67 m); but ``two_cars`` on world 7 then ended "lost_target" at
+    31.1 s: after the crossing car the track stayed on it, so it is not the default.
     """
 
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
                  measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
-                 max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = 64) -> None:
+                 max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = None) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
