@@ -203,9 +203,10 @@ def test_default_world_has_the_named_objects(world):
 
 
 def test_closed_objects_are_watertight_and_wound_outwards(world):
+    # reference: trimesh's own watertightness and winding tests on each object's trimesh
     for o in world.objects:
         if o.closed:
-            m = o.mesh
+            m = world.mesh(o.name)
             assert m.is_watertight and m.is_winding_consistent, o.name
             for part in _components(m):  # every part closed with outward normals
                 assert part.volume > 0, o.name

@@ -48,12 +48,13 @@ def _named(name: str, draw: Any, *args: Any) -> None:
             from exc
 
 
-def _child(folder: str, jobs: Any, parent: int) -> None:
+def _child(folder: str, jobs: Any, parent: int, replay: bool = True) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)       # the parent stops it
     import matplotlib.figure  # noqa: F401  - warm while the drone flies
     from . import flight_outputs  # noqa: F401
-    from ..rendering import viewer  # noqa: F401
+    if replay:                                         # MeshCat and trimesh: only for the replay
+        from ..rendering import viewer  # noqa: F401
     while not jobs.poll(1.0):
         if os.getppid() != parent:                      # the flight's process is gone
             return
@@ -83,7 +84,8 @@ class AfterFlightFiles:
         self._job: tuple | None = None
         if (self.plot or self.replay) and in_process and not multiprocessing.current_process().daemon:
             self._pipe, child_end = CONTEXT.Pipe(duplex=True)
-            self._proc = start_child(_child, (str(self.folder), child_end, os.getpid()), "matfly-after-flight")
+            self._proc = start_child(_child, (str(self.folder), child_end, os.getpid(), self.replay),
+                                     "matfly-after-flight")
             child_end.close()
 
     @property

@@ -378,14 +378,15 @@ class Viewer:
             if obj.name in self._paths:
                 self.set_pose(obj.name, obj.pose)
 
-    def add_mesh(self, name: str, mesh: trimesh.Trimesh, pose: ArrayLike | None = None, *,
+    def add_mesh(self, name: str, mesh: Any, pose: ArrayLike | None = None, *,
                  colors: ArrayLike | None = None, path: str | None = None,
                  opacity: float = 1.0) -> None:
         """A coloured triangle mesh (local frame) at ``pose``; colours per face (F, 3) 0-255
         (default: the mesh's own face colours)."""
+        from ..scenario.mesh import is_mesh
         from ..scenario.world import face_colors
-        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-            raise ValueError(f"viewer object {name!r} needs a trimesh.Trimesh with faces")
+        if not is_mesh(mesh) or len(mesh.faces) == 0:
+            raise ValueError(f"viewer object {name!r} needs a trimesh.Trimesh or ColouredMesh with faces")
         cols = face_colors(mesh) if colors is None else np.asarray(colors)
         geom = mesh_geometry(mesh.vertices, mesh.faces, cols)
         mat = mg.MeshLambertMaterial(vertexColors=True, color=0xFFFFFF, opacity=float(opacity))

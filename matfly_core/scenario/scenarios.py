@@ -28,13 +28,19 @@ from functools import lru_cache
 from typing import Any, Callable
 
 import numpy as np
-import trimesh
 from numpy.typing import ArrayLike
-from scipy.spatial import cKDTree
 
 from . import car as _car
 from .car import CarParams, CarTrajectory, DriverParams, EspParams, Path, SpeedProfile
+from .mesh import ColouredMesh, concatenate
 from .world import Sky, World
+
+
+def _kd_tree(points: np.ndarray):
+    """scipy's cKDTree of ``points`` (imported here: only the hilly road needs it, and
+    scipy.spatial costs 0.6 s to import)."""
+    from scipy.spatial import cKDTree
+    return cKDTree(points)
 
 __all__ = ["Scenario", "ObjectTrackingParams", "TwoCarsParams", "SpeedChangeParams",
            "SCENARIOS", "get_scenario", "scenario_names", "VR_OFFSETS", "vr_to_world",
@@ -319,9 +325,9 @@ class HillyRoad:
     """The hilly road: centre-line path (planar arc length s, with z and bank), its mesh."""
 
     path: Path
-    mesh: trimesh.Trimesh
-    ground: trimesh.Trimesh
-    markings: trimesh.Trimesh
+    mesh: ColouredMesh
+    ground: ColouredMesh
+    markings: ColouredMesh
 
     def surface_frame(self, s: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(point on the centre line (N, 3), tangent t, left l, normal n) at arc length s."""
@@ -346,25 +352,22 @@ class HillyRoad:
     def height_at(self, x: ArrayLike, y: ArrayLike) -> np.ndarray:
         """Road surface height (m) at plan positions on or near the road."""
         pts = np.c_[np.ravel(x), np.ravel(y)]
-        _, idx = cKDTree(self.path.xy).query(pts)
+        _, idx = _kd_tree(self.path.xy).query(pts)
         c, t, l, n = self.surface_frame(self.path.s[idx])
         lat = np.sum((np.c_[pts, np.zeros(len(pts))] - c) * np.c_[l[:, :2], np.zeros(len(pts))], axis=1)
         return (c[:, 2] + lat * l[:, 2] / np.maximum(np.hypot(l[:, 0], l[:, 1]), 1e-9)).reshape(np.shape(x))
 
 
-def _strip_mesh(left: np.ndarray, right: np.ndarray, rgb: np.ndarray) -> trimesh.Trimesh:
+def _strip_mesh(left: np.ndarray, right: np.ndarray, rgb: np.ndarray) -> ColouredMesh:
     """Triangles between two polylines (N, 3) (left and right edge), facing up."""
     n = len(left)
     V = np.vstack([left, right])
     i = np.arange(n - 1)
     F = np.vstack([np.c_[i, n + i, n + i + 1], np.c_[i, n + i + 1, i + 1]])
-    m = trimesh.Trimesh(V, F, process=False)
     C = np.asarray(rgb, dtype=float)
     if C.ndim == 1:
         C = np.tile(C, (len(F), 1))
-    m.visual = trimesh.visual.ColorVisuals(m, face_colors=np.c_[np.clip(C, 0, 255).astype(np.uint8),
-                                                                np.full(len(F), 255, np.uint8)])
-    return m
+    return ColouredMesh(V, F, np.clip(C, 0, 255).astype(np.uint8))
 
 
 @lru_cache(maxsize=4)
@@ -399,12 +402,12 @@ def hilly_road(hill_height: float = 8.7, seed: int = 0) -> HillyRoad:
     for off in (half - 0.25, -(half - 0.25)):
         lines.append(_strip_mesh(c + (off + 0.075) * l + (lift + 0.01) * n,
                                  c + (off - 0.075) * l + (lift + 0.01) * n, np.array([235.0, 235.0, 228.0])))
-    road.markings = trimesh.util.concatenate(lines)
+    road.markings = concatenate(lines)
     # ground: a grid whose height follows the nearest road point, falling 6 % away from the road
     gx = np.arange(-120.0, 1320.0 + 1e-9, 20.0)
     gy = np.arange(-140.0, 200.0 + 1e-9, 20.0)
     GX, GY = np.meshgrid(gx, gy, indexing="ij")
-    d, idx = cKDTree(path.xy).query(np.c_[GX.ravel(), GY.ravel()])
+    d, idx = _kd_tree(path.xy).query(np.c_[GX.ravel(), GY.ravel()])
     GZ = path.z[idx] - 0.15 - 0.06 * np.maximum(d - half - 2.0, 0.0)
     GZ = np.maximum(GZ, -0.15 - 0.02 * d).reshape(GX.shape)
     nx, ny = GX.shape
@@ -414,20 +417,17 @@ def hilly_road(hill_height: float = 8.7, seed: int = 0) -> HillyRoad:
     F = np.vstack([np.c_[a_, b_, c_], np.c_[a_, c_, d_]])
     g = rng.beta(1.6, 4.0, size=len(a_))[:, None]
     tile = (np.array([88.0, 128, 56]) * (1 - g) + np.array([128.0, 120, 70]) * g) * rng.uniform(0.86, 1.1, (len(a_), 1))
-    ground = trimesh.Trimesh(V, F, process=False)
-    ground.visual = trimesh.visual.ColorVisuals(
-        ground, face_colors=np.c_[np.vstack([tile, tile]).clip(0, 255).astype(np.uint8), np.full(len(F), 255, np.uint8)])
-    road.ground = ground
+    road.ground = ColouredMesh(V, F, np.vstack([tile, tile]).clip(0, 255).astype(np.uint8))
     return road
 
 
-def _hilly_clutter(road: HillyRoad, seed: int) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+def _hilly_clutter(road: HillyRoad, seed: int) -> tuple[ColouredMesh, ColouredMesh]:
     """Seeded trees and buildings beside the hilly road (>= 9 m from the centre line)."""
-    from .scene import make_building, make_tree
+    from .scene import _building, _tree
     rng = np.random.default_rng([int(seed), 12])
     p = road.path
-    kd = cKDTree(p.xy)
-    gz_tree = cKDTree(road.ground.vertices[:, :2])
+    kd = _kd_tree(p.xy)
+    gz_tree = _kd_tree(road.ground.vertices[:, :2])
     trees, houses = [], []
     taken: list[tuple[float, float, float]] = []
     for kind, count, dist in (("tree", 160, (9.0, 60.0)), ("house", 18, (22.0, 80.0))):
@@ -448,21 +448,21 @@ def _hilly_clutter(road: HillyRoad, seed: int) -> tuple[trimesh.Trimesh, trimesh
                 continue
             taken.append((x, y, r))
             zg = road.ground.vertices[gz_tree.query([x, y])[1], 2]
-            m = (make_tree(rng) if kind == "tree" else make_building(rng)).copy()
+            m = (_tree(rng) if kind == "tree" else _building(rng)).copy()
             T = np.eye(4)
             yaw = rng.uniform(0, 2 * np.pi) if kind == "tree" else h
             T[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
             T[:3, 3] = [x, y, zg - 0.3]
             m.apply_transform(T)
             (trees if kind == "tree" else houses).append(m)
-    return trimesh.util.concatenate(trees), trimesh.util.concatenate(houses)
+    return concatenate(trees), concatenate(houses)
 
 
 def _on_road(traj: CarTrajectory, road: HillyRoad) -> CarTrajectory:
     """Lift a planar run onto the 3D road: z on the surface, yaw/pitch/roll from the
     road's surface frame (the car's x axis is its heading projected on the road plane)."""
     p = road.path
-    _, idx = cKDTree(p.xy).query(np.c_[traj.x, traj.y])
+    _, idx = _kd_tree(p.xy).query(np.c_[traj.x, traj.y])
     # refine s by projecting on the local tangent
     s = p.s[idx] + np.sum((np.c_[traj.x, traj.y] - p.xy[idx]) * np.c_[np.cos(p.heading[idx]),
                                                                         np.sin(p.heading[idx])], axis=1)

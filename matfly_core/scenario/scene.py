@@ -19,13 +19,17 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import trimesh
 from numpy.typing import ArrayLike
 
 from ..common.frames import rot_x, rot_z
+from .mesh import ColouredMesh
 from .world import Sky, World
+
+if TYPE_CHECKING:        # the public builders return trimesh meshes; trimesh is imported when one is made
+    import trimesh
 
 __all__ = [
     "Gate", "GATES", "RoadSpec", "ROAD", "SEDAN_SIZE", "CONE_HEIGHT", "CONE_SPACING",
@@ -249,11 +253,13 @@ class _Parts:
         self.C.append(np.clip(np.round(C), 0, 255).astype(np.uint8))
         self.n += len(V)
 
+    def coloured(self) -> ColouredMesh:
+        """The parts as one of the book's meshes (no trimesh import)."""
+        return ColouredMesh(np.vstack(self.V), np.vstack(self.F), np.vstack(self.C))
+
     def mesh(self) -> trimesh.Trimesh:
-        C = np.vstack(self.C)
-        m = trimesh.Trimesh(np.vstack(self.V), np.vstack(self.F), process=False)
-        m.visual = trimesh.visual.ColorVisuals(m, face_colors=np.c_[C, np.full(len(C), 255, np.uint8)])
-        return m
+        """The parts as one ``trimesh.Trimesh`` (the same vertices, faces and face colours)."""
+        return self.coloured().to_trimesh()
 
 
 def _pick(sections: np.ndarray, palette: dict[int, tuple], default: tuple) -> np.ndarray:
@@ -291,6 +297,11 @@ def make_sedan(color: ArrayLike = (30, 80, 200)) -> trimesh.Trimesh:
     tyres with grey rims, head lights, tail lights, grille and number plates. Each part is
     a closed, outward-wound solid, so back-face culling is safe on the whole mesh.
     """
+    return _sedan(color).to_trimesh()
+
+
+def _sedan(color: ArrayLike) -> ColouredMesh:
+    """:func:`make_sedan` as the book's own mesh."""
     body = _check_rgb(color, "car colour")
     p = _Parts()
     # lower body: the side profile extruded across the car (u = x, v = z, w = -y)
@@ -321,33 +332,43 @@ def make_sedan(color: ArrayLike = (30, 80, 200)) -> trimesh.Trimesh:
     p.add(*_box((2.20, -0.42, 0.44), (2.355, 0.42, 0.58))[:2], _BLACK)
     p.add(*_box((2.25, -0.26, 0.27), (2.355, 0.26, 0.39))[:2], _PLATE)
     p.add(*_box((-2.352, -0.26, 0.44), (-2.30, 0.26, 0.56))[:2], _PLATE)
-    return p.mesh()
+    return p.coloured()
 
 
 def add_car(world: World, name: str = "car", color: ArrayLike = (30, 80, 200),
             pose: ArrayLike | None = None) -> int:
     """Add a sedan of body colour ``color`` named ``name`` (kind "car") at ``pose``
     (4x4 world-from-car, default: at the origin facing +X); returns its object id."""
-    return world.add(name, make_sedan(color), pose, kind="car", closed=True)
+    return world.add(name, _sedan(color), pose, kind="car", closed=True)
 
 
 # --------------------------------------------------------------------------- props
 def make_cone(height: float = CONE_HEIGHT) -> trimesh.Trimesh:
     """A traffic cone, 16 triangles: orange, with a white band; three-sided so it stays
     low-poly (a flat face looks back along -x). Local frame: base centre on the ground."""
+    return _cone(height).to_trimesh()
+
+
+def _cone(height: float = CONE_HEIGHT) -> ColouredMesh:
+    """:func:`make_cone` as the book's own mesh."""
     if not (np.isfinite(height) and height > 0):
         raise ValueError(f"cone height must be a positive length in metres, got {height!r}")
     r = 0.26 * height
     V, F, S, _ = _lathe(3, [(r, 0.0), (r * 0.5, 0.5 * height), (r * 0.32, 0.68 * height), (0.0, height)])
     p = _Parts()
     p.add(V, F, _pick(S, {2: _CONE_WHITE}, _CONE_ORANGE))
-    return p.mesh()
+    return p.coloured()
 
 
 def make_tree(rng: np.random.Generator, conifer: bool | None = None) -> trimesh.Trimesh:
     """A low-poly tree (16 or 18 triangles): a three-sided trunk and a five-sided crown,
     a pointed one (conifer) or a double pyramid (broadleaf), in a green drawn from ``rng``.
     Local frame: trunk foot at the origin."""
+    return _tree(rng, conifer).to_trimesh()
+
+
+def _tree(rng: np.random.Generator, conifer: bool | None = None) -> ColouredMesh:
+    """:func:`make_tree` as the book's own mesh (the same draws from ``rng``)."""
     if conifer is None:
         conifer = bool(rng.random() < 0.4)
     p = _Parts()
@@ -365,7 +386,7 @@ def make_tree(rng: np.random.Generator, conifer: bool | None = None) -> trimesh.
                             phase=rng.uniform(0, 2 * np.pi))
     facets = green * rng.uniform(0.88, 1.1, size=(len(F), 1))
     p.add(V, F, facets)
-    return p.mesh()
+    return p.coloured()
 
 
 _WALLS = [(228, 220, 200), (238, 236, 230), (200, 196, 188), (176, 92, 70), (232, 214, 150),
@@ -377,6 +398,11 @@ def make_building(rng: np.random.Generator) -> trimesh.Trimesh:
     """A house (gabled, 16 triangles) or a flat-roofed hall (12 triangles) with sizes and
     colours drawn from ``rng``. Local frame: footprint centred on the origin, long side
     along x."""
+    return _building(rng).to_trimesh()
+
+
+def _building(rng: np.random.Generator) -> ColouredMesh:
+    """:func:`make_building` as the book's own mesh (the same draws from ``rng``)."""
     wall = np.array(_WALLS[rng.integers(len(_WALLS))], dtype=float)
     roof = _ROOFS[rng.integers(len(_ROOFS))]
     p = _Parts()
@@ -393,7 +419,7 @@ def make_building(rng: np.random.Generator) -> trimesh.Trimesh:
         V, F, S, _ = _box((-L / 2, -W / 2, 0), (L / 2, W / 2, h))
         C = _pick(S, {2: roof}, tuple(wall))
     p.add(V, F, C)
-    return p.mesh()
+    return p.coloured()
 
 
 def make_quadrotor(arm: float = 0.23) -> trimesh.Trimesh:
@@ -437,7 +463,7 @@ _GROUND_X = np.array([-400, -260, -160, -100, -50, 0, 50, 100, 150, 200, 250, 30
 _GROUND_Y = np.array([-400, -190, -85, -36, -12, 16, 40, 89, 194, 400], dtype=float)
 
 
-def _ground(rng: np.random.Generator) -> trimesh.Trimesh:
+def _ground(rng: np.random.Generator) -> ColouredMesh:
     """Grass: a tensor grid of tiles (no T-junctions), each a seeded mix of greens and
     browns; tiles grow away from the road."""
     p = _Parts()
@@ -455,7 +481,7 @@ def _ground(rng: np.random.Generator) -> trimesh.Trimesh:
     tile = (grass * (1 - t) + dry * t) * rng.uniform(0.86, 1.1, size=(n, 1))
     C = np.vstack([tile, tile * rng.uniform(0.985, 1.015, size=(n, 1))])
     p.add(V, F, C, closed=False)
-    return p.mesh()
+    return p.coloured()
 
 
 def _quads(rects: list[tuple[float, float, float, float]], z: float) -> tuple[np.ndarray, np.ndarray]:
@@ -467,7 +493,7 @@ def _quads(rects: list[tuple[float, float, float, float]], z: float) -> tuple[np
     return np.asarray(V, dtype=float), np.asarray(F, dtype=np.int64)
 
 
-def _road(rng: np.random.Generator, road: RoadSpec = ROAD) -> trimesh.Trimesh:
+def _road(rng: np.random.Generator, road: RoadSpec = ROAD) -> ColouredMesh:
     """Asphalt in 50 m slabs of slightly varying grey."""
     xs = np.arange(road.x_from, road.x_to + 1e-9, 50.0)
     rects = [(x0, x1, road.y_right, road.y_left) for x0, x1 in zip(xs[:-1], xs[1:])]
@@ -475,10 +501,10 @@ def _road(rng: np.random.Generator, road: RoadSpec = ROAD) -> trimesh.Trimesh:
     shade = np.repeat(rng.uniform(0.92, 1.08, size=len(rects)), 2)[:, None]
     p = _Parts()
     p.add(V, F, _ASPHALT * shade, closed=False)
-    return p.mesh()
+    return p.coloured()
 
 
-def _lane_markings(road: RoadSpec = ROAD) -> trimesh.Trimesh:
+def _lane_markings(road: RoadSpec = ROAD) -> ColouredMesh:
     """Dashed centre line and solid edge lines (100 m strips)."""
     hw = road.line_width / 2
     rects = []
@@ -490,7 +516,7 @@ def _lane_markings(road: RoadSpec = ROAD) -> trimesh.Trimesh:
     V, F = _quads(rects, road.marking_z)
     p = _Parts()
     p.add(V, F, _PAINT, closed=False)
-    return p.mesh()
+    return p.coloured()
 
 
 # --------------------------------------------------------------------------- clutter
@@ -530,7 +556,7 @@ class _Placer:
         self.taken.append((x, y, r))
 
 
-def _rails(road: RoadSpec = ROAD) -> tuple[trimesh.Trimesh, list[tuple[float, float, float, float]]]:
+def _rails(road: RoadSpec = ROAD) -> tuple[ColouredMesh, list[tuple[float, float, float, float]]]:
     """Two guard rails (a beam on three-sided posts): one on the left before the gates, one
     on the right after them. Returns the mesh and the rails' rectangles (x0, x1, y0, y1)."""
     p = _Parts()
@@ -543,7 +569,7 @@ def _rails(road: RoadSpec = ROAD) -> tuple[trimesh.Trimesh, list[tuple[float, fl
             V, F, _, _ = _lathe(3, [(0.09, 0.0), (0.09, 0.72)])
             p.add(V, F, (120, 112, 100), _T(x, y + np.sign(y - road.y_centre) * 0.1))
         rects.append((x0, x1, y - 0.3, y + 0.3))
-    return p.mesh(), rects
+    return p.coloured(), rects
 
 
 _VAN_COLOURS = [(236, 236, 232), (185, 40, 34), (222, 182, 40), (150, 152, 158), (60, 118, 72),
@@ -556,7 +582,7 @@ def _far_from(color: np.ndarray, palette: list[tuple[int, int, int]], min_dist: 
 
 
 def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray,
-            crng: np.random.Generator) -> trimesh.Trimesh:
+            crng: np.random.Generator) -> ColouredMesh:
     """A trailer, a shipping container and a van parked beside the road (spots from ``rng``),
     none in the followed car's colour (colours from ``crng``, so the car colour never moves
     the clutter)."""
@@ -594,7 +620,7 @@ def _parked(placer: _Placer, rng: np.random.Generator, car_color: np.ndarray,
         for sy in (-1, 1):
             y0, y1 = sorted((sy * 0.86, sy * 1.06))
             p.add(*_box((-0.33, y0, 0.0), (0.33, y1, 0.66))[:2], _TYRE, T)
-    return p.mesh()
+    return p.coloured()
 
 
 def _clutter(rng: np.random.Generator, car_color: np.ndarray, crng: np.random.Generator,
@@ -608,26 +634,28 @@ def _clutter(rng: np.random.Generator, car_color: np.ndarray, crng: np.random.Ge
             placer.reserve(x, (y0 + y1) / 2, 0.8)
     b = _Parts()
     for _ in range(n_buildings):
-        m = make_building(rng)
+        m = _building(rng)
         ext = np.asarray(m.extents)
         spot = placer.place(0.5 * np.hypot(ext[0], ext[1]), (-160.0, 600.0), (24.0, 80.0))
         if spot is not None:
             yaw = rng.choice((0.0, np.pi / 2)) + rng.uniform(-0.15, 0.15)
-            b.add(m.vertices, m.faces, face_colors_of(m), _T(spot[0], spot[1], yaw=yaw))
+            b.add(m.vertices, m.faces, m.colors, _T(spot[0], spot[1], yaw=yaw))
     parked = _parked(placer, rng, car_color, crng)
     t = _Parts()
     for i in range(n_trees):
-        m = make_tree(rng)
+        m = _tree(rng)
         r = 0.5 * max(m.extents[0], m.extents[1])
         near = i < n_trees // 2  # half of them close to the road, for busy negative images
         spot = placer.place(r, (-150.0, 560.0), (9.0, 24.0) if near else (24.0, 80.0))
         if spot is not None:
-            t.add(m.vertices, m.faces, face_colors_of(m), _T(spot[0], spot[1]))
-    return t.mesh(), b.mesh(), rail, parked
+            t.add(m.vertices, m.faces, m.colors, _T(spot[0], spot[1]))
+    return t.coloured(), b.coloured(), rail, parked
 
 
-def face_colors_of(mesh: trimesh.Trimesh) -> np.ndarray:
-    """(F, 3) colours of a mesh built here."""
+def face_colors_of(mesh) -> np.ndarray:
+    """(F, 3) colours of a mesh built here (a :class:`ColouredMesh` or its trimesh)."""
+    if isinstance(mesh, ColouredMesh):
+        return mesh.colors
     return np.asarray(mesh.visual.face_colors)[:, :3]
 
 
@@ -651,10 +679,10 @@ def build_default_world(seed: int = 0, car_color: ArrayLike = (30, 80, 200)) -> 
     world.add("road", _road(np.random.default_rng([int(seed), 2])), kind="road", closed=False)
     world.add("lane_markings", _lane_markings(), kind="marking", closed=False)
     cones = _Parts()
-    cone = make_cone()
+    cone = _cone()
     for x, y in cone_positions():
-        cones.add(cone.vertices, cone.faces, face_colors_of(cone), _T(x, y))
-    world.add("cones", cones.mesh(), kind="cone", closed=True)
+        cones.add(cone.vertices, cone.faces, cone.colors, _T(x, y))
+    world.add("cones", cones.coloured(), kind="cone", closed=True)
     trees, buildings, rail, parked = _clutter(rng, car_rgb, np.random.default_rng([int(seed), 3]))
     world.add("trees", trees, kind="tree", closed=True)
     world.add("buildings", buildings, kind="building", closed=True)
@@ -697,11 +725,15 @@ def scene_params() -> dict:
 _TO_GLTF = np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]])
 
 
-def export_model(mesh: trimesh.Trimesh, path: str | Path) -> Path:
-    """Write ``mesh`` (world axes, per-face colours) to ``path``: .glb/.gltf in glTF's axes
-    (+Y up, +Z forward, which :meth:`World.load_model` turns back), .obj/.ply/.stl as is
-    (+Z up). Faces get their own vertices so each face keeps its exact colour."""
+def export_model(mesh, path: str | Path) -> Path:
+    """Write ``mesh`` (a trimesh or :class:`ColouredMesh`; world axes, per-face colours) to
+    ``path``: .glb/.gltf in glTF's axes (+Y up, +Z forward, which :meth:`World.load_model`
+    turns back), .obj/.ply/.stl as is (+Z up). Faces get their own vertices so each face keeps
+    its exact colour."""
+    import trimesh
     path = Path(path)
+    if isinstance(mesh, ColouredMesh):
+        mesh = mesh.to_trimesh()
     m = mesh.copy()
     colors = face_colors_of(mesh)
     m.unmerge_vertices()

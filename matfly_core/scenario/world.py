@@ -1,9 +1,12 @@
-"""The scene: named objects (trimesh meshes with per-face colours) at poses, a sky and a sun.
+"""The scene: named objects (meshes with per-face colours) at poses, a sky and a sun.
 
 A :class:`World` holds every object the drone can see. Each object has a name, an
 integer id (its value in the renderer's id image), a mesh in its *local* frame with
 one RGB colour per face, and a 4x4 world-from-object pose (metres). Moving an object
-is ``world.set_pose(name, T)``; its mesh in world coordinates is ``world.mesh(name)``.
+is ``world.set_pose(name, T)``; its mesh in world coordinates is ``world.mesh(name)`` (a
+``trimesh.Trimesh``). A mesh is a ``trimesh.Trimesh`` or the book's own
+:class:`~matfly_core.scenario.mesh.ColouredMesh` (what the procedural world is built of, so
+that a world is built, and a flight starts, without importing trimesh).
 
 The object-tracking world of MAT-Fly (road, cone gates, clutter, one car) is built on it by
 :func:`matfly_core.scenario.scene.default_world`.
@@ -11,29 +14,42 @@ The object-tracking world of MAT-Fly (road, cone gates, clutter, one car) is bui
 from __future__ import annotations
 
 import copy as _copy
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Union
 
 import numpy as np
-import trimesh
 from numpy.typing import ArrayLike
 
 from ..common.frames import check_transform
+from .mesh import ColouredMesh, is_mesh
+
+if TYPE_CHECKING:
+    import trimesh
+
+#: what a world's object may be made of
+Mesh = Union["trimesh.Trimesh", ColouredMesh]
 
 __all__ = ["World", "SceneObject", "Sky", "paint", "face_colors"]
 
 
-def paint(mesh: trimesh.Trimesh, rgb: ArrayLike) -> trimesh.Trimesh:
+def paint(mesh: Mesh, rgb: ArrayLike) -> Mesh:
     """Give every face of ``mesh`` the colour ``rgb`` (3 values, 0-255); returns the mesh."""
     rgb = np.asarray(rgb, dtype=float).reshape(-1)
     if rgb.shape != (3,) or np.any(rgb < 0) or np.any(rgb > 255):
         raise ValueError(f"colour must be 3 values in 0..255, got {rgb.tolist()}")
+    if isinstance(mesh, ColouredMesh):
+        mesh.colors = np.tile(np.round(rgb).astype(np.uint8), (len(mesh.faces), 1))
+        return mesh
     mesh.visual.face_colors = np.append(np.round(rgb), 255).astype(np.uint8)
     return mesh
 
 
-def face_colors(mesh: trimesh.Trimesh) -> np.ndarray:
-    """Per-face RGB colours (F, 3) uint8 of a trimesh mesh (texture/vertex colours averaged)."""
+def face_colors(mesh: Mesh) -> np.ndarray:
+    """Per-face RGB colours (F, 3) uint8 of a mesh (a trimesh's texture/vertex colours averaged)."""
+    if isinstance(mesh, ColouredMesh):
+        return mesh.colors
+    import trimesh
     visual = mesh.visual
     if isinstance(visual, trimesh.visual.TextureVisuals):
         try:
@@ -46,6 +62,22 @@ def face_colors(mesh: trimesh.Trimesh) -> np.ndarray:
     if fc.shape != (len(mesh.faces), 4):
         return np.full((len(mesh.faces), 3), 180, dtype=np.uint8)
     return fc[:, :3].astype(np.uint8)
+
+
+def _check_mesh(name: str, mesh: object) -> None:
+    """ValueError unless ``mesh`` is a mesh with faces and finite vertices."""
+    if not is_mesh(mesh) or len(mesh.faces) == 0:
+        raise ValueError(f"object {name!r} needs a trimesh.Trimesh or ColouredMesh with at least one face, "
+                         f"got {type(mesh).__name__}")
+    if not np.all(np.isfinite(mesh.vertices)):
+        raise ValueError(f"object {name!r} has non-finite vertices")
+
+
+def _is_closed(mesh: Mesh) -> bool:
+    """Watertight, consistently wound and of positive volume (back faces may be culled)."""
+    if isinstance(mesh, ColouredMesh):
+        return mesh.is_closed
+    return bool(mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0)
 
 
 @dataclass(frozen=True)
@@ -76,7 +108,8 @@ class Sky:
 class SceneObject:
     """One named object of the world.
 
-    mesh: trimesh mesh in the object's local frame (metres).
+    mesh: the mesh in the object's local frame (metres): a ``trimesh.Trimesh`` or a
+        :class:`~matfly_core.scenario.mesh.ColouredMesh`.
     colors: (F, 3) uint8 RGB colour of each face.
     pose: 4x4 world-from-object transform.
     closed: True when the mesh is closed and consistently wound outwards, so the
@@ -86,7 +119,7 @@ class SceneObject:
 
     name: str
     id: int
-    mesh: trimesh.Trimesh
+    mesh: Mesh
     colors: np.ndarray
     pose: np.ndarray
     closed: bool
@@ -117,27 +150,25 @@ class World:
         self.ground_look = None
 
     # ---------------------------------------------------------------- building
-    def add(self, name: str, mesh: trimesh.Trimesh, pose: ArrayLike | None = None, *,
+    def add(self, name: str, mesh: Mesh, pose: ArrayLike | None = None, *,
             kind: str = "prop", closed: bool | None = None,
             color: ArrayLike | None = None) -> int:
         """Add ``mesh`` (local frame) as object ``name``; returns its integer id.
 
         color: paint every face this RGB colour (else the mesh's own face colours).
-        closed: allow back-face culling (default: ``mesh.is_watertight``).
+        closed: allow back-face culling (default: the mesh is watertight, consistently wound
+        and wound outwards).
         """
         if not isinstance(name, str) or not name:
             raise ValueError(f"object name must be a non-empty string, got {name!r}")
         if name in self._objects:
             raise ValueError(f"an object named {name!r} is already in the world")
-        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-            raise ValueError(f"object {name!r} needs a trimesh.Trimesh with at least one face")
-        if not np.all(np.isfinite(mesh.vertices)):
-            raise ValueError(f"object {name!r} has non-finite vertices")
+        _check_mesh(name, mesh)
         if color is not None:
             mesh = paint(mesh.copy(), color)
         T = np.eye(4) if pose is None else check_transform(pose, name=f"pose of {name!r}").copy()
         if closed is None:
-            closed = bool(mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0)
+            closed = _is_closed(mesh)
         obj = SceneObject(name=name, id=self._next_id, mesh=mesh, colors=face_colors(mesh),
                           pose=T, closed=bool(closed), kind=kind)
         self._objects[name] = obj
@@ -145,17 +176,14 @@ class World:
         self.revision += 1
         return obj.id
 
-    def replace(self, name: str, mesh: trimesh.Trimesh, *, closed: bool | None = None) -> None:
+    def replace(self, name: str, mesh: Mesh, *, closed: bool | None = None) -> None:
         """Give object ``name`` a new mesh (local frame, with its own face colours), keeping
         its id, pose, kind and visibility: a new body or paint for the same car, so that
         the renderer's id image still names it by the same id."""
         old = self._get(name)
-        if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-            raise ValueError(f"object {name!r} needs a trimesh.Trimesh with at least one face")
-        if not np.all(np.isfinite(mesh.vertices)):
-            raise ValueError(f"object {name!r} has non-finite vertices")
+        _check_mesh(name, mesh)
         if closed is None:
-            closed = bool(mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0)
+            closed = _is_closed(mesh)
         self._objects[name] = SceneObject(name=name, id=old.id, mesh=mesh, colors=face_colors(mesh),
                                           pose=old.pose, closed=bool(closed), kind=old.kind,
                                           visible=old.visible)
@@ -178,6 +206,7 @@ class World:
         The model is moved so that its footprint is centred on the origin and its
         lowest point is at z = 0.
         """
+        import trimesh
         path = Path(path)
         if not path.is_file():
             raise ValueError(f"model file {str(path)!r} does not exist")
@@ -265,9 +294,10 @@ class World:
         self.pose_revision += 1
 
     def mesh(self, name: str) -> trimesh.Trimesh:
-        """The mesh of ``name`` in world coordinates at its current pose (a new copy)."""
+        """The mesh of ``name`` in world coordinates at its current pose (a new
+        ``trimesh.Trimesh``, with the object's face colours)."""
         obj = self._get(name)
-        m = obj.mesh.copy()
+        m = obj.mesh.to_trimesh() if isinstance(obj.mesh, ColouredMesh) else obj.mesh.copy()
         m.apply_transform(obj.pose)
         return m
 
