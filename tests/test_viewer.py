@@ -19,7 +19,7 @@ from scipy.spatial.transform import Rotation
 
 from matfly_core.rendering.camera import Camera, CameraMount
 from matfly_core.common.frames import pose_from_xyz_euler, rot_x
-from matfly_core.rendering.viewer import Viewer, meshcat_js_path, plus_quadrotor, rgb_to_int
+from matfly_core.rendering.viewer import Viewer, meshcat_js_path, rgb_to_int
 from matfly_core.scenario.world import World
 
 CAR_RGB = (30, 80, 200)
@@ -145,10 +145,19 @@ def test_frustum_attached_to_the_drone_composes_to_the_camera_pose():
     assert find(cmds, "set_object", "/meshcat/drone")
 
 
-def test_plus_quadrotor_has_face_colours_and_arm_length():
-    m = plus_quadrotor(0.3)
-    assert m.visual.kind == "face" and len(m.faces) > 0
-    assert m.bounds[1, 0] == pytest.approx(0.3 + 0.11, abs=1e-6)  # rotor disc radius 0.11
+def test_drone_is_the_scenes_quadrotor_drawn_without_trimesh():
+    # reference: make_quadrotor's own trimesh mesh (the same vertices and face colours)
+    from matfly_core.scenario.scene import make_quadrotor
+    v = Viewer()
+    v.add_drone(arm=0.3)
+    (obj,) = find(decoded(v), "set_object", "/meshcat/drone")
+    m = make_quadrotor(0.3)
+    assert m.bounds[1, 0] == pytest.approx(0.3 + 0.45 * 0.3, abs=1e-6)     # rotor disc of radius 0.45 arm
+    attrs = obj["object"]["geometries"][0]["data"]["attributes"]
+    pos = unpack_array(attrs["position"]).astype(float)
+    np.testing.assert_allclose(pos, m.vertices[m.faces].reshape(-1, 3), atol=1e-6)   # a vertex per corner
+    col = unpack_array(attrs["color"])
+    np.testing.assert_allclose(col[::3] * 255, np.asarray(m.visual.face_colors)[:, :3], atol=0.01)
 
 
 def test_animation_keyframes_keep_times_and_poses():

@@ -39,7 +39,6 @@ from pathlib import Path as _FsPath
 from typing import Any, Iterable, Mapping
 
 import numpy as np
-import trimesh
 import umsgpack
 from numpy.typing import ArrayLike
 
@@ -425,27 +424,12 @@ class Viewer:
         return list(self._paths)
 
     def add_drone(self, name: str = "drone", pose: ArrayLike | None = None, arm: float = 0.23) -> None:
-        """The quad-rotor (plus configuration, ``arm`` m from centre to rotor) at ``pose``.
-
-        Uses :func:`matfly_core.scenario.scene.make_quadrotor` when available, else a plus-shaped
-        mesh of its own.
-        """
+        """The quad-rotor (plus configuration, ``arm`` m from centre to rotor) at ``pose``:
+        :func:`matfly_core.scenario.scene.make_quadrotor`'s mesh."""
         if not (np.isfinite(arm) and arm > 0):
             raise ValueError(f"drone arm length must be positive (m), got {arm!r}")
-        mesh = None
-        try:
-            from ..scenario.scene import make_quadrotor
-        except ImportError:
-            make_quadrotor = None
-        if make_quadrotor is not None:
-            import inspect
-            try:
-                params = inspect.signature(make_quadrotor).parameters
-            except (TypeError, ValueError):  # pragma: no cover
-                params = {}
-            mesh = make_quadrotor(arm=arm) if "arm" in params else make_quadrotor()
-        if mesh is None:
-            mesh = plus_quadrotor(arm)
+        from ..scenario.scene import _quadrotor
+        mesh = _quadrotor(arm)
         self.add_mesh(name, mesh, pose, path=name)
 
     def add_frustum(self, camera: Any, name: str = "camera", length: float = 3.0,
@@ -621,25 +605,6 @@ def frustum_segments(K: ArrayLike, width: int, height: int, length: float) -> np
     top_mid = (np.array([0.5 * width, -0.15 * height, 1.0]) @ Kinv.T) * length
     seg += [corners[0] * 0.7 + corners[1] * 0.3, top_mid, top_mid, corners[0] * 0.3 + corners[1] * 0.7]
     return np.asarray(seg)
-
-
-def plus_quadrotor(arm: float = 0.23) -> trimesh.Trimesh:
-    """A simple plus-configuration quad-rotor mesh (body frame: x forward, z up, m):
-    two crossed arms, a hub, four rotor discs; the front arm is red."""
-    from ..scenario.world import paint
-    parts = []
-    w = 0.03
-    arm_x = paint(trimesh.creation.box((2 * arm, w, w)), (60, 60, 60))
-    arm_y = paint(trimesh.creation.box((w, 2 * arm, w)), (60, 60, 60))
-    front = paint(trimesh.creation.box((0.5 * arm, 1.5 * w, 1.5 * w)), (220, 40, 40))
-    front.apply_translation((0.55 * arm, 0, 0))
-    hub = paint(trimesh.creation.box((0.12, 0.12, 0.06)), (40, 40, 40))
-    parts += [arm_x, arm_y, front, hub]
-    for x, y in ((arm, 0), (0, arm), (-arm, 0), (0, -arm)):
-        disc = paint(trimesh.creation.cylinder(radius=0.11, height=0.01, sections=16), (170, 170, 180))
-        disc.apply_translation((x, y, 0.03))
-        parts.append(disc)
-    return trimesh.util.concatenate(parts)
 
 
 # ---------------------------------------------------------------------- headless browser

@@ -24,15 +24,18 @@ and the detector's negative frames may hold it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import trimesh
 from numpy.typing import ArrayLike
 
 from ..common.frames import rot_x, rot_z
 from .world import World
 from .scene import (_BLACK, _GLASS, _HEAD, _PLATE, _RIM, _TAIL, _TYRE, _Parts, _box, _check_rgb, _lathe,
                     _pick, _prism, _stack, make_sedan)
+
+if TYPE_CHECKING:       # the bodies are trimesh meshes; trimesh is imported when one is made
+    import trimesh
 
 __all__ = ["CarBody", "BODY_SPECS", "BODIES", "make_car", "with_details", "body_size", "paint_body", "find_car_model",
            "load_car_model", "CAR_COLORS", "parse_car_color", "check_car_color"]
@@ -228,6 +231,7 @@ def with_details(mesh: trimesh.Trimesh, body: str) -> trimesh.Trimesh:
     p.add(*_box((xr + 0.30, -hw + 0.15, 0.06), (xf - 0.30, hw - 0.15, zb + 0.01))[:2], _UNDERBODY)
     p.add(*_box((xr - 0.012, -hw + 0.02, zb), (xr + 0.10, hw - 0.02, zb + 0.12))[:2], _BUMPER)
     extra = p.mesh()
+    import trimesh
     fc = np.vstack([np.asarray(mesh.visual.face_colors), np.asarray(extra.visual.face_colors)])
     m = trimesh.Trimesh(np.vstack([mesh.vertices, extra.vertices]),
                         np.vstack([mesh.faces, extra.faces + len(mesh.vertices)]), process=False)
@@ -238,6 +242,7 @@ def with_details(mesh: trimesh.Trimesh, body: str) -> trimesh.Trimesh:
 def paint_body(mesh: trimesh.Trimesh, color: ArrayLike) -> trimesh.Trimesh:
     """A copy of a car mesh whose body colour (the face colour covering the most surface)
     is replaced by ``color`` (RGB 0-255); glass, tyres and lights keep theirs."""
+    import trimesh
     c = _check_rgb(color, "car colour")
     m = mesh.copy()
     fc = np.asarray(m.visual.face_colors).copy()
@@ -278,6 +283,7 @@ def load_car_model(world: World, name: str, path: str, length_m: float | None = 
         world.remove(name)
     oid = world.load_model(name, p, pose, length_m=length_m, kind="car")
     if color is not None:
+        import trimesh
         obj = world.object(name)
         m = obj.mesh.copy()
         m.visual = trimesh.visual.ColorVisuals(m, face_colors=np.c_[obj.colors, np.full(len(obj.colors), 255, np.uint8)])

@@ -429,6 +429,11 @@ def make_quadrotor(arm: float = 0.23) -> trimesh.Trimesh:
     half-length ``arm`` (m) along x and y, a rotor disc at each tip; rotor 1 (+x, the front)
     is red so the heading shows, the others dark grey; a small camera under the nose.
     """
+    return _quadrotor(arm).to_trimesh()
+
+
+def _quadrotor(arm: float = 0.23) -> ColouredMesh:
+    """:func:`make_quadrotor` as the book's own mesh (what the viewer draws)."""
     if not (np.isfinite(arm) and arm > 0):
         raise ValueError(f"arm must be a positive length in metres, got {arm!r}")
     p = _Parts()
@@ -442,7 +447,7 @@ def make_quadrotor(arm: float = 0.23) -> trimesh.Trimesh:
         V, F, _, _ = _lathe(12, [(rotor_r, 0.035), (rotor_r, 0.042)])
         p.add(V, F, (220, 30, 30) if i == 0 else (70, 70, 78), _T(x, y))
     p.add(*_box((0.05, -0.02, -0.06), (0.09, 0.02, -0.025))[:2], (20, 20, 22))
-    return p.mesh()
+    return p.coloured()
 
 
 def cone_positions(gates: tuple[Gate, ...] = GATES, spacing: float = CONE_SPACING) -> np.ndarray:
