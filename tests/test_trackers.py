@@ -379,9 +379,69 @@ def test_window_tracker_refines_on_a_smaller_crop_than_the_detector():
     from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
     det = default_detector()
     own = det.params.refine.max_side
-    assert WindowDetectionTracker(det, refine_max_side=64).refine.max_side == min(64, own)
-    assert WindowDetectionTracker(det).refine.max_side == own
+    assert WindowDetectionTracker(det).refine.max_side == min(64, own)
+    assert WindowDetectionTracker(det, refine_max_side=None).refine.max_side == own
     assert det.params.refine.max_side == own
     for bad in (8, 15.5, True, "64"):
         with pytest.raises(ValueError, match="refine_max_side"):
             WindowDetectionTracker(det, refine_max_side=bad)
+
+
+def test_colour_signature_and_distance_against_their_definitions():
+    # reference: a flat patch's HSV bin worked out by hand from OpenCV's HSV ranges, and the
+    # Bhattacharyya distance of normalised histograms, sqrt(1 - sum sqrt(a b)), in numpy
+    import colorsys
+
+    from matfly_core.vision.trackers.appearance import SIGNATURE_BINS, colour_signature, signature_distance
+    img = np.zeros((60, 80, 3), np.uint8)
+    img[:, :40] = (200, 30, 30)
+    img[:, 40:] = (235, 200, 20)
+    sig = colour_signature(img, (0, 0, 40, 60))
+    h, s, v = colorsys.rgb_to_hsv(*(np.array([200, 30, 30]) / 255.0))
+    want = (int(h * 180 * SIGNATURE_BINS[0] / 180), int(s * 255 * SIGNATURE_BINS[1] / 256),
+            int(v * 255 * SIGNATURE_BINS[2] / 256))
+    assert sig.sum() == pytest.approx(1.0) and sig[want] == pytest.approx(1.0)
+    yellow = colour_signature(img, (40, 0, 40, 60))
+    assert signature_distance(sig, sig) == pytest.approx(0.0, abs=1e-6)
+    assert signature_distance(sig, yellow) == pytest.approx(1.0, abs=1e-6)
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        a, b = (colour_signature(rng.integers(0, 256, (30, 30, 3), dtype=np.uint8), (0, 0, 30, 30))
+                for _ in range(2))
+        assert signature_distance(a, b) == pytest.approx(np.sqrt(max(0.0, 1 - np.sqrt(a * b).sum())), abs=1e-5)
+    assert colour_signature(img, (200, 0, 10, 10)) is None         # off the image
+    with pytest.raises(ValueError, match="inner"):
+        colour_signature(img, (0, 0, 10, 10), inner=0.0)
+
+
+def test_window_tracker_refuses_a_detection_of_another_colour():
+    # a red car tracked; on frames 5-9 the detector sees only a yellow car passing over the
+    # red one's place: the colour gate keeps the track on the red car (it coasts), without it
+    # the track jumps to the yellow one
+    from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
+    rng = np.random.default_rng(1)
+    red = [(100 + 2 * k, 100, 48, 40) for k in range(14)]
+    yellow = [(b[0] + 14, b[1] + 8, 48, 40) for b in red]
+
+    def frame(k, with_yellow):
+        img = np.full((H, W, 3), ROAD, np.float32)
+        x, y, w, h = red[k]
+        img[y:y + h, x:x + w] = (200, 30, 30)
+        if with_yellow:
+            x, y, w, h = yellow[k]
+            img[y:y + h, x:x + w] = (235, 200, 20)
+        return np.clip(img + rng.normal(0, 6, img.shape), 0, 255).astype(np.uint8)
+
+    frames = [frame(k, 5 <= k < 10) for k in range(14)]
+    seen = [[yellow[k]] if 5 <= k < 10 else [red[k]] for k in range(14)]
+    for gate, follows in ((0.35, red), (None, yellow)):
+        det = TruthDetector(seen)
+        det.detect = lambda image, d=det: d.boxes[d.k]
+        tr = WindowDetectionTracker(det, colour_gate=gate)
+        tr.init(frames[0], red[0])
+        for k in range(1, 10):
+            det.k = k
+            r = tr.update(frames[k])
+        assert iou(r.box, follows[9]) > 0.5, gate
+    with pytest.raises(ValueError, match="colour_gate"):
+        WindowDetectionTracker(det, colour_gate=1.5)

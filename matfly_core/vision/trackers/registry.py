@@ -134,8 +134,8 @@ def _specs() -> dict[str, TrackerSpec]:
     # and 0.48 / 0.52 m)
     out["window"] = TrackerSpec("window", "tracking by detection in a search window: the detector's cascade "
                                 "around the Kalman filter's prediction (moved with the camera's turn) every "
-                                "frame, the size from its refined box every 3rd, the range from the box's "
-                                "bottom edge on the ground", _in_window(1, 10),
+                                "frame, a colour gate against the other cars, the size from its refined box every 3rd, "
+                                "the range from the box's bottom edge on the ground", _in_window(1, 10),
                                 SelectorCriteria(min_mass_fraction=0.0), range_cue="ground")
     return out
 

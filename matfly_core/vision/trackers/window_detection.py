@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..track import Box, TrackResult, check_image, clip_box, iou
+from .appearance import colour_signature, signature_distance
 from .by_detection import filtered_result
 from .kalman import BoxKalman
 
@@ -109,18 +110,29 @@ class WindowDetectionTracker:
     the reference generator reads the range from the height, and GrabCut's heights through
     noise 6 jump by +-15 % from one refinement to the next), and the cascade-to-box ratio by
     ``ratio_gain`` (0.3). Between refinements the cascade's box corrects the centre only.
-    ``refine_max_side``: the refinement's crop is shrunk to at most this many px (default None:
-    the detector's own, 128). GrabCut's cost grows with the crop's pixels: at 64 px a call took
-    3.2 ms instead of 11.7 ms in a 33 s flight (``cProfile``), and on worlds 10 and 11 it held 12
-    of 12 noisy flights (0.49-0.67 m); but ``two_cars`` on world 7 then ended "lost_target" at
-    31.1 s: after the crossing car the track stayed on it, so it is not the default.
+    ``colour_gate``: a detection in the window is the target only when its colour signature
+    (:mod:`.appearance`: the HSV histogram of the box's middle) lies within this Bhattacharyya
+    distance of the track's (default 0.35; None: no gate), which follows the accepted
+    detections at ``colour_rate`` (0.1) a detection. The cascade sees grey levels only, and in
+    ``two_cars`` on world 7 the track without it took the crossing yellow car for the red one
+    and followed it for 4 s (317 of 661 frames with IoU 0; stand-off RMS 4.26 m; with the gate
+    none, 2.10 m). Chosen on world 10 (ground-truth flights, the true boxes): the followed car's
+    distance from its running signature stayed under 0.25 on 99 % of the frames (noise 6 /
+    blur 1, every paint; at most 0.36-0.44 while the other car covered it), another car of
+    another paint's never under 0.37.
+    ``refine_max_side``: the refinement's crop is shrunk to at most this many px (default 64;
+    None: the detector's own, 128). GrabCut's cost grows with the crop's pixels: 3.2 ms a call
+    instead of 11.7 ms in a 33 s flight (``cProfile``). Without the colour gate it tipped
+    ``two_cars`` on world 7 over (the track stayed on the crossing car: "lost_target" at 31.1 s);
+    with it the flight keeps its car (0.93 m).
     """
 
     def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
                  max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
                  measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
-                 max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = None) -> None:
+                 max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = 64,
+                 colour_gate: float | None = 0.35, colour_rate: float = 0.1) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
@@ -128,7 +140,8 @@ class WindowDetectionTracker:
                             ("refine_max_side", 16 if refine_max_side is None else refine_max_side, 16)):
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"{name} must be a whole number >= {lo}, got {v!r}")
-        for name, v in (("gate_iou", gate_iou), ("confidence_floor", confidence_floor)):
+        for name, v in (("gate_iou", gate_iou), ("confidence_floor", confidence_floor), ("colour_rate", colour_rate),
+                        ("colour_gate", 0.0 if colour_gate is None else colour_gate)):
             if isinstance(v, bool) or not (isinstance(v, (int, float)) and 0.0 <= v <= 1.0):
                 raise ValueError(f"{name} must be in [0, 1], got {v!r}")
         if not (0 < min_scale < 1 < max_scale):
@@ -151,6 +164,10 @@ class WindowDetectionTracker:
             self.refine = dataclasses.replace(self.refine, max_side=min(self.refine.max_side, refine_max_side))
         self.filter: BoxKalman | None = None
         self.ratio = self.ratio0 = (1.0, 1.0)
+        self.colour_gate = None if colour_gate is None else float(colour_gate)
+        self.colour_rate = float(colour_rate)
+        self.signature: np.ndarray | None = None
+        self._colour_rejected = False
 
     def _scan_box(self, around: ArrayLike) -> tuple[float, float, float, float]:
         """``around`` (the track's measure) taken to the cascade's measure, about its centre."""
@@ -175,7 +192,26 @@ class WindowDetectionTracker:
         boxes, counts = cascade_in_window(self.detector, image, scan, self.margin, self.min_scale, self.max_scale,
                                           self.window_px, self.min_neighbors)
         gated = [(k, b) for b, k in zip(boxes, counts) if iou(scan, b) >= self.gate_iou]
+        self._colour_rejected = False
+        if gated and self.colour_gate is not None and self.signature is not None:
+            kept = [(k, b) for k, b in gated if self._colour_distance(image, b) <= self.colour_gate]
+            self._colour_rejected = len(kept) < len(gated)
+            gated = kept
         return None if not gated else max(gated)[1]
+
+    def _colour_distance(self, image: np.ndarray, found: Box) -> float:
+        """The signature distance of the cascade box ``found`` (taken to the track's measure)
+        from the track's (1 when the box holds no pixel)."""
+        sig = colour_signature(image, self._scan_box_inverse(found))
+        return 1.0 if sig is None else signature_distance(self.signature, sig)
+
+    def _learn_colour(self, image: np.ndarray, box: ArrayLike) -> None:
+        """Move the track's signature by ``colour_rate`` towards that of ``box`` (track measure)."""
+        if self.colour_gate is None or self.signature is None:
+            return
+        sig = colour_signature(image, box)
+        if sig is not None:
+            self.signature = (1.0 - self.colour_rate) * self.signature + self.colour_rate * sig
 
     def _tight(self, image: np.ndarray, found: Box) -> Box | None:
         """The detector's refinement of the cascade box ``found`` (GrabCut, as on a whole frame)."""
@@ -240,6 +276,7 @@ class WindowDetectionTracker:
         self.ratio0 = self.ratio
         self.filter = BoxKalman(b, accel_px=self.accel_px, measure_px=self.measure_px)
         self.frames, self.misses, self.detections, self.box = 0, 0, 0, b
+        self.signature = colour_signature(img, b) if self.colour_gate is not None else None
         return self._result(img, frozenset())
 
     def update(self, image: ArrayLike) -> TrackResult:
@@ -255,6 +292,10 @@ class WindowDetectionTracker:
             pred = self.filter.box
             found = self._find(img, pred) if pred[2] > 1 and pred[3] > 1 else None
             self.detections += found is not None
+            if self._colour_rejected:
+                flags.add("colour_rejected")
+            if found is not None:
+                self._learn_colour(img, self._scan_box_inverse(found))
             tight = self._tight(img, found) if found is not None and self.detections % self.refine_every == 0 \
                 else None
             if tight is not None and self._plausible(tight, found):
