@@ -7,7 +7,8 @@ of the predicted one, with the crop resized so that the predicted box is ``windo
 high. The detection that overlaps the prediction most (IoU >= ``gate_iou``) corrects the
 filter; on a frame without one the filter coasts. The model is grey-level Haar features, the
 detector's own, not a colour: a white, silver or black car through sensor noise is found as
-well as a blue one.
+well as a blue one. So that another car of another paint crossing the window is not taken
+for the target, a detection must also keep the track's colours (:mod:`.appearance`).
 
 Why a window and not the whole frame (measured on a flight-like sequence of a white car
 through noise 6 / blur 1, world 11, 200 frames, the previous frame's true box as the
