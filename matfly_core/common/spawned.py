@@ -2,8 +2,8 @@
 forked where the platform forks, spawned elsewhere, and never running the caller's script
 again.
 
-A forked child starts with every module the flight has already loaded (numpy, OpenCV,
-trimesh, the library: about a second of CPU per child saved on this 2-core machine, where the
+A forked child starts with every module the flight has already loaded (numpy, OpenCV, the
+library: about a second of CPU per child saved on this 2-core machine, where the
 children share the second core), and it is forked before the flight's queue threads start.
 Where there is no ``fork`` (macOS' default is spawn, Windows has none), a child is spawned: a
 fresh interpreter, which normally imports the parent's ``__main__`` first, running a script's

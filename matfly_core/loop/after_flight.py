@@ -53,7 +53,7 @@ def _child(folder: str, jobs: Any, parent: int, replay: bool = True) -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)       # the parent stops it
     import matplotlib.figure  # noqa: F401  - warm while the drone flies
     from . import flight_outputs  # noqa: F401
-    if replay:                                         # MeshCat and trimesh: only for the replay
+    if replay:                                         # MeshCat: only for the replay
         from ..rendering import viewer  # noqa: F401
     while not jobs.poll(1.0):
         if os.getppid() != parent:                      # the flight's process is gone
