@@ -228,8 +228,9 @@ class WindowDetectionTracker:
         return res
 
     def reset(self) -> None:
-        """Forget the target and its filter."""
+        """Forget the target, its filter and its colours."""
         self.filter = None
+        self.signature = None
 
     def _set_ratio(self, tight: ArrayLike, found: ArrayLike, gain: float = 1.0) -> None:
         """The ratio of the track's measure to the cascade's, moved by ``gain`` towards the
@@ -271,6 +272,7 @@ class WindowDetectionTracker:
         img = check_image(image)
         b = clip_box(box, img.shape)
         self.ratio = (1.0, 1.0)
+        self.signature = None                    # the box's own detection is not gated by an old track
         found = self._find(img, b)
         if found is not None:
             self._set_ratio(b, found)
