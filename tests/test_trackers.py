@@ -445,3 +445,39 @@ def test_window_tracker_refuses_a_detection_of_another_colour():
         assert iou(r.box, follows[9]) > 0.5, gate
     with pytest.raises(ValueError, match="colour_gate"):
         WindowDetectionTracker(det, colour_gate=1.5)
+
+
+def test_window_tracker_kept_between_flights_starts_like_a_new_one():
+    # reference: a fresh tracker on the same frames (a sweep's worker keeps its vision block,
+    # the tracker in it, and resets it between flights)
+    from matfly_core.vision.trackers.window_detection import WindowDetectionTracker
+    rng = np.random.default_rng(2)
+
+    def frames_of(colour, n=8):
+        boxes = [(90 + 3 * k, 100, 48, 40) for k in range(n)]
+        out = []
+        for x, y, w, h in boxes:
+            img = np.full((H, W, 3), ROAD, np.float32)
+            img[y:y + h, x:x + w] = colour
+            out.append(np.clip(img + rng.normal(0, 6, img.shape), 0, 255).astype(np.uint8))
+        return out, boxes
+
+    first, first_boxes = frames_of((235, 200, 20))
+    second, second_boxes = frames_of((22, 22, 24))
+
+    def track(tr, frames, boxes):
+        # the detector's boxes are a quarter larger than the car's, as a cascade's are: the
+        # tracker's first detection sets the ratio of the two
+        det = TruthDetector([(x - w // 8, y - h // 8, w + w // 4, h + h // 4) for x, y, w, h in boxes])
+        tr.detector = det
+        got = [tr.init(frames[0], boxes[0]).box]
+        for k in range(1, len(frames)):
+            det.k = k
+            got.append(tr.update(frames[k]).box)
+        return got, (tr.ratio, tr.ratio0)
+
+    kept = WindowDetectionTracker(TruthDetector(first_boxes))
+    track(kept, first, first_boxes)
+    kept.reset()
+    assert track(kept, second, second_boxes) == track(WindowDetectionTracker(TruthDetector(second_boxes)), second,
+                                                      second_boxes)
