@@ -122,7 +122,10 @@ class SelectorVision:
                                        fuse=lambda boxes: fuse_boxes(boxes, fusion))
 
     def reset(self) -> None:
+        """A new flight: the selector searches again and the tracker forgets its target."""
         self.selector.reset()
+        if hasattr(self.selector.tracker, "reset"):
+            self.selector.tracker.reset()
         self._last_rotation = None
 
     def _tell_camera_motion(self, frame: Any) -> None:

@@ -272,13 +272,14 @@ class WindowDetectionTracker:
         img = check_image(image)
         b = clip_box(box, img.shape)
         self.ratio = (1.0, 1.0)
-        self.signature = None                    # the box's own detection is not gated by an old track
         found = self._find(img, b)
         if found is not None:
             self._set_ratio(b, found)
         self.ratio0 = self.ratio
         self.filter = BoxKalman(b, accel_px=self.accel_px, measure_px=self.measure_px)
         self.frames, self.misses, self.detections, self.box = 0, 0, 0, b
+        # a new start within a flight checks its first detection against the colours tracked
+        # so far (above), then takes the new box's; reset() forgets them between flights
         self.signature = colour_signature(img, b) if self.colour_gate is not None else None
         return self._result(img, frozenset())
 
