@@ -16,7 +16,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-__all__ = ["ColouredMesh", "is_mesh", "concatenate"]
+__all__ = ["ColouredMesh", "is_mesh", "concatenate", "signed_volume"]
+
+
+def signed_volume(V: np.ndarray, F: np.ndarray) -> float:
+    """Signed volume (m^3) of the triangles ``F`` (F, 3) over the vertices ``V`` (V, 3):
+    positive for a closed mesh wound outwards."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
 
 
 class ColouredMesh:
@@ -81,8 +88,7 @@ class ColouredMesh:
     @property
     def volume(self) -> float:
         """The signed volume, m^3 (positive for a closed mesh wound outwards)."""
-        a, b, c = self.vertices[self.faces[:, 0]], self.vertices[self.faces[:, 1]], self.vertices[self.faces[:, 2]]
-        return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+        return signed_volume(self.vertices, self.faces)
 
     @property
     def is_closed(self) -> bool:

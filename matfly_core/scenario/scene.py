@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..common.frames import rot_x, rot_z
-from .mesh import ColouredMesh
+from .mesh import ColouredMesh, signed_volume
 from .world import Sky, World
 
 if TYPE_CHECKING:        # the public builders return trimesh meshes; trimesh is imported when one is made
@@ -222,11 +222,6 @@ def _box(lo: ArrayLike, hi: ArrayLike):
     return _prism(rect, lo[2], hi[2])
 
 
-def _signed_volume(V: np.ndarray, F: np.ndarray) -> float:
-    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
-
-
 class _Parts:
     """Collects disjoint parts (vertices, faces, per-face colours) into one mesh."""
 
@@ -243,7 +238,7 @@ class _Parts:
         if T is not None:
             T = np.asarray(T, dtype=float)
             V = V @ T[:3, :3].T + T[:3, 3]
-        if closed and _signed_volume(V, F) < 0:
+        if closed and signed_volume(V, F) < 0:
             raise AssertionError("a closed part is wound inwards")  # a builder bug
         C = np.asarray(colors, dtype=float)
         if C.ndim == 1:
