@@ -68,6 +68,7 @@ def _flight(vision: str, duration: float, tracker: str = "camshift") -> tuple[di
     cfg = FlightConfig(vision=vision, duration=duration, width=400, height=300, tracker=tracker)
     t0 = time.perf_counter()
     blocks = default_blocks(cfg)
+    blocks.renderer.warm_up()                 # the rasteriser's compiled loops, loaded once a process
     setup = time.perf_counter() - t0
     c0, w0 = time.process_time(), time.perf_counter()
     res = fly(cfg, blocks)

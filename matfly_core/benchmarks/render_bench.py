@@ -1,4 +1,4 @@
-"""Render speed: our numpy rasteriser against pybullet's TinyRenderer, same meshes, same camera.
+"""Render speed: our rasteriser against pybullet's TinyRenderer, same meshes, same camera.
 
 The scene is ``default_world(0)`` seen from the drone's start pose (4 m up, 15 m behind
 the car at the origin, yaw 0, the camera on the standard mount). For each image size
@@ -11,6 +11,10 @@ TinyRenderer gets the world's meshes in world coordinates, one visual shape per 
 and face colour (a pybullet visual shape has a single colour), and OpenGL view and
 projection matrices built from our camera. A check that both images agree (the car's
 pixels overlap) makes the comparison fair; its IoU is reported as a row.
+
+Our rasteriser's compiled loops (:mod:`matfly_core.rendering.raster_kernels`, the default)
+are also timed against its numpy path in the same alternating batches (rows "compiled
+loops / numpy path"; the two draw the same bits).
 
 Peak memory: the largest tracemalloc peak of one render, and the process's peak RSS.
 
@@ -187,6 +191,8 @@ def realistic_look_row(world: World, renderer: Renderer, mount: CameraMount, rou
 def run(quick: bool = False) -> list[Row]:
     world, world_name = bench_world()
     renderer = Renderer()
+    compiled = renderer.warm_up()
+    numpy_path = Renderer(kernels="numpy")
     mount = CameraMount()
     rounds = 2 if quick else 6
     # first our frame rate with glibc's default malloc settings (reported as extra) ...
@@ -212,15 +218,22 @@ def run(quick: bool = False) -> list[Row]:
     for (W, H) in SIZES:
         camera = mount.place(Camera(W, H), START_POSE)
         frame = renderer.render(world, camera)                  # warm the caches
+        numpy_path.render(world, camera)
         ours_frames = max(3, int((12 if quick else 40) * 320 * 240 / (W * H)))
-        ours = tr = 0.0
+        ours = tr = plain_numpy = 0.0
         if tiny is not None:
             tiny.render(camera)
             tiny_frames = max(1, int((2 if quick else 6) * 320 * 240 / (W * H)))
         for _ in range(rounds):                                 # alternate, keep the best
             ours = max(ours, _best_fps(lambda: renderer.render(world, camera), ours_frames, 1))
+            if compiled:
+                plain_numpy = max(plain_numpy, _best_fps(lambda: numpy_path.render(world, camera), ours_frames, 1))
             if tiny is not None:
                 tr = max(tr, _best_fps(lambda: tiny.render(camera), tiny_frames, 1))
+        if compiled:
+            rows.append(Row("render", f"{W}x{H} compiled loops / numpy path", "fps", ours, "frames/s",
+                            peer="the numpy path (the same bits)", peer_value=plain_numpy, ratio=ours / plain_numpy,
+                            extra={"ms_per_frame": round(1e3 / ours, 2), "numpy_ms_per_frame": round(1e3 / plain_numpy, 2)}))
         tracemalloc.start()
         renderer.render(world, camera)
         peak = tracemalloc.get_traced_memory()[1]

@@ -169,6 +169,11 @@ class EffectsRenderer:
         self.frames = 0
         self.renderer.reset()
 
+    def warm_up(self) -> bool:
+        """The wrapped renderer's ``warm_up`` (False when it has none)."""
+        warm = getattr(self.renderer, "warm_up", None)
+        return bool(warm()) if warm is not None else False
+
     def render(self, world, camera):
         frame = self.renderer.render(world, camera)
         if self.effects.active:

@@ -66,7 +66,9 @@ faster after :func:`tune_malloc`.
 from __future__ import annotations
 
 import functools
+import os
 import sys
+import threading
 import weakref
 from dataclasses import dataclass
 
@@ -85,6 +87,8 @@ _NO_FACE = 0xFFFFFFFF
 _EMPTY = np.uint64((int(np.float32(np.inf).view(np.uint32)) << 32) | _NO_FACE)
 #: number of sky colours in the gradient table
 _SKY_LEVELS = 256
+#: the Renderer's ways of computing fragments and pixels
+_KERNEL_CHOICES = ("auto", "compiled", "numpy")
 
 
 # --------------------------------------------------------------------------- frame
@@ -315,7 +319,8 @@ def _rasterise(Vw: np.ndarray, faces: np.ndarray, face_idx: np.ndarray | None,
     faces: (3, F) int32 vertex indices (one row per corner); keys: (H*W,) uint64 output,
     afterwards each pixel holds ``bits(depth) << 32 | face`` of its nearest fragment,
     or ``_EMPTY``. Returns the spans drawn (None when no triangle covers a pixel). The
-    numbers in the comments are the steps of the module docstring.
+    numbers in the comments are the steps of the module docstring. (The numpy path;
+    :func:`.raster_kernels.rasterise` is the same arithmetic as compiled loops.)
     """
     W, H = camera.width, camera.height
     f = camera.focal_px
@@ -503,7 +508,16 @@ class Renderer:
     thread.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, kernels: str = "auto") -> None:
+        """kernels: how the fragments and pixels are computed: ``"compiled"`` (the loops of
+        :mod:`.raster_kernels`, numba; the first frame waits for them), ``"numpy"``
+        (whole-array passes: the reference) or ``"auto"`` (numpy until the compiled loops are
+        loaded in the background, then those; numpy alone when numba cannot be imported).
+        Every way gives the same images, to the bit, so a flight does not depend on when
+        the switch came."""
+        if kernels not in _KERNEL_CHOICES:
+            raise ValueError(f"kernels must be one of {', '.join(map(repr, _KERNEL_CHOICES))}, got {kernels!r}")
+        self.kernels = kernels
         #: world -> [revision, geometry, pose_revision, posed snapshot]
         self._worlds: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
         self._buffers: dict[tuple[str, int], np.ndarray] = {}
@@ -554,13 +568,9 @@ class Renderer:
             buf = self._buffers[(purpose, n)] = np.empty(n, dtype=np.uint64)
         return buf
 
-    def _sky_levels(self, camera: Camera, row0: int, row1: int) -> np.ndarray:
-        """Sky gradient level 0..255 of the pixels of rows row0..row1-1 (int array):
-        ``255 * max(0, sin(elevation))`` of each pixel's ray in the world.
-
-        The ray of pixel (i, j) is ``R (x_j, y_i, 1)`` (camera axes to world), so the
-        sine of its elevation is ``(R[2,0] x_j + R[2,1] y_i + R[2,2]) / |(x_j, y_i, 1)|``.
-        """
+    def _rays(self, camera: Camera) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The sky's per-pixel terms (float32, cached per image size and focal length):
+        x_j (W,), y_i (H,) and ``255 / |(x_j, y_i, 1)|`` (H, W)."""
         key = (camera.width, camera.height, camera.focal_px)
         rays = self._sky_rays.get(key)
         if rays is None:
@@ -570,13 +580,79 @@ class Renderer:
             inv_len = 1.0 / np.sqrt(xn[None, :] ** 2 + yn[:, None] ** 2 + 1.0)
             rays = self._sky_rays[key] = (xn.astype(np.float32), yn.astype(np.float32),
                                           (inv_len * (_SKY_LEVELS - 1)).astype(np.float32))
-        xn, yn, scaled_inv_len = rays
+        return rays
+
+    def _sky_levels(self, camera: Camera, row0: int, row1: int) -> np.ndarray:
+        """Sky gradient level 0..255 of the pixels of rows row0..row1-1 (int array):
+        ``255 * max(0, sin(elevation))`` of each pixel's ray in the world.
+
+        The ray of pixel (i, j) is ``R (x_j, y_i, 1)`` (camera axes to world), so the
+        sine of its elevation is ``(R[2,0] x_j + R[2,1] y_i + R[2,2]) / |(x_j, y_i, 1)|``.
+        """
+        xn, yn, scaled_inv_len = self._rays(camera)
         r = camera.pose[2, :3].astype(np.float32)   # world z of the camera axes
         level = r[0] * xn[None, :] + (r[1] * yn[row0:row1, None] + r[2])
         level *= scaled_inv_len[row0:row1]
         np.clip(level, 0.0, _SKY_LEVELS - 1, out=level)
         level += 0.5
         return level.astype(np.intp)
+
+    def _decode(self, keys: np.ndarray, camera: Camera, n_faces: int,
+                id_table: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """depth (H, W) float32, colour-table row (H, W) intp and id (H, W) int32 of every
+        pixel, from the keys (numpy). The two 32-bit halves of a key are the depth bits and
+        the face; an empty pixel's key holds depth +inf and _NO_FACE, and its row is
+        ``n_faces`` + its sky level."""
+        H, W = camera.height, camera.width
+        halves = keys.view(np.uint32).reshape(H, W, 2)
+        depth = halves[:, :, _HI].view(np.float32).copy()
+        index = halves[:, :, _LO].astype(np.intp)   # row of the colour and id tables
+        sky = index == _NO_FACE
+        sky_rows = np.flatnonzero(sky.any(axis=1))
+        if len(sky_rows):                            # sky pixels index the gradient levels
+            r0, r1 = sky_rows[0], sky_rows[-1] + 1
+            levels = self._sky_levels(camera, r0, r1) + n_faces
+            np.copyto(index[r0:r1], levels, where=sky[r0:r1])
+        ids = np.empty((H, W), dtype=np.int32)
+        np.take(id_table, index, out=ids, mode="clip")
+        return depth, index, ids
+
+    def _rasterise_compiled(self, kernels, posed: _Posed, g: _Geometry, camera: Camera,
+                            keys: np.ndarray) -> "_Spans | None":
+        """:func:`_rasterise` by :func:`.raster_kernels.rasterise` (the span buffer kept
+        between frames, grown and the frame drawn again when it overflows)."""
+        drawn = posed.faces_drawn
+        face_idx = np.zeros(0, np.int64) if drawn is None else drawn.astype(np.int64, copy=False)
+        R = np.ascontiguousarray(camera.pose[:3, :3], dtype=np.float64)
+        t = np.ascontiguousarray(camera.pose[:3, 3], dtype=np.float64)
+        while True:
+            buf = self._buffers.get(("spans", 0))
+            if buf is None:
+                buf = self._buffers[("spans", 0)] = np.empty((1 << 14, 4), dtype=np.int64)
+            keys.fill(_EMPTY)
+            n = kernels.rasterise(keys, posed.world_vertices, g.faces, face_idx, drawn is None, g.face_closed,
+                                  R, t, float(camera.focal_px), camera.width, camera.height,
+                                  float(camera.near), float(camera.far), buf)
+            if n <= len(buf):
+                break
+            self._buffers[("spans", 0)] = np.empty((2 * n, 4), dtype=np.int64)
+        if n == 0:
+            return None
+        sp = buf[:n]
+        return _Spans(sp[:, 0].copy(), sp[:, 1].copy(), sp[:, 2].copy(), sp[:, 3].astype(np.uint32))
+
+    def _decode_compiled(self, kernels, keys: np.ndarray, camera: Camera, n_faces: int,
+                         id_table: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_decode` in one compiled pass (:func:`.raster_kernels.decode_keys`)."""
+        H, W = camera.height, camera.width
+        xn, yn, scaled_inv_len = self._rays(camera)
+        r = camera.pose[2, :3].astype(np.float32)
+        depth = np.empty((H, W), dtype=np.float32)
+        index = np.empty((H, W), dtype=np.intp)
+        ids = np.empty((H, W), dtype=np.int32)
+        kernels.decode_keys(keys, W, H, n_faces, xn, yn, scaled_inv_len, r[0], r[1], r[2], id_table,
+                            depth, index, ids)
+        return depth, index, ids
 
     def _tables(self, world: World, g: _Geometry, posed: _Posed) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Colour (F + 256, 3), id (F + 256,) and packed colour (:func:`_colour_words`) tables:
@@ -587,6 +663,18 @@ class Renderer:
             ids = np.concatenate([g.face_object, np.full(_SKY_LEVELS, -1, np.int32)])
             cached = self._table_cache = (posed, world.sky, rgb, ids, _colour_words(rgb))
         return cached[2], cached[3], cached[4]
+
+    def _compiled(self):
+        """:mod:`.raster_kernels` when this frame uses them, else None (the numpy path)."""
+        if self.kernels == "numpy":
+            return None
+        required = self.kernels == "compiled"
+        return _COMPILED.get(wait=required, required=required)
+
+    def warm_up(self) -> bool:
+        """Load the compiled loops now (a program that times its frames calls this first);
+        True when they are in use (False: ``kernels="numpy"`` or no numba)."""
+        return self.kernels != "numpy" and _COMPILED.get(wait=True, required=self.kernels == "compiled") is not None
 
     # --------------------------------------------------------------- render
     def reset(self) -> None:
@@ -603,29 +691,28 @@ class Renderer:
         g, posed = self._scene(world)
         H, W = camera.height, camera.width
         keys = self._keys(H * W)
-        spans = _rasterise(posed.world_vertices, g.faces, posed.faces_drawn, g.face_closed, camera, keys)
-
-        # decode: the two 32-bit halves of each key are the depth bits and the face;
-        # an empty pixel's key holds depth +inf and _NO_FACE
-        halves = keys.view(np.uint32).reshape(H, W, 2)
-        depth = halves[:, :, _HI].view(np.float32).copy()
-        index = halves[:, :, _LO].astype(np.intp)   # row of the colour and id tables
-        sky = index == _NO_FACE
+        kernels = self._compiled()
+        if kernels is not None:
+            spans = self._rasterise_compiled(kernels, posed, g, camera, keys)
+        else:
+            spans = _rasterise(posed.world_vertices, g.faces, posed.faces_drawn, g.face_closed, camera, keys)
         rgb_table, id_table, words = self._tables(world, g, posed)
-        sky_rows = np.flatnonzero(sky.any(axis=1))
-        if len(sky_rows):                            # sky pixels index the gradient levels
-            r0, r1 = sky_rows[0], sky_rows[-1] + 1
-            levels = self._sky_levels(camera, r0, r1) + g.faces.shape[1]
-            np.copyto(index[r0:r1], levels, where=sky[r0:r1])
-        ids = np.empty((H, W), dtype=np.int32)
-        np.take(id_table, index, out=ids, mode="clip")
+        if kernels is not None:
+            depth, index, ids = self._decode_compiled(kernels, keys, camera, g.faces.shape[1], id_table)
+        else:
+            depth, index, ids = self._decode(keys, camera, g.faces.shape[1], id_table)
         look = world.ground_look
         if look is not None:                         # the ground's texture: extra colour rows
             from .ground_look import textured_index
             index, textured = textured_index(index, rgb_table, g.face_object, world, look)
             if textured is not rgb_table:
                 words = _colour_words(textured)
-        rgb = _colour_pixels(words, index)
+                rgb_table = textured
+        if kernels is not None:
+            rgb = np.empty((H, W, 3), dtype=np.uint8)
+            kernels.lookup_rgb(np.ascontiguousarray(rgb_table), index, rgb)
+        else:
+            rgb = _colour_pixels(words, index)
         if look is not None:                         # the cars' shadows on the ground (RGB only)
             from .ground_look import apply_ground_look
             rgb = apply_ground_look(rgb, depth, ids, camera, world, look)
@@ -641,6 +728,67 @@ class Renderer:
             return spans.covered_pixels(g.fslices[k[0]], W)
 
         return Frame(rgb, depth, ids, camera, solo_count)
+
+
+class _CompiledLoops:
+    """:mod:`.raster_kernels`, loaded once per process in a background thread.
+
+    Importing numba and loading the compiled loops from their cache takes about a second;
+    a flight's first frame should not wait for it (the command line's first-frame budget is
+    1.5 s), so the first request starts the loading and frames are drawn by numpy until it
+    is done. Loading calls every loop once on a tiny frame, so the first real frame does
+    not pay numba's first-call cost either.
+    """
+
+    def __init__(self) -> None:
+        self._restart()
+        if hasattr(os, "register_at_fork"):   # a forked child has no loading thread: it starts its own
+            os.register_at_fork(after_in_child=self._after_fork)
+
+    def _restart(self) -> None:
+        self._lock = threading.Lock()
+        self._done = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._module = None
+        self._error: Exception | None = None
+
+    def _after_fork(self) -> None:
+        """In a child forked while the parent was loading: start again (without the parent's
+        half-imported module; a half-imported numba makes the child draw with numpy)."""
+        if not self._done.is_set():
+            mod = sys.modules.get(f"{__package__}.raster_kernels")
+            if mod is not None and not hasattr(mod, "warm_up"):
+                del sys.modules[f"{__package__}.raster_kernels"]
+            self._restart()
+
+    def _load(self) -> None:
+        try:
+            from . import raster_kernels
+            raster_kernels.warm_up()
+            self._module = raster_kernels
+        except Exception as e:          # no numba, or numba could not compile: numpy draws on
+            self._error = e
+        finally:
+            self._done.set()
+
+    def get(self, wait: bool, required: bool = False):
+        """The module when loaded; None while loading (``wait`` false) or when it could not be
+        loaded. ``wait``: block until loaded; ``required``: raise ImportError when it could not be."""
+        if not self._done.is_set():
+            with self._lock:
+                if self._thread is None:
+                    self._thread = threading.Thread(target=self._load, name="matfly-raster-loops", daemon=True)
+                    self._thread.start()
+            if not wait:
+                return None
+            self._done.wait()
+        if self._error is not None and required:
+            raise ImportError(f"the compiled rasteriser needs numba ({self._error}); "
+                              f"pip install -r environment.txt, or Renderer(kernels='numpy')") from self._error
+        return self._module
+
+
+_COMPILED = _CompiledLoops()
 
 
 def _colour_words(rgb_table: np.ndarray) -> np.ndarray:
