@@ -42,11 +42,13 @@ __all__ = ["WindowDetectionTracker", "cascade_in_window"]
 
 
 def cascade_in_window(detector: Any, image: np.ndarray, box: ArrayLike, margin: float, min_scale: float,
-                      max_scale: float, window_px: float, min_neighbors: int) -> tuple[list[Box], list[float]]:
+                      max_scale: float, window_px: float, min_neighbors: int,
+                      scale_factor: float = 1.1) -> tuple[list[Box], list[float]]:
     """The cascade boxes ``(x, y, w, h)`` px, with their raw-window counts, of ``detector``
     (the book's default detector, or anything with a ``cascades`` list of :class:`~matfly_core.detect.detector.Cv2CascadeDetector`
     and ``params.blur_px``) in the window around ``box``, at heights ``min_scale``..``max_scale``
-    of its height, the crop resized so that ``box`` is ``window_px`` high. A detector block
+    of its height in steps of ``scale_factor``, the crop resized so that ``box`` is ``window_px``
+    high. A detector block
     without cascades can only be run on the whole frame (``detect(image)``): its boxes whose
     centre lies in the window are kept."""
     H, W = image.shape[:2]
@@ -78,7 +80,7 @@ def cascade_in_window(detector: Any, image: np.ndarray, box: ArrayLike, margin: 
     for c in cascades:
         # only the heights bound the scan: the cascade's window is wider than high
         lo, hi = int(min_scale * hs), int(np.ceil(max_scale * hs))
-        r, n = c.cc.detectMultiScale2(gray, scaleFactor=1.1, minNeighbors=min_neighbors, minSize=(1, lo),
+        r, n = c.cc.detectMultiScale2(gray, scaleFactor=scale_factor, minNeighbors=min_neighbors, minSize=(1, lo),
                                       maxSize=(10 * hi, hi))
         for (bx, by, bw, bh), k in zip(np.asarray(r).reshape(-1, 4), np.asarray(n).ravel()):
             out.append((int(round(bx / s)) + x0, int(round(by / s)) + y0, int(round(bw / s)), int(round(bh / s))))
@@ -94,11 +96,11 @@ class WindowDetectionTracker:
     window and its refinement, GrabCut, gives the size; another detector block is run on the
     whole frame and its boxes near the prediction taken as they are); every: detect on every
     ``every``-th frame (1: every frame), predict on the others; margin: the window is the
-    predicted box grown by this share of its size on each side (default 1.0); min_scale,
+    predicted box grown by this share of its size on each side (default 0.5); min_scale,
     max_scale: the detection heights scanned, as shares of the predicted one (0.7..1.8: the
-    car's image grows fast when it brakes in front of the drone); window_px: the predicted
-    box is scanned at this height, px (default 34: the cascade's window is 24 px high, 0.7 x
-    34); min_neighbors: raw windows a detection needs (default 4: in a window of a few box
+    car's image grows fast when it brakes in front of the drone), in steps of
+    ``scale_factor`` (default 1.2, the whole-frame detector's); window_px: the predicted
+    box is scanned at this height, px (default 30); min_neighbors: raw windows a detection needs (default 4: in a window of a few box
     sizes there is little to mistake the car for); gate_iou: the least IoU of a detection
     with the prediction to be the target (default 0.3); max_coast: frames without a detection
     before the confidence reaches 0 (default 10, 0.5 s at 20 Hz); ``accel_px``, ``measure_px``:
@@ -126,14 +128,23 @@ class WindowDetectionTracker:
     instead of 11.7 ms in a 33 s flight (``cProfile``). Without the colour gate it tipped
     ``two_cars`` on world 7 over (the track stayed on the crossing car: "lost_target" at 31.1 s);
     with it the flight keeps its car (0.93 m).
+
+    The window's size and steps (margin 0.5, window_px 30, scale_factor 1.2; before: 1.0, 34,
+    1.1) scan a quarter of the pixels in about half the scales: the cascade in the window took
+    1.4 ms instead of 5.1 ms a call on one thread (210 windows of a 33 s flight), and it is the
+    tracker's largest cost. Chosen on worlds 10 and 11 (every paint and both car models, clean
+    and through noise 6 / blur 1, and ``two_cars``: 36 flights a setting, seven settings): every
+    setting held the same 34 of 36 (the microcar's clean flight on world 10 at 2.2-2.6 m, and
+    ``two_cars`` through noise on world 11 at 5-7 m, with every setting); this one had the lowest
+    mean stand-off error (0.75 m against 0.78 m).
     """
 
-    def __init__(self, detector: Any, every: int = 1, margin: float = 1.0, min_scale: float = 0.7,
-                 max_scale: float = 1.8, window_px: float = 34.0, min_neighbors: int = 4, gate_iou: float = 0.3,
+    def __init__(self, detector: Any, every: int = 1, margin: float = 0.5, min_scale: float = 0.7,
+                 max_scale: float = 1.8, window_px: float = 30.0, min_neighbors: int = 4, gate_iou: float = 0.3,
                  max_coast: int = 10, confidence_floor: float = 0.05, accel_px: float = 3.0,
                  measure_px: float = 4.0, refine_every: int = 3, ratio_gain: float = 0.3,
                  max_ratio_change: float = 1.25, size_gain: float = 0.5, refine_max_side: int | None = 64,
-                 colour_gate: float | None = 0.35, colour_rate: float = 0.1) -> None:
+                 colour_gate: float | None = 0.35, colour_rate: float = 0.1, scale_factor: float = 1.2) -> None:
         if not (hasattr(detector, "detect") or callable(detector)):
             raise ValueError("detector must have a detect(image) method or be callable")
         for name, v, lo in (("every", every, 1), ("max_coast", max_coast, 0), ("min_neighbors", min_neighbors, 0),
@@ -151,6 +162,9 @@ class WindowDetectionTracker:
         for name, v in (("margin", margin), ("window_px", window_px)):
             if not (isinstance(v, (int, float)) and v > 0):
                 raise ValueError(f"{name} must be a number > 0, got {v!r}")
+        if isinstance(scale_factor, bool) or not (isinstance(scale_factor, (int, float)) and 1.0 < scale_factor <= 2.0):
+            raise ValueError(f"scale_factor must be a number in (1, 2], got {scale_factor!r}")
+        self.scale_factor = float(scale_factor)
         self.detector = detector
         self.every, self.margin, self.min_scale, self.max_scale = every, float(margin), float(min_scale), float(max_scale)
         self.window_px, self.min_neighbors, self.gate_iou = float(window_px), min_neighbors, float(gate_iou)
@@ -191,7 +205,7 @@ class WindowDetectionTracker:
         "strongest" fusion; a box on part of the car groups fewer)."""
         scan = self._scan_box(around)
         boxes, counts = cascade_in_window(self.detector, image, scan, self.margin, self.min_scale, self.max_scale,
-                                          self.window_px, self.min_neighbors)
+                                          self.window_px, self.min_neighbors, self.scale_factor)
         gated = [(k, b) for b, k in zip(boxes, counts) if iou(scan, b) >= self.gate_iou]
         self._colour_rejected = False
         if gated and self.colour_gate is not None and self.signature is not None:
