@@ -133,16 +133,29 @@ def test_bad_meshes_are_refused():
         concatenate([])
 
 
-def test_the_flights_world_needs_no_trimesh():
-    code = ("import json, sys\n"
-            "from matfly_core.scenario.scenarios import get_scenario\n"
-            "from matfly_core.rendering.camera import Camera\n"
-            "from matfly_core.rendering.render import Renderer\n"
-            "for name in ('object_tracking', 'two_cars'):\n"
-            "    sc = get_scenario(name)\n"
-            "    Renderer().render(sc.world_at(1.0), Camera(width=80, height=60))\n"
-            "print(json.dumps(sorted(m for m in sys.modules if m.split('.')[0] in ('trimesh', 'scipy'))))\n")
+def _heavy_modules(code: str) -> set[str]:
+    """The trimesh and scipy modules a fresh interpreter holds after ``code``."""
+    code += "\nimport json, sys\nprint(json.dumps(sorted(m for m in sys.modules if m.split('.')[0] in ('trimesh', 'scipy'))))\n"
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
                        env=os.environ | {"PYTHONPATH": str(ROOT)})
     assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout) == []
+    return set(json.loads(r.stdout))
+
+
+def test_the_flights_world_needs_no_trimesh():
+    """Building and rendering the flights' worlds imports no trimesh, and of scipy only what
+    numba loads for the rasteriser's compiled loops (its linear algebra, in the loading thread:
+    the same modules as loading the loops alone; none of scipy.spatial and scipy.optimize,
+    which trimesh brought)."""
+    flight = _heavy_modules("from matfly_core.scenario.scenarios import get_scenario\n"
+                            "from matfly_core.rendering.camera import Camera\n"
+                            "from matfly_core.rendering.render import Renderer\n"
+                            "for name in ('object_tracking', 'two_cars'):\n"
+                            "    sc = get_scenario(name)\n"
+                            "    r = Renderer()\n"
+                            "    r.render(sc.world_at(1.0), Camera(width=80, height=60))\n"
+                            "    r.warm_up()\n")
+    loops_alone = _heavy_modules("from matfly_core.rendering import raster_kernels\nraster_kernels.warm_up()")
+    assert not any(m.split(".")[0] == "trimesh" for m in flight)
+    assert flight <= loops_alone, sorted(flight - loops_alone)
+    assert not any(m.startswith(("scipy.spatial", "scipy.optimize")) for m in flight)

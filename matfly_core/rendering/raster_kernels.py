@@ -269,4 +269,5 @@ def warm_up() -> None:
 
 
 if __name__ == "__main__":          # `python -m matfly_core.rendering.raster_kernels`: compile into the cache
-    warm_up()
+    from matfly_core.rendering import raster_kernels   # the library's module, not this __main__ copy
+    raster_kernels.warm_up()
