@@ -36,15 +36,17 @@ else
 endif
 	$(PY) -m compileall -q matfly_core
 	$(PY) -m matfly_core.rendering.raster_kernels
+	$(PY) -m matfly_core.vehicle.rk4_kernels
 	touch $@
 
 # the library's bytecode, as pip writes it for an installed package (an editable install has
 # none, and with PYTHONDONTWRITEBYTECODE set Python would compile every module at each start:
 # 0.25 s of the command line's start here); only changed modules are compiled again; and the
-# rasteriser's compiled loops in numba's cache (a few seconds once, then loaded)
+# compiled loops (the rasteriser's, the drone's RK4 step) in numba's cache (a few seconds once, then loaded)
 bytecode: $(STAMP)
 	$(PY) -m compileall -q matfly_core
 	$(PY) -m matfly_core.rendering.raster_kernels
+	$(PY) -m matfly_core.vehicle.rk4_kernels
 
 demo: bytecode
 	$(PY) -m matfly_core demo --out runs/demo

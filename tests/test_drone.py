@@ -225,3 +225,41 @@ def test_body_pose_in_plain_floats_is_the_rotation_matrix_bit_for_bit():
         np.testing.assert_array_equal(body_pose(s), T)
     with pytest.raises(ValueError, match="pitch"):
         body_pose([0.0] * 7 + [math.inf] + [0.0] * 4)
+
+
+class _PlainOnly:
+    """Stands in for the compiled step's loader: never loaded, so the plain-float code runs."""
+
+    @staticmethod
+    def get(wait: bool = False, required: bool = False):
+        return None
+
+
+def test_the_compiled_rk4_step_gives_the_plain_float_steps_bits(monkeypatch):
+    """The reference is the plain-float ``_rk4_full`` itself: on random states, commands and
+    step sizes the compiled copy (``rk4_kernels.rk4_full``) must return the same floats."""
+    kernels = pytest.importorskip("matfly_core.vehicle.rk4_kernels")
+    import matfly_core.vehicle.drone as drone_module
+    monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
+    q = Quadrotor()
+    rng = np.random.default_rng(3)
+    for _ in range(3000):
+        s = rng.normal(0.0, 3.0, 12)
+        s[6:9] = rng.uniform(-1.3, 1.3, 3)
+        s = s.tolist()
+        inputs = (float(rng.uniform(0, 40)), *rng.normal(0.0, 1.0, 3).tolist(), float(rng.normal(0, 200)))
+        h = float(rng.choice([1e-4, 1e-3, 1e-2]))
+        plain = q._rk4_full(s, inputs, h)
+        assert list(kernels.rk4_full(*s, *q._constants(inputs), h)) == plain
+
+
+def test_a_flight_with_the_compiled_step_equals_one_with_the_plain_step(monkeypatch):
+    from matfly_core.loop.sim import FlightConfig, default_blocks, fly
+    from matfly_core.vehicle import drone as drone_module
+    cfg = FlightConfig(vision="ground_truth", duration=2.0, width=64, height=48)
+    drone_module._COMPILED_STEP.get(wait=True)
+    compiled = fly(cfg, default_blocks(cfg))
+    monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
+    plain = fly(cfg, default_blocks(cfg))
+    np.testing.assert_array_equal(compiled.log.drone_state, plain.log.drone_state)
+    assert len(plain.log.drone_state) == 41

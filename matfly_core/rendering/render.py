@@ -66,15 +66,14 @@ faster after :func:`tune_malloc`.
 from __future__ import annotations
 
 import functools
-import os
 import sys
-import threading
 import weakref
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
+from ..common.compiled import BackgroundModule
 from .camera import Camera
 from .effects import Effects
 from ..scenario.world import World
@@ -730,65 +729,9 @@ class Renderer:
         return Frame(rgb, depth, ids, camera, solo_count)
 
 
-class _CompiledLoops:
-    """:mod:`.raster_kernels`, loaded once per process in a background thread.
-
-    Importing numba and loading the compiled loops from their cache takes about a second;
-    a flight's first frame should not wait for it (the command line's first-frame budget is
-    1.5 s), so the first request starts the loading and frames are drawn by numpy until it
-    is done. Loading calls every loop once on a tiny frame, so the first real frame does
-    not pay numba's first-call cost either.
-    """
-
-    def __init__(self) -> None:
-        self._restart()
-        if hasattr(os, "register_at_fork"):   # a forked child has no loading thread: it starts its own
-            os.register_at_fork(after_in_child=self._after_fork)
-
-    def _restart(self) -> None:
-        self._lock = threading.Lock()
-        self._done = threading.Event()
-        self._thread: threading.Thread | None = None
-        self._module = None
-        self._error: Exception | None = None
-
-    def _after_fork(self) -> None:
-        """In a child forked while the parent was loading: start again (without the parent's
-        half-imported module; a half-imported numba makes the child draw with numpy)."""
-        if not self._done.is_set():
-            mod = sys.modules.get(f"{__package__}.raster_kernels")
-            if mod is not None and not hasattr(mod, "warm_up"):
-                del sys.modules[f"{__package__}.raster_kernels"]
-            self._restart()
-
-    def _load(self) -> None:
-        try:
-            from . import raster_kernels
-            raster_kernels.warm_up()
-            self._module = raster_kernels
-        except Exception as e:          # no numba, or numba could not compile: numpy draws on
-            self._error = e
-        finally:
-            self._done.set()
-
-    def get(self, wait: bool, required: bool = False):
-        """The module when loaded; None while loading (``wait`` false) or when it could not be
-        loaded. ``wait``: block until loaded; ``required``: raise ImportError when it could not be."""
-        if not self._done.is_set():
-            with self._lock:
-                if self._thread is None:
-                    self._thread = threading.Thread(target=self._load, name="matfly-raster-loops", daemon=True)
-                    self._thread.start()
-            if not wait:
-                return None
-            self._done.wait()
-        if self._error is not None and required:
-            raise ImportError(f"the compiled rasteriser needs numba ({self._error}); "
-                              f"pip install -r environment.txt, or Renderer(kernels='numpy')") from self._error
-        return self._module
-
-
-_COMPILED = _CompiledLoops()
+#: the rasteriser's compiled loops, loaded in the background on the first frame (about a second:
+#: numba's import and its cache; meanwhile numpy draws the same bits)
+_COMPILED = BackgroundModule(f"{__package__}.raster_kernels")
 
 
 def _colour_words(rgb_table: np.ndarray) -> np.ndarray:
