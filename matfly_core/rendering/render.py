@@ -2,7 +2,10 @@
 
 Numpy (OpenCV only to drop the padding byte of the colour look-up), and every step works
 on *all* triangles (or all fragments) at once, so that Python runs a fixed number of array
-operations per frame, whatever the scene.
+operations per frame, whatever the scene. The same steps also run as compiled loops, a
+triangle or a pixel at a time (:mod:`.raster_kernels`, numba, about five times faster at
+400 x 300), with the same arithmetic, so both give the same bits; a :class:`Renderer` uses
+them once they are loaded (``Renderer(kernels=...)``).
 
 The pipeline, for one frame
 ---------------------------
