@@ -49,6 +49,7 @@ from numpy.typing import ArrayLike
 
 from ..common.compiled import BackgroundModule
 from ..common.frames import euler_zyx_pose, euler_zyx_to_matrix
+from . import rk4_step
 
 __all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAMES", "hover_state",
            "body_pose"]
@@ -353,54 +354,17 @@ class Quadrotor:
                 u_phi / Ixx, u_theta / Iyy, u_psi / Izz)
 
     def _rk4_full(self, s, inputs, h):
-        """The RK4 step of the full model, unrolled (the hot loop; same result as
-        ``_rk4(s, inputs, h, self._deriv)`` to rounding, checked by the tests). Once
-        :mod:`.rk4_kernels` is loaded (in the background, on the first step), its compiled copy
-        of this code runs instead: the same bits.
-
-        Positions and velocities do not feed back into the rotation, so each stage only
-        evaluates the rotational part; with stage accelerations a1..a4 RK4 reduces to
-        x' = x + h v + h^2/6 (a1 + a2 + a3),  v' = v + h/6 (a1 + 2 a2 + 2 a3 + a4).
+        """The RK4 step of the full model, unrolled (:func:`.rk4_step.rk4_full`: the hot loop;
+        same result as ``_rk4(s, inputs, h, self._deriv)`` to rounding, checked by the tests).
+        Once :mod:`.rk4_kernels` is loaded (in the background, on the first step), the same
+        code runs compiled: the same bits, about 4x faster.
         """
         pre = self._stage_constants
         if pre[0] is not inputs:                  # the loop holds a command for several steps
             pre = self._stage_constants = (inputs, self._constants(inputs))
         compiled = _COMPILED_STEP.get()
-        if compiled is not None:                  # the same code compiled: the same bits, 4x faster
-            return list(compiled.rk4_full(*s, *pre[1], h))
-        a, g, kx, ky, kz, jx, jy, bx, by, bz = pre[1]
-        cos, sin = math.cos, math.sin
-
-        def f(phi, th, psi, p, q, r):
-            cf, sf, ct, st, cp, sp = cos(phi), sin(phi), cos(th), sin(th), cos(psi), sin(psi)
-            k = sf * q + cf * r
-            cst = cf * st
-            return (a * (cst * cp + sf * sp), a * (cst * sp - sf * cp), a * cf * ct - g,
-                    p + k * st / ct, cf * q - sf * r, k / ct,
-                    kx * q * r + jx * q + bx, ky * p * r - jy * p + by, kz * p * q + bz)
-
-        x, y, z, vx, vy, vz, e1, e2, e3, w1, w2, w3 = s
-        h2 = 0.5 * h
-        A = f(e1, e2, e3, w1, w2, w3)
-        B = f(e1 + h2 * A[3], e2 + h2 * A[4], e3 + h2 * A[5],
-              w1 + h2 * A[6], w2 + h2 * A[7], w3 + h2 * A[8])
-        C = f(e1 + h2 * B[3], e2 + h2 * B[4], e3 + h2 * B[5],
-              w1 + h2 * B[6], w2 + h2 * B[7], w3 + h2 * B[8])
-        D = f(e1 + h * C[3], e2 + h * C[4], e3 + h * C[5],
-              w1 + h * C[6], w2 + h * C[7], w3 + h * C[8])
-        h6, hh6 = h / 6.0, h * h / 6.0
-        return [x + h * vx + hh6 * (A[0] + B[0] + C[0]),
-                y + h * vy + hh6 * (A[1] + B[1] + C[1]),
-                z + h * vz + hh6 * (A[2] + B[2] + C[2]),
-                vx + h6 * (A[0] + 2.0 * (B[0] + C[0]) + D[0]),
-                vy + h6 * (A[1] + 2.0 * (B[1] + C[1]) + D[1]),
-                vz + h6 * (A[2] + 2.0 * (B[2] + C[2]) + D[2]),
-                e1 + h6 * (A[3] + 2.0 * (B[3] + C[3]) + D[3]),
-                e2 + h6 * (A[4] + 2.0 * (B[4] + C[4]) + D[4]),
-                e3 + h6 * (A[5] + 2.0 * (B[5] + C[5]) + D[5]),
-                w1 + h6 * (A[6] + 2.0 * (B[6] + C[6]) + D[6]),
-                w2 + h6 * (A[7] + 2.0 * (B[7] + C[7]) + D[7]),
-                w3 + h6 * (A[8] + 2.0 * (B[8] + C[8]) + D[8])]
+        step = rk4_step.rk4_full if compiled is None else compiled.rk4_full
+        return list(step(*s, *pre[1], h))
 
     def derivative(self, state: ArrayLike, rotor_speeds: ArrayLike) -> np.ndarray:
         """d(state)/dt of the full model (12,) for rotor speeds (4,) [rad/s]."""

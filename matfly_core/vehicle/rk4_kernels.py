@@ -1,57 +1,31 @@
-"""The drone's RK4 step of the full model, compiled (numba), with the plain-float arithmetic.
+"""The drone's RK4 step (:mod:`.rk4_step`) compiled by numba: the same source, run compiled.
 
-:meth:`matfly_core.vehicle.drone.Quadrotor._rk4_full` is the loop's hot path: a thousand steps
-a flight-second, each four evaluations of the rotational model. :func:`rk4_full` is the same
-code, expression for expression (Python's order of operations, no fast-math, no fused
-multiply-add; ``math.sin`` and ``math.cos`` are the C library's, as in CPython), so it returns
-the same bits (``tests/test_drone.py`` compares both on random states and inputs). It takes
-and returns plain floats: the call costs about a microsecond, the Python step about twelve.
+:func:`rk4_full` is :func:`.rk4_step.rk4_full` compiled, with its call to ``stage`` bound to
+the compiled :func:`stage`. Numba follows Python's order of operations (no fast-math, no fused
+multiply-add) and ``math.sin`` and ``math.cos`` are the C library's, as in CPython, so it
+returns the same bits (``tests/test_drone.py`` compares both on random states and inputs). It
+takes and returns plain floats: a call costs about 2 microseconds, the Python step about 8.5.
 """
 from __future__ import annotations
 
-import math
+import types
 
 from numba import njit
 
-__all__ = ["rk4_full", "warm_up"]
+from . import rk4_step
+
+__all__ = ["stage", "rk4_full", "warm_up"]
 
 
-@njit(cache=True, nogil=True)
-def _f(phi, th, psi, p, q, r, a, g, kx, ky, kz, jx, jy, bx, by, bz):  # pragma: no cover - compiled
-    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(th), math.sin(th), math.cos(psi), math.sin(psi)
-    k = sf * q + cf * r
-    cst = cf * st
-    return (a * (cst * cp + sf * sp), a * (cst * sp - sf * cp), a * cf * ct - g,
-            p + k * st / ct, cf * q - sf * r, k / ct,
-            kx * q * r + jx * q + bx, ky * p * r - jy * p + by, kz * p * q + bz)
+def _compiled(fn, **names):
+    """``fn`` compiled (cached beside :mod:`.rk4_step`), the global ``names`` it calls bound to
+    the compiled ones."""
+    scope = dict(fn.__globals__, **names)
+    return njit(cache=True, nogil=True)(types.FunctionType(fn.__code__, scope, fn.__name__))
 
 
-@njit(cache=True, nogil=True)
-def rk4_full(x, y, z, vx, vy, vz, e1, e2, e3, w1, w2, w3, a, g, kx, ky, kz, jx, jy, bx, by, bz,
-             h):  # pragma: no cover - compiled
-    """One RK4 step of ``h`` s from the state (position, velocity, ZYX angles, body rates) with
-    the stage constants of ``Quadrotor._constants``; the new state as a 12-tuple."""
-    h2 = 0.5 * h
-    A = _f(e1, e2, e3, w1, w2, w3, a, g, kx, ky, kz, jx, jy, bx, by, bz)
-    B = _f(e1 + h2 * A[3], e2 + h2 * A[4], e3 + h2 * A[5],
-           w1 + h2 * A[6], w2 + h2 * A[7], w3 + h2 * A[8], a, g, kx, ky, kz, jx, jy, bx, by, bz)
-    C = _f(e1 + h2 * B[3], e2 + h2 * B[4], e3 + h2 * B[5],
-           w1 + h2 * B[6], w2 + h2 * B[7], w3 + h2 * B[8], a, g, kx, ky, kz, jx, jy, bx, by, bz)
-    D = _f(e1 + h * C[3], e2 + h * C[4], e3 + h * C[5],
-           w1 + h * C[6], w2 + h * C[7], w3 + h * C[8], a, g, kx, ky, kz, jx, jy, bx, by, bz)
-    h6, hh6 = h / 6.0, h * h / 6.0
-    return (x + h * vx + hh6 * (A[0] + B[0] + C[0]),
-            y + h * vy + hh6 * (A[1] + B[1] + C[1]),
-            z + h * vz + hh6 * (A[2] + B[2] + C[2]),
-            vx + h6 * (A[0] + 2.0 * (B[0] + C[0]) + D[0]),
-            vy + h6 * (A[1] + 2.0 * (B[1] + C[1]) + D[1]),
-            vz + h6 * (A[2] + 2.0 * (B[2] + C[2]) + D[2]),
-            e1 + h6 * (A[3] + 2.0 * (B[3] + C[3]) + D[3]),
-            e2 + h6 * (A[4] + 2.0 * (B[4] + C[4]) + D[4]),
-            e3 + h6 * (A[5] + 2.0 * (B[5] + C[5]) + D[5]),
-            w1 + h6 * (A[6] + 2.0 * (B[6] + C[6]) + D[6]),
-            w2 + h6 * (A[7] + 2.0 * (B[7] + C[7]) + D[7]),
-            w3 + h6 * (A[8] + 2.0 * (B[8] + C[8]) + D[8]))
+stage = _compiled(rk4_step.stage)
+rk4_full = _compiled(rk4_step.rk4_full, stage=stage)
 
 
 def warm_up() -> None:
