@@ -159,3 +159,21 @@ def test_the_flights_world_needs_no_trimesh():
     assert not any(m.split(".")[0] == "trimesh" for m in flight)
     assert flight <= loops_alone, sorted(flight - loops_alone)
     assert not any(m.startswith(("scipy.spatial", "scipy.optimize")) for m in flight)
+
+
+def test_the_default_detectors_first_box_needs_no_scipy_ndimage():
+    """The default detector's first box on a flight's frame (the cascade, then GrabCut) imports
+    no scipy.ndimage: the auto-labeller's segmentation needs it, and once loaded with the
+    refinement it cost the flight's first frame 0.7 s."""
+    first = _heavy_modules("from matfly_core.scenario.scenarios import get_scenario\n"
+                           "from matfly_core.rendering.camera import Camera\n"
+                           "from matfly_core.rendering.render import Renderer\n"
+                           "from matfly_core.detect.default import default_detector\n"
+                           "import numpy as np\n"
+                           "sc = get_scenario('object_tracking')\n"
+                           "frame = Renderer(kernels='numpy').render(sc.world_at(0.0), Camera(width=400, height=300))\n"
+                           "det = default_detector()\n"
+                           "det.detect(frame.rgb)\n"
+                           "from matfly_core.detect.refine import refine_box\n"
+                           "refine_box(frame.rgb, (150, 100, 60, 40))\n")
+    assert not any(m.startswith("scipy.ndimage") for m in first), sorted(first)

@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..common.boxes import iou
 from .detector import Box, fuse_boxes, to_gray
 
 __all__ = ["RefineParams", "refine_box", "refine_detections", "RefinedDetector", "grabcut_box", "REFINE_METHODS"]
@@ -141,8 +142,6 @@ def grabcut_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams
 def refine_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams()) -> tuple[Box, bool]:
     """(box, refined?): the car's own box inside the crop around ``box`` (x, y, w, h px),
     or ``box`` itself when the segmenter finds nothing that overlaps it."""
-    from ..training.labelling import label_image
-    from .evaluate import iou
     H, W = np.asarray(image).shape[:2]
     x, y, w, h = (int(v) for v in box)
     if w <= 0 or h <= 0:
@@ -156,6 +155,7 @@ def refine_box(image: np.ndarray, box: Box, params: RefineParams = RefineParams(
         if b is None or b[2] <= 0 or b[3] <= 0:
             return (x, y, w, h), False
     else:
+        from ..training.labelling import label_image       # scipy.ndimage: 0.8 s to import
         r = label_image(to_gray(image)[y0:y1, x0:x1], params.label_params())
         if r.box is None:
             return (x, y, w, h), False
