@@ -142,7 +142,10 @@ class SelectorVision:
         if last is None or self.selector.state != "track":
             return
         K = np.asarray(cam.K, float)
-        tracker.camera_moved(K @ (R.T @ last) @ np.linalg.inv(K))
+        cached = getattr(self, "_K_inverse", None)
+        if cached is None or not np.array_equal(cached[0], K):
+            cached = self._K_inverse = (K.copy(), np.linalg.inv(K))   # the camera's K stays for a flight
+        tracker.camera_moved(K @ (R.T @ last) @ cached[1])
 
     def observe(self, frame: Any, target_id: int) -> Observation:
         t_det0 = self.timed.elapsed
