@@ -51,7 +51,7 @@ CROP_CAR_WIDTH_PX = 96
 CROP_FILLS = ("blur", "flat", "reflect")
 BACKGROUND_MODELS = ("mog2", "knn")
 TRACKER_NAMES = ("camshift", "camshift_hsv", "csrt", "kcf", "mil", "mosse", "medianflow", "detection",
-                 "detection_k3", "window")
+                 "detection_k3", "window", "window_k2")
 #: ``trackers.DEFAULT_TRACKER``, ``trackers.PAPER_TRACKER``
 DEFAULT_TRACKER = "window"
 PAPER_TRACKER = "camshift"

@@ -137,6 +137,10 @@ def _specs() -> dict[str, TrackerSpec]:
                                 "frame, a colour gate against the other cars, the size from its refined box every 3rd, "
                                 "the range from the box's bottom edge on the ground", _in_window(1, 10),
                                 SelectorCriteria(min_mass_fraction=0.0), range_cue="ground")
+    out["window_k2"] = TrackerSpec("window_k2", "the window's tracking by detection on every 2nd frame (the "
+                                   "filter's prediction, moved with the camera's turn, between; the size from "
+                                   "every 3rd detection's refined box)", _in_window(2, 5),
+                                   SelectorCriteria(min_mass_fraction=0.0), range_cue="ground")
     return out
 
 
