@@ -53,7 +53,7 @@ BACKGROUND_MODELS = ("mog2", "knn")
 TRACKER_NAMES = ("camshift", "camshift_hsv", "csrt", "kcf", "mil", "mosse", "medianflow", "detection",
                  "detection_k3", "window", "window_k2")
 #: ``trackers.DEFAULT_TRACKER``, ``trackers.PAPER_TRACKER``
-DEFAULT_TRACKER = "window"
+DEFAULT_TRACKER = "window_k2"
 PAPER_TRACKER = "camshift"
 #: ``recordings.FORMATS`` (and the file each one writes: ``recordings.FILE_NAMES``)
 RECORD_FORMATS = ("rerun", "rosbag")

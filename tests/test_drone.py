@@ -257,8 +257,9 @@ def test_a_flight_with_the_compiled_step_equals_one_with_the_plain_step(monkeypa
     from matfly_core.loop.sim import FlightConfig, default_blocks, fly
     from matfly_core.vehicle import drone as drone_module
     cfg = FlightConfig(vision="ground_truth", duration=2.0, width=64, height=48)
-    drone_module._COMPILED_STEP.get(wait=True)
-    compiled = fly(cfg, default_blocks(cfg))
+    blocks = default_blocks(cfg)
+    assert blocks.vehicle.warm_up() is (drone_module._COMPILED_STEP.get() is not None)
+    compiled = fly(cfg, blocks)
     monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
     plain = fly(cfg, default_blocks(cfg))
     np.testing.assert_array_equal(compiled.log.drone_state, plain.log.drone_state)

@@ -16,8 +16,8 @@ files (video, replay and plot are written after the flight and timed apart by
 - the same flight with the default tracker (:data:`matfly_core.vision.trackers.DEFAULT_TRACKER`)
   when it is not CAMShift, with MedianFlow (the tracker that completed every noisy
   flight of the first choice study, README "Choosing the flight's tracker") and with
-  tracking by detection in a window (``window``, the one that holds the noisy colourless
-  cars, README "Tracking by detection in a window"): wall time paired
+  tracking by detection in a window on every frame (``window``, the default ``window_k2``
+  scans every 2nd; README "Tracking by detection in a window"): wall time paired
   against the CAMShift flight of the same run (peer), target at least 8x faster than real
   time (33 s / 8 = 4.1 s: the CAMShift flight's 8.2x on the idle machine, which a tracker
   that replaces it must keep);
@@ -69,6 +69,7 @@ def _flight(vision: str, duration: float, tracker: str = "camshift") -> tuple[di
     t0 = time.perf_counter()
     blocks = default_blocks(cfg)
     blocks.renderer.warm_up()                 # the rasteriser's compiled loops, loaded once a process
+    getattr(blocks.vehicle, "warm_up", lambda: None)()    # and the drone's compiled RK4 step
     setup = time.perf_counter() - t0
     c0, w0 = time.process_time(), time.perf_counter()
     res = fly(cfg, blocks)
@@ -131,6 +132,8 @@ def outputs_rows(vision: str, duration: float, pairs: int = 2) -> list[Row]:
     flight written with every output, and with the recordings only, flown in turns."""
     cfg = FlightConfig(vision=vision, duration=duration, width=400, height=300)
     blocks = default_blocks(cfg)                     # the scenario and detector cached for all
+    blocks.renderer.warm_up()
+    getattr(blocks.vehicle, "warm_up", lambda: None)()
     none, every, recs = [], [], []
     cpu_none, cpu_every, cpu_recs = [], [], []    # CPU time of this process and its children [s]
     cpu: dict = {}

@@ -1,6 +1,6 @@
 """``python -m matfly_core fly``: fly a scenario with the closed loop and write the flight's folder.
 
-    python -m matfly_core fly --scenario two_cars --out runs/two_cars      # the cascade + the window tracker (default)
+    python -m matfly_core fly --scenario two_cars --out runs/two_cars      # the cascade + the window tracker (default: window_k2)
     python -m matfly_core fly --vision ground_truth --out runs/gt         # the renderer's true boxes
     python -m matfly_core fly --car-color 240,240,240 --effects noise=6,blur=1 --out runs/white_noisy
     python -m matfly_core fly --car-model my_car.glb --out runs/mine      # any car, scaled to the sedan's length

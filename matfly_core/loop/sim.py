@@ -75,7 +75,7 @@ def default_reference_gains(vision: str, tracker: Optional[str] = None) -> Refer
     :data:`matfly_core.vision.trackers.DEFAULT_TRACKER`): the same loops, the range read from
     the box height with ground-truth boxes and with the trackers whose box is as tight as the
     detector's, from the box area with CAMShift windows, from the box's bottom edge on the
-    road with ``window`` (the tracker's ``range_cue``, :class:`matfly_core.vision.trackers.TrackerSpec`).
+    road with ``window`` and ``window_k2`` (the tracker's ``range_cue``, :class:`matfly_core.vision.trackers.TrackerSpec`).
 
     The tight box's height barely changes when the car is seen obliquely (its width takes
     the car's side in); a CAMShift window's height is the vertical spread of the body's

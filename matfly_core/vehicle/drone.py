@@ -366,6 +366,12 @@ class Quadrotor:
         step = rk4_step.rk4_full if compiled is None else compiled.rk4_full
         return list(step(*s, *pre[1], h))
 
+    def warm_up(self) -> bool:
+        """Load the compiled RK4 step now (a program that times its flights calls this first:
+        until it is loaded the steps run the plain-float step, the same bits about 4x slower);
+        True when it is in use (False: no numba)."""
+        return _COMPILED_STEP.get(wait=True) is not None
+
     def derivative(self, state: ArrayLike, rotor_speeds: ArrayLike) -> np.ndarray:
         """d(state)/dt of the full model (12,) for rotor speeds (4,) [rad/s]."""
         s = check_state(state).tolist()
@@ -526,6 +532,10 @@ class DragQuadrotor:
     def reset(self) -> None:
         """Reset the wrapped quad-rotor (its motors)."""
         self.quad.reset()
+
+    def warm_up(self) -> bool:
+        """:meth:`Quadrotor.warm_up` of the wrapped quad-rotor."""
+        return self.quad.warm_up()
 
     def step(self, state: ArrayLike, rotor_speeds: ArrayLike, dt: float) -> np.ndarray | list[float]:
         """State after ``dt`` [s]: one :meth:`Quadrotor.step`, then the drag on the velocity
