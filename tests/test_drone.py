@@ -253,6 +253,26 @@ def test_the_compiled_rk4_step_gives_the_plain_float_steps_bits(monkeypatch):
         assert list(kernels.rk4_full(*s, *q._constants(inputs), h)) == plain
 
 
+def test_the_rk4_step_built_ahead_of_time_gives_the_plain_float_steps_bits(monkeypatch):
+    """The same comparison for the module built ahead of time from the same source
+    (:mod:`matfly_core.common.ahead_of_time`; skipped where it is not built)."""
+    from matfly_core.common import ahead_of_time
+    import matfly_core.vehicle.drone as drone_module
+    built = ahead_of_time.load()
+    if built is None:
+        pytest.skip("the loops are not built ahead of time here")
+    monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
+    q = Quadrotor()
+    rng = np.random.default_rng(4)
+    for _ in range(3000):
+        s = rng.normal(0.0, 3.0, 12)
+        s[6:9] = rng.uniform(-1.3, 1.3, 3)
+        s = s.tolist()
+        inputs = (float(rng.uniform(0, 40)), *rng.normal(0.0, 1.0, 3).tolist(), float(rng.normal(0, 200)))
+        h = float(rng.choice([1e-4, 1e-3, 1e-2]))
+        assert list(built.rk4_full(*s, *q._constants(inputs), h)) == q._rk4_full(s, inputs, h)
+
+
 def test_a_flight_with_the_compiled_step_equals_one_with_the_plain_step(monkeypatch):
     from matfly_core.loop.sim import FlightConfig, default_blocks, fly
     from matfly_core.vehicle import drone as drone_module

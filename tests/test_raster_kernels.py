@@ -2,7 +2,9 @@
 
 The reference is the renderer's numpy path (``Renderer(kernels="numpy")``, checked in
 ``test_render.py`` against brute-force coverage, exact plane depths and projected vertices)
-and ``np.minimum.at``: every frame must be equal to the bit.
+and ``np.minimum.at``: every frame must be equal to the bit. Both compiled forms are checked:
+numba's JIT (:mod:`matfly_core.rendering.raster_kernels`) and the module built ahead of time
+from the same functions (:mod:`matfly_core.common.ahead_of_time`, where it is built).
 """
 from __future__ import annotations
 
@@ -16,6 +18,30 @@ from matfly_core.rendering.render import Renderer
 from matfly_core.scenario.scene import default_world
 
 raster_kernels = pytest.importorskip("matfly_core.rendering.raster_kernels")
+
+
+class _Loaded:
+    """Stands in for the renderer's loader: always the given module."""
+
+    def __init__(self, module) -> None:
+        self.module = module
+
+    def get(self, wait: bool = False, required: bool = False):
+        return self.module
+
+
+@pytest.fixture(params=["jit", "ahead_of_time"])
+def loops(request, monkeypatch):
+    """The renderer's compiled loops, either form: numba's JIT module or the ahead-of-time one
+    (skipped where it is not built: ``python -m matfly_core.common.ahead_of_time``)."""
+    from matfly_core.common import ahead_of_time
+    from matfly_core.rendering import render as render_module
+    module = raster_kernels if request.param == "jit" else ahead_of_time.load()
+    if module is None:
+        pytest.skip("the loops are not built ahead of time here")
+    raster_kernels.warm_up()
+    monkeypatch.setattr(render_module, "_COMPILED", _Loaded(module))
+    return module
 
 
 def assert_same_frame(a, b) -> None:
@@ -34,7 +60,7 @@ def random_cameras(rng: np.random.Generator, n: int, width: int, height: int):
 
 
 @pytest.mark.parametrize("size", [(160, 120), (400, 300), (97, 61)])
-def test_compiled_frames_equal_the_numpy_path_to_the_bit(size):
+def test_compiled_frames_equal_the_numpy_path_to_the_bit(size, loops):
     world = default_world(seed=3)
     numpy_path, compiled = Renderer(kernels="numpy"), Renderer(kernels="compiled")
     for cam in random_cameras(np.random.default_rng(size[0]), 25, *size):
@@ -44,7 +70,7 @@ def test_compiled_frames_equal_the_numpy_path_to_the_bit(size):
             assert a.visible_fraction(int(oid)) == b.visible_fraction(int(oid))
 
 
-def test_compiled_frames_with_the_ground_look_and_effects_equal_the_numpy_path():
+def test_compiled_frames_with_the_ground_look_and_effects_equal_the_numpy_path(loops):
     from matfly_core.rendering.ground_look import GroundLook
     world = default_world(seed=1)
     world.ground_look = GroundLook(contact_shadow=0.6, asphalt_texture=0.1, grass_texture=0.15, texture_seed=1)
@@ -53,7 +79,7 @@ def test_compiled_frames_with_the_ground_look_and_effects_equal_the_numpy_path()
     assert_same_frame(Renderer(kernels="numpy").render(world, cam, fx), Renderer(kernels="compiled").render(world, cam, fx))
 
 
-def test_compiled_rasterise_gives_the_numpy_paths_keys_and_spans():
+def test_compiled_rasterise_gives_the_numpy_paths_keys_and_spans(loops):
     """The z-buffer keys, and the spans drawn (as a set: the loops draw them triangle by
     triangle), of :func:`render._rasterise` and :func:`raster_kernels.rasterise`, for the whole
     world and for a subset of its faces (hidden objects), on views that clip at the near plane."""
@@ -70,7 +96,7 @@ def test_compiled_rasterise_gives_the_numpy_paths_keys_and_spans():
             b = np.empty_like(a)
             b.fill(render_module._EMPTY)
             buf = np.empty((1 << 16, 4), np.int64)
-            n = raster_kernels.rasterise(b, posed.world_vertices, g.faces,
+            n = loops.rasterise(b, posed.world_vertices, g.faces,
                                          np.zeros(0, np.int64) if face_idx is None else face_idx.astype(np.int64),
                                          face_idx is None, g.face_closed, np.ascontiguousarray(cam.pose[:3, :3]),
                                          np.ascontiguousarray(cam.pose[:3, 3]), float(cam.focal_px), cam.width,
@@ -81,7 +107,7 @@ def test_compiled_rasterise_gives_the_numpy_paths_keys_and_spans():
             assert set(map(tuple, buf[:n].tolist())) == expect
 
 
-def test_a_span_buffer_too_small_is_grown_and_the_frame_drawn_again():
+def test_a_span_buffer_too_small_is_grown_and_the_frame_drawn_again(loops):
     world = default_world(seed=0)
     cam = CameraMount().place(Camera(400, 300), pose_from_xyz_euler(-15, 0, 4))
     compiled = Renderer(kernels="compiled")

@@ -8,6 +8,10 @@ module's tests check that), so a result never depends on when the switch came.
 
 Loading imports the module and calls its ``warm_up()``, so the first real call does not pay
 numba's first-call cost either.
+
+Where the loops were built ahead of time (:mod:`matfly_core.common.ahead_of_time`: an extension
+module of the same functions, which imports in milliseconds without numba), ``get()`` gives that
+module at once and no thread is started.
 """
 from __future__ import annotations
 
@@ -16,15 +20,19 @@ import os
 import sys
 import threading
 from types import ModuleType
+from typing import Callable, Optional
 
 __all__ = ["BackgroundModule"]
 
 
 class BackgroundModule:
-    """``get()``: the module ``name`` once loaded, None before (or when it cannot be loaded)."""
+    """``get()``: the module ``name`` once loaded, None before (or when it cannot be loaded).
+    ``ahead_of_time``: gives the same functions built ahead of time, or None (tried once, in
+    the caller's thread, before any loading starts)."""
 
-    def __init__(self, name: str) -> None:
+    def __init__(self, name: str, ahead_of_time: Optional[Callable[[], Optional[ModuleType]]] = None) -> None:
         self.name = name
+        self.ahead_of_time = ahead_of_time
         self._restart()
         if hasattr(os, "register_at_fork"):   # a forked child has no loading thread: it starts its own
             os.register_at_fork(after_in_child=self._after_fork)
@@ -60,7 +68,13 @@ class BackgroundModule:
         loaded. ``wait``: block until loaded; ``required``: raise ImportError when it could not be."""
         if not self._done.is_set():
             with self._lock:
-                if self._thread is None:
+                if self._thread is None and self.ahead_of_time is not None and not self._done.is_set():
+                    built = self.ahead_of_time()
+                    if built is not None:
+                        self._module = built
+                        self._done.set()
+                        return built
+                if self._thread is None and not self._done.is_set():
                     self._thread = threading.Thread(target=self._load, name=f"load {self.name}", daemon=True)
                     self._thread.start()
             if not wait:

@@ -76,6 +76,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from ..common import ahead_of_time
 from ..common.compiled import BackgroundModule
 from .camera import Camera
 from .effects import Effects
@@ -734,7 +735,7 @@ class Renderer:
 
 #: the rasteriser's compiled loops, loaded in the background on the first frame (about a second:
 #: numba's import and its cache; meanwhile numpy draws the same bits)
-_COMPILED = BackgroundModule(f"{__package__}.raster_kernels")
+_COMPILED = BackgroundModule(f"{__package__}.raster_kernels", ahead_of_time=ahead_of_time.load)
 
 
 def _colour_words(rgb_table: np.ndarray) -> np.ndarray:

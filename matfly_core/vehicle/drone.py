@@ -47,6 +47,7 @@ from typing import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..common import ahead_of_time
 from ..common.compiled import BackgroundModule
 from ..common.frames import euler_zyx_pose, euler_zyx_to_matrix
 from . import rk4_step
@@ -55,7 +56,7 @@ __all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAM
            "body_pose"]
 
 #: the compiled RK4 step (:mod:`.rk4_kernels`), loaded in the background on the first step
-_COMPILED_STEP = BackgroundModule(f"{__package__}.rk4_kernels")
+_COMPILED_STEP = BackgroundModule(f"{__package__}.rk4_kernels", ahead_of_time=ahead_of_time.load)
 
 #: names of the 12 state entries, in order
 STATE_NAMES = ("x", "y", "z", "vx", "vy", "vz", "phi", "theta", "psi", "p", "q", "r")
