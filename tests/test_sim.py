@@ -56,6 +56,38 @@ def test_flight_folder_format(short_flight):
     assert (out / "trajectory.png").read_bytes()[:4] == b"\x89PNG"
 
 
+def test_the_onboard_video_holds_every_frame_as_drawn(tmp_path):
+    """``onboard.mp4``, decoded by imageio's ffmpeg: a frame a vision frame, each within the
+    codec's loss of the frame drawn (the overlay of the rendered image: the reference is
+    ``draw_overlay`` of the renderer's own frame), for an even and an odd frame size (the odd
+    one scaled to even for the encoder's YUV 4:2:0)."""
+    import cv2
+    import imageio.v2 as imageio
+    from matfly_core.loop.flight_outputs import draw_overlay
+    from matfly_core.loop.recordings import RecordingSink
+    from matfly_core.loop.sim import default_blocks
+    for w, h in ((160, 120), (97, 61)):
+        cfg = FlightConfig(duration=1.0, width=w, height=h)
+        blocks = default_blocks(cfg)
+        drawn = []
+        folder = tmp_path / f"v{w}"
+        folder.mkdir()
+        with RecordingSink.open(cfg, blocks, folder) as sink:
+            def keep(record):
+                drawn.append(draw_overlay(record.frame.rgb, record.observation, record.truth, record.t))
+                sink(record)
+            fly(cfg, blocks, sinks=[keep])
+        frames = [f for f in imageio.get_reader(folder / "onboard.mp4")]   # (its length is unknown: inf)
+        assert len(frames) == len(drawn) == 21
+        for got, want in zip(frames, drawn):
+            assert got.shape[:2] == (h + h % 2, w + w % 2)         # an odd size scaled to even
+            bound = 4.0                                            # the codec's loss, grey levels
+            if got.shape[:2] != (h, w):
+                got = cv2.resize(np.asarray(got), (w, h), interpolation=cv2.INTER_AREA)
+                bound = 8.0                                        # and two resamplings of a tiny frame
+            assert np.abs(np.asarray(got, int) - want).mean() < bound
+
+
 def test_ground_truth_flight_keeps_the_car_centred_at_the_standoff(short_flight):
     _, res = short_flight
     log = res.log
