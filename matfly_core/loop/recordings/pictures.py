@@ -103,12 +103,15 @@ def rerun_picture(rrd: str | Path, png: str | Path, width: int = 1400, height: i
                 page = context.new_page()
                 page.goto(url)
                 end = time.monotonic() + wait_s
-                while ready is not None and time.monotonic() < end and not ready(page.screenshot()):
+                # a screenshot waits for the viewer's frame: on a loaded machine (swiftshader's WebGL
+                # on the CPU) one took over Playwright's 30 s default, so each may take the whole wait
+                shot_ms = 1000.0 * max(30.0, wait_s)
+                while ready is not None and time.monotonic() < end and not ready(page.screenshot(timeout=shot_ms)):
                     time.sleep(2.0)
                 if ready is None:
                     time.sleep(wait_s)
                 tmp = png.with_name(f".{png.stem}.partial.png")
-                page.screenshot(path=str(tmp))
+                page.screenshot(path=str(tmp), timeout=shot_ms)
                 os.replace(tmp, png)
             finally:
                 context.close()

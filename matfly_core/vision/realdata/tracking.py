@@ -41,7 +41,7 @@ def tracker_by_name(name: str) -> Any:
     from ..trackers import make_tracker, tracker_spec
     tracker_spec(name)                                  # a bad name fails before any detector loads
     detector = None
-    if name.startswith("detection") or name == "window":
+    if name.startswith(("detection", "window")):
         from ...detect.default import default_detector
         detector = default_detector()
     return make_tracker(name, detector)
