@@ -235,6 +235,16 @@ class _PlainOnly:
         return None
 
 
+def _random_steps(rng: np.random.Generator, n: int):
+    """``n`` random (state as 12 floats, mixer inputs, step size [s]): tilted up to 1.3 rad,
+    thrust 0-40 N, torques and the rotors' net speed from normal draws."""
+    for _ in range(n):
+        s = rng.normal(0.0, 3.0, 12)
+        s[6:9] = rng.uniform(-1.3, 1.3, 3)
+        inputs = (float(rng.uniform(0, 40)), *rng.normal(0.0, 1.0, 3).tolist(), float(rng.normal(0, 200)))
+        yield s.tolist(), inputs, float(rng.choice([1e-4, 1e-3, 1e-2]))
+
+
 def test_the_compiled_rk4_step_gives_the_plain_float_steps_bits(monkeypatch):
     """The reference is the plain-float ``_rk4_full`` itself: on random states, commands and
     step sizes the compiled copy (``rk4_kernels.rk4_full``) must return the same floats."""
@@ -242,13 +252,7 @@ def test_the_compiled_rk4_step_gives_the_plain_float_steps_bits(monkeypatch):
     import matfly_core.vehicle.drone as drone_module
     monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
     q = Quadrotor()
-    rng = np.random.default_rng(3)
-    for _ in range(3000):
-        s = rng.normal(0.0, 3.0, 12)
-        s[6:9] = rng.uniform(-1.3, 1.3, 3)
-        s = s.tolist()
-        inputs = (float(rng.uniform(0, 40)), *rng.normal(0.0, 1.0, 3).tolist(), float(rng.normal(0, 200)))
-        h = float(rng.choice([1e-4, 1e-3, 1e-2]))
+    for s, inputs, h in _random_steps(np.random.default_rng(3), 3000):
         plain = q._rk4_full(s, inputs, h)
         assert list(kernels.rk4_full(*s, *q._constants(inputs), h)) == plain
 
@@ -263,13 +267,7 @@ def test_the_rk4_step_built_ahead_of_time_gives_the_plain_float_steps_bits(monke
         pytest.skip("the loops are not built ahead of time here")
     monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
     q = Quadrotor()
-    rng = np.random.default_rng(4)
-    for _ in range(3000):
-        s = rng.normal(0.0, 3.0, 12)
-        s[6:9] = rng.uniform(-1.3, 1.3, 3)
-        s = s.tolist()
-        inputs = (float(rng.uniform(0, 40)), *rng.normal(0.0, 1.0, 3).tolist(), float(rng.normal(0, 200)))
-        h = float(rng.choice([1e-4, 1e-3, 1e-2]))
+    for s, inputs, h in _random_steps(np.random.default_rng(4), 3000):
         assert list(built.rk4_full(*s, *q._constants(inputs), h)) == q._rk4_full(s, inputs, h)
 
 
