@@ -5,7 +5,8 @@ on *all* triangles (or all fragments) at once, so that Python runs a fixed numbe
 operations per frame, whatever the scene. The same steps also run as compiled loops, a
 triangle or a pixel at a time (:mod:`.raster_kernels`, numba, about five times faster at
 400 x 300), with the same arithmetic, so both give the same bits; a :class:`Renderer` uses
-them once they are loaded (``Renderer(kernels=...)``).
+them once they are loaded (``Renderer(kernels=...)``; built ahead of time by ``make setup``,
+:mod:`matfly_core.common.ahead_of_time`, they are there from the first frame).
 
 The pipeline, for one frame
 ---------------------------
@@ -515,7 +516,8 @@ class Renderer:
         """kernels: how the fragments and pixels are computed: ``"compiled"`` (the loops of
         :mod:`.raster_kernels`, numba; the first frame waits for them), ``"numpy"``
         (whole-array passes: the reference) or ``"auto"`` (numpy until the compiled loops are
-        loaded in the background, then those; numpy alone when numba cannot be imported).
+        loaded in the background, then those; at once where they were built ahead of time,
+        :mod:`matfly_core.common.ahead_of_time`; numpy alone when numba cannot be imported).
         Every way gives the same images, to the bit, so a flight does not depend on when
         the switch came."""
         if kernels not in _KERNEL_CHOICES:
