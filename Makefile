@@ -37,7 +37,7 @@ endif
 	$(PY) -m compileall -q matfly_core
 	$(PY) -m matfly_core.rendering.raster_kernels
 	$(PY) -m matfly_core.vehicle.rk4_kernels
-	$(PY) -m matfly_core.common.ahead_of_time
+	-$(PY) -m matfly_core.common.ahead_of_time
 	touch $@
 
 # the library's bytecode, as pip writes it for an installed package (an editable install has
@@ -45,12 +45,13 @@ endif
 # 0.25 s of the command line's start here); only changed modules are compiled again; and the
 # compiled loops (the rasteriser's, the drone's RK4 step) in numba's cache (a few seconds once, then loaded)
 # and built ahead of time into one extension module that loads without numba (about 10 s, again only
-# when their sources change: matfly_core.common.ahead_of_time)
+# when their sources change: matfly_core.common.ahead_of_time; it needs a C compiler, and without one
+# the flights load the loops with numba's JIT, so a failed build does not stop the set-up)
 bytecode: $(STAMP)
 	$(PY) -m compileall -q matfly_core
 	$(PY) -m matfly_core.rendering.raster_kernels
 	$(PY) -m matfly_core.vehicle.rk4_kernels
-	$(PY) -m matfly_core.common.ahead_of_time
+	-$(PY) -m matfly_core.common.ahead_of_time
 
 demo: bytecode
 	$(PY) -m matfly_core demo --out runs/demo

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from loops_tools import built_loops
 from matfly_core.common import ahead_of_time
 from matfly_core.common.compiled import BackgroundModule
 
@@ -51,9 +52,7 @@ def test_no_module_for_these_sources_means_none(tmp_path, monkeypatch):
 
 
 def test_a_built_module_is_given_at_once_without_a_thread():
-    built = ahead_of_time.load()
-    if built is None:
-        pytest.skip("the loops are not built ahead of time here")
+    built = built_loops()
     loader = BackgroundModule("matfly_core.rendering.raster_kernels", ahead_of_time=ahead_of_time.load)
     assert loader.get() is built and loader._thread is None
     assert built.__name__ == f"matfly_core.{ahead_of_time.module_name()}"
@@ -62,8 +61,7 @@ def test_a_built_module_is_given_at_once_without_a_thread():
 def test_a_flight_with_the_built_module_imports_no_numba():
     """A fresh interpreter flies a short cascade flight: with the module built, numba is never
     imported (it cost the first flight-second about 1.1 s of CPU) and the loops are the built ones."""
-    if ahead_of_time.load() is None:
-        pytest.skip("the loops are not built ahead of time here")
+    built_loops()
     code = ("import json, sys\n"
             "from matfly_core.loop.sim import FlightConfig, default_blocks, fly\n"
             "from matfly_core.rendering import render\n"
@@ -87,3 +85,17 @@ def test_the_exports_are_the_callers_functions():
     for export, (module, fn, signature) in ahead_of_time.EXPORTS.items():
         target = getattr(importlib.import_module(module), fn)
         assert hasattr(target, "py_func") and export == fn and "(" in signature
+
+
+def test_a_failed_build_says_so_in_one_line_and_leaves_nothing(monkeypatch, capsys, tmp_path):
+    """Without a C compiler (here: a build that raises) the command prints one line naming the
+    error and that the JIT path stays, exits 1, and writes no module."""
+    def no_compiler(verbose: bool = False):
+        raise OSError("gcc: not found")
+    monkeypatch.setattr(ahead_of_time, "build", no_compiler)
+    monkeypatch.setattr(ahead_of_time, "load", lambda: None)
+    before = sorted(p.name for p in (ROOT / "matfly_core").glob("_loops_*"))
+    assert ahead_of_time.main([]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "OSError: gcc: not found" in err[0] and "numba's JIT" in err[0]
+    assert sorted(p.name for p in (ROOT / "matfly_core").glob("_loops_*")) == before

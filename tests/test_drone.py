@@ -260,11 +260,9 @@ def test_the_compiled_rk4_step_gives_the_plain_float_steps_bits(monkeypatch):
 def test_the_rk4_step_built_ahead_of_time_gives_the_plain_float_steps_bits(monkeypatch):
     """The same comparison for the module built ahead of time from the same source
     (:mod:`matfly_core.common.ahead_of_time`; skipped where it is not built)."""
-    from matfly_core.common import ahead_of_time
+    from loops_tools import built_loops
     import matfly_core.vehicle.drone as drone_module
-    built = ahead_of_time.load()
-    if built is None:
-        pytest.skip("the loops are not built ahead of time here")
+    built = built_loops()
     monkeypatch.setattr(drone_module, "_COMPILED_STEP", _PlainOnly())
     q = Quadrotor()
     for s, inputs, h in _random_steps(np.random.default_rng(4), 3000):

@@ -34,11 +34,9 @@ class _Loaded:
 def loops(request, monkeypatch):
     """The renderer's compiled loops, either form: numba's JIT module or the ahead-of-time one
     (skipped where it is not built: ``python -m matfly_core.common.ahead_of_time``)."""
-    from matfly_core.common import ahead_of_time
+    from loops_tools import built_loops
     from matfly_core.rendering import render as render_module
-    module = raster_kernels if request.param == "jit" else ahead_of_time.load()
-    if module is None:
-        pytest.skip("the loops are not built ahead of time here")
+    module = raster_kernels if request.param == "jit" else built_loops()
     raster_kernels.warm_up()
     monkeypatch.setattr(render_module, "_COMPILED", _Loaded(module))
     return module

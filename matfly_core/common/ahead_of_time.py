@@ -9,7 +9,7 @@ the same flight in a warm process takes 3.5 s.
 
 ``python -m matfly_core.common.ahead_of_time`` (``make setup`` runs it) compiles the very same
 Python functions with numba's ahead-of-time compiler (``numba.pycc``, which uses the C compiler
-for its helpers) into ``matfly_core/_loops_<digest>.<ext>``: an extension module that imports in
+for its helpers; without one the build says so in one line and the JIT path stays) into ``matfly_core/_loops_<digest>.<ext>``: an extension module that imports in
 milliseconds and needs only numpy. ``<digest>`` is the SHA-256 of the sources it was built from
 (:data:`SOURCES`), so a module built from other sources is never loaded (:func:`load` looks for
 the current digest's name; a checkout without the module, or with an old one, uses numba's JIT
@@ -115,7 +115,12 @@ def main(argv: list[str] | None = None) -> int:
     if not args.force and load() is not None:
         print(f"up to date: matfly_core/{module_name()}")
         return 0
-    print(f"built {build()}")
+    try:
+        print(f"built {build()}")
+    except Exception as exc:                 # no C compiler, no numba.pycc: the JIT path still works
+        print(f"error: the loops could not be built ahead of time ({type(exc).__name__}: "
+              f"{' '.join(str(exc).split())}); the flights load them with numba's JIT instead", file=sys.stderr)
+        return 1
     return 0
 
 
