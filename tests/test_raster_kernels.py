@@ -37,7 +37,8 @@ def loops(request, monkeypatch):
     from loops_tools import built_loops
     from matfly_core.rendering import render as render_module
     module = raster_kernels if request.param == "jit" else built_loops()
-    raster_kernels.warm_up()
+    if module is raster_kernels:
+        raster_kernels.warm_up()
     monkeypatch.setattr(render_module, "_COMPILED", _Loaded(module))
     return module
 

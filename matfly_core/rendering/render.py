@@ -711,13 +711,12 @@ class Renderer:
             from .ground_look import textured_index
             index, textured = textured_index(index, rgb_table, g.face_object, world, look)
             if textured is not rgb_table:
-                words = _colour_words(textured)
-                rgb_table = textured
+                rgb_table, words = textured, None   # packed below, where the numpy path needs it
         if kernels is not None:
             rgb = np.empty((H, W, 3), dtype=np.uint8)
             kernels.lookup_rgb(np.ascontiguousarray(rgb_table), index, rgb)
         else:
-            rgb = _colour_pixels(words, index)
+            rgb = _colour_pixels(_colour_words(rgb_table) if words is None else words, index)
         if look is not None:                         # the cars' shadows on the ground (RGB only)
             from .ground_look import apply_ground_look
             rgb = apply_ground_look(rgb, depth, ids, camera, world, look)
@@ -735,8 +734,8 @@ class Renderer:
         return Frame(rgb, depth, ids, camera, solo_count)
 
 
-#: the rasteriser's compiled loops, loaded in the background on the first frame (about a second:
-#: numba's import and its cache; meanwhile numpy draws the same bits)
+#: the rasteriser's compiled loops: built ahead of time (given at once), else loaded in the background
+#: on the first frame (about a second: numba's import and its cache; meanwhile numpy draws the same bits)
 _COMPILED = BackgroundModule(f"{__package__}.raster_kernels", ahead_of_time=ahead_of_time.load)
 
 

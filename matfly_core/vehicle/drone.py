@@ -55,7 +55,8 @@ from . import rk4_step
 __all__ = ["QuadParams", "Quadrotor", "DragQuadrotor", "MixerOutput", "STATE_NAMES", "hover_state",
            "body_pose"]
 
-#: the compiled RK4 step (:mod:`.rk4_kernels`), loaded in the background on the first step
+#: the compiled RK4 step: built ahead of time (given at once), else :mod:`.rk4_kernels` loaded in the
+#: background on the first step
 _COMPILED_STEP = BackgroundModule(f"{__package__}.rk4_kernels", ahead_of_time=ahead_of_time.load)
 
 #: names of the 12 state entries, in order
@@ -357,8 +358,8 @@ class Quadrotor:
     def _rk4_full(self, s, inputs, h):
         """The RK4 step of the full model, unrolled (:func:`.rk4_step.rk4_full`: the hot loop;
         same result as ``_rk4(s, inputs, h, self._deriv)`` to rounding, checked by the tests).
-        Once :mod:`.rk4_kernels` is loaded (in the background, on the first step), the same
-        code runs compiled: the same bits, about 4x faster.
+        Once the compiled step is there (built ahead of time, or :mod:`.rk4_kernels` loaded in
+        the background on the first step), the same code runs compiled: the same bits, about 4x faster.
         """
         pre = self._stage_constants
         if pre[0] is not inputs:                  # the loop holds a command for several steps

@@ -24,7 +24,7 @@ PAPER_TRACKER = "camshift"
 #: "The targets, measured on worlds 0-9"): the window's tracking by detection on every 2nd frame. On
 #: worlds 10 and 11 it held the same 34 of 36 flights as ``window`` (which scans every frame); on
 #: worlds 0-9 156 of 160 (six paints and two car models, clean and through noise 6 / blur 1;
-#: ``window`` 157, the paper's CAMShift 105), and its flight is 1.3 times as fast as ``window``'s
+#: ``window`` 157, the paper's CAMShift 105), and its flight is 1.1-1.3 times as fast as ``window``'s
 DEFAULT_TRACKER = "window_k2"
 
 

@@ -96,7 +96,7 @@ class WindowDetectionTracker:
     window and its refinement, GrabCut, gives the size; another detector block is run on the
     whole frame and its boxes near the prediction taken as they are); every: detect on every
     ``every``-th frame (1: every frame, the tracker ``window``; 2: the flights' default
-    ``window_k2``, which holds the same flights at two thirds of the cost), predict on the others; margin: the window is the
+    ``window_k2``, which holds the same flights in about half the tracker's time a frame), predict on the others; margin: the window is the
     predicted box grown by this share of its size on each side (default 0.5); min_scale,
     max_scale: the detection heights scanned, as shares of the predicted one (0.7..1.8: the
     car's image grows fast when it brakes in front of the drone), in steps of
