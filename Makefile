@@ -13,7 +13,7 @@ endif
 # pytest workers for make test (2 cores here)
 JOBS ?= 2
 
-.PHONY: setup bytecode demo test book bench clean help student grade site
+.PHONY: setup train-setup bytecode demo test book bench clean help student grade site
 
 help:
 	@echo "make demo   - the main job, headless: the object-tracking run, results in runs/demo/"
@@ -23,6 +23,7 @@ help:
 	@echo "make student          - the student edition in dist/student/ (solutions, hidden tests, outputs removed)"
 	@echo "make grade NB=path    - run a notebook, print its exercises' scores, write <name>.grade.json beside it"
 	@echo "make site             - the executed book as a website in dist/site/ (index.html), offline"
+	@echo "make train-setup      - PyTorch beside it (environment-train.txt): to train the CNN family"
 
 setup: $(STAMP)
 
@@ -39,6 +40,11 @@ endif
 	$(PY) -m matfly_core.vehicle.rk4_kernels
 	-$(PY) -m matfly_core.common.ahead_of_time
 	touch $@
+
+# PyTorch and the ONNX exporter in the same environment, for training the convolutional family
+# (assets/build_cnn.py, train --recipe cnn); detection needs only OpenCV
+train-setup: $(STAMP) environment-train.txt
+	$(PY) -m pip install -r environment-train.txt
 
 # the library's bytecode, as pip writes it for an installed package (an editable install has
 # none, and with PYTHONDONTWRITEBYTECODE set Python would compile every module at each start:

@@ -170,11 +170,13 @@ def _detectors(sub: argparse._SubParsersAction) -> None:
                         "when train wrote it (its .report.json is there; --force overwrites any); never a folder, "
                         "nor inside the dataset")
     p.add_argument("--force", action="store_true", help="overwrite --out even when train did not write it")
-    p.add_argument("--recipe", default=None, choices=["default", "hog"],
+    p.add_argument("--recipe", default=None, choices=["default", "hog", "cnn"],
                    help="default: the default detector's cascade (matfly_core.detect.default.TRAINING: 28x24, "
                         "views within 60 deg of end-on, mirrored, 6 stages of 0.1); hog: the HOG family "
                         "(matfly_core.detect.hog_training.HOG_TRAINING: HOG 32x24 + a linear SVM, hard negatives, "
-                        "an OpenCV HOG file that score-real takes as hog:FILE); the other training options "
+                        "an OpenCV HOG file that score-real takes as hog:FILE); cnn: the convolutional family "
+                        "(matfly_core.detect.cnn_training.CNN_TRAINING, PyTorch from environment-train.txt: an ONNX "
+                        "network that score-real takes as cnn:FILE); the other training options "
                         "but --seed are then not used")
     p.add_argument("--real-negatives", default=None, metavar="DIR",
                    help="with --recipe hog: a folder of car-free photographs (PNG/JPEG/BMP/PGM) added as negatives, "

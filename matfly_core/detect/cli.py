@@ -117,6 +117,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
         atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
         print(f"[train] written {out} ({rep['seconds']:.1f} s)")
         return 0
+    if args.recipe == "cnn":
+        from ..common.io import atomic_write_text
+        from .cnn_training import require_torch, save_cnn_model, train_cnn_family
+        try:
+            require_torch()
+        except ImportError as exc:
+            raise ValueError(str(exc)) from None
+        net, rep = train_cnn_family(root, {"seed": args.seed})
+        rep["seconds"] = time.perf_counter() - t0
+        out = Path(args.out)
+        save_cnn_model(net, out)
+        atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))
+        print(f"[train] written {out} ({rep['seconds']:.1f} s)")
+        return 0
     if args.recipe == "default":
         from .default import train_default_cascade
         obj, rep = train_default_cascade(root, {"seed": args.seed})

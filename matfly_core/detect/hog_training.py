@@ -33,7 +33,8 @@ import numpy as np
 from .hog_pyramid import HOG_FOLLOWING, HogGeometry, PyramidParams, hog_for, pyramid_windows
 from .nms import iou_matrix, non_max_suppression
 
-__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "IMAGE_SUFFIXES"]
+__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "random_windows",
+           "IMAGE_SUFFIXES"]
 
 #: image files read as real negatives
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm")
@@ -60,9 +61,12 @@ def real_negative_images(folder: str | Path) -> list[tuple[str, np.ndarray]]:
     return [(p.name, read_image(p, "gray")) for p in files]
 
 
-def _random_windows(images, n: int, geometry: HogGeometry, min_width: int, rng) -> list[np.ndarray]:
+def random_windows(images, n: int, window: tuple[int, int], min_width: int, rng) -> list[np.ndarray]:
+    """``n`` windows of ``images`` (grey), each resized to ``window`` (W, H) px: an image
+    drawn at random, a size drawn log-uniformly from ``min_width`` px wide (the smallest car
+    a pyramid searches) to the whole image, a place drawn uniformly."""
     import cv2
-    W, H = geometry.window
+    W, H = window
     out = []
     s_min = min_width / W
     while len(out) < n:
@@ -142,9 +146,9 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
     log(f"[train] hog: {len(pos.samples)} positives, {len(negs)} car-free renders ({n_hold} held out for the "
         f"operating point), {len(real)} real negatives, window {geometry.window[0]}x{geometry.window[1]}")
     hog = hog_for(geometry)
-    neg = _random_windows(neg_imgs, int(t["random_neg"]), geometry, pyramid.min_width, rng)
+    neg = random_windows(neg_imgs, int(t["random_neg"]), geometry.window, pyramid.min_width, rng)
     if real:
-        neg += _random_windows([im for _, im in real], int(t["random_neg"]), geometry, pyramid.min_width, rng)
+        neg += random_windows([im for _, im in real], int(t["random_neg"]), geometry.window, pyramid.min_width, rng)
     # the positives' own frames (not their mirror images) scanned for boxes beside the car
     frames_beside = [int(i) for i in rng.permutation([i for i, p in enumerate(pos.paths) if "#" not in p])] \
         if t["hard_positive_frames"] else []

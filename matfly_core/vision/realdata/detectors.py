@@ -19,6 +19,12 @@
                        NMS, every box (``data/detectors/hog_following_400x300.yml``,
                        built by ``assets/build_hog.py``)
 ``hog:FILE``           the same on a HOG model you trained (``train --recipe hog``)
+``cnn``                the convolutional family (:mod:`matfly_core.detect.cnn_pyramid`): a
+                       small fully convolutional network trained on renders only, run by
+                       OpenCV's DNN module over an image pyramid, NMS, every box
+                       (``data/detectors/cnn_following_400x300.onnx``, built by
+                       ``assets/build_cnn.py``)
+``cnn:FILE``           the same on an ONNX model you trained (``train --recipe cnn``)
 ``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
                        sweep's plug-ins (:mod:`matfly_core.plugins`)
 =====================  ===============================================================
@@ -30,14 +36,16 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "HOG_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
+__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "HOG_DETECTOR_FILE", "CNN_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
 
 #: the cascade trained on the paper's clean set (package data)
 PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
 #: the HOG family's model trained on the randomised renders (package data)
 HOG_DETECTOR_FILE = "detectors/hog_following_400x300.yml"
+#: the convolutional family's network trained on the randomised renders (package data)
+CNN_DETECTOR_FILE = "detectors/cnn_following_400x300.onnx"
 #: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
-BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog")
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog", "cnn")
 
 
 class GroupedBoxes:
@@ -57,7 +65,7 @@ class GroupedBoxes:
 def detector_label(spec: str) -> str:
     """The name a detector is reported under: the spec, with a cascade file by its name."""
     spec = spec.strip()
-    for head in ("cascade:", "default:", "default-boxes:", "hog:"):
+    for head in ("cascade:", "default:", "default-boxes:", "hog:", "cnn:"):
         if spec.startswith(head):
             return head + Path(spec[len(head):]).name
     return spec
@@ -82,6 +90,13 @@ def detector_by_spec(spec: str) -> Any:
             hint = " (build it: python assets/build_hog.py)" if spec == "hog" else ""
             raise ValueError(f"HOG model file {str(path)!r} does not exist{hint}")
         return HogPyramidDetector(Path(path), name=detector_label(spec))
+    if spec == "cnn" or spec.startswith("cnn:"):
+        from ...detect.cnn_pyramid import CnnPyramidDetector
+        path = data_file(CNN_DETECTOR_FILE) if spec == "cnn" else Path(spec[len("cnn:"):])
+        if not Path(path).is_file():
+            hint = " (build it: python assets/build_cnn.py)" if spec == "cnn" else ""
+            raise ValueError(f"CNN model file {str(path)!r} does not exist{hint}")
+        return CnnPyramidDetector(Path(path), name=detector_label(spec))
     for head in ("default:", "default-boxes:"):
         if spec.startswith(head):
             d = default_detector(path=Path(spec[len(head):]))
@@ -101,5 +116,5 @@ def detector_by_spec(spec: str) -> Any:
         parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
         return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
     raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, default:FILE, "
-                     "default-boxes:FILE, cascade:FILE, hog:FILE, "
+                     "default-boxes:FILE, cascade:FILE, hog:FILE, cnn:FILE, "
                      "or a detector block of your own as module:Class[(key=value,...)]")
