@@ -16,7 +16,10 @@ two thirds of its time and under half its memory. Detection is timed beside Open
 frontal-face cascade on the same frames (a cascade of about the same use of ``cv2``);
 the whole default detector < 15 ms per 400 x 300 frame: it runs on a flight's first frame
 and on its re-detections, and such a frame, with its 3 ms render, then stays within 1.1 of
-the 16.7 ms a frame may take in a flight 3x faster than real time (bench fly).
+the 16.7 ms a frame may take in a flight 3x faster than real time (bench fly). The HOG and
+CNN families (``score-real --detector hog`` / ``cnn``, every box) are timed on the same frames,
+paired against the whole default detector, with the same 15 ms target: a detector that would
+replace it in a flight must keep its budget.
 """
 from __future__ import annotations
 
@@ -144,4 +147,13 @@ def run(quick: bool = False) -> list[Row]:
                               grays[:3], 1)
         rows.append(Row("train", size, "detection, numpy detector (readable)", np_ms, "ms",
                         peer="cv2 detectMultiScale", peer_value=ms, ratio=ms / np_ms))
+        # the other families (score-real --detector hog / cnn), every box, on the same frames
+        from ..vision.realdata.detectors import detector_by_spec
+        for spec, what in (("hog", "the HOG family (HOG + linear SVM, pyramid, NMS)"),
+                           ("cnn", "the CNN family (ONNX by cv2.dnn, pyramid, NMS)")):
+            fam_ms = _ms_per_frame(detector_by_spec(spec).detect, frames, max(1, reps // 3))
+            rows.append(Row("train", size, f"detection, {what}", fam_ms, "ms",
+                            peer="the whole default detector, same frames", peer_value=whole_ms,
+                            ratio=whole_ms / fam_ms, target="< 15 ms", ok=fam_ms < 15,
+                            extra={"frames": len(frames)}))
     return rows
