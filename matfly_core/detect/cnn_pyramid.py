@@ -28,9 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .detector import Box, to_gray
 from .hog_pyramid import PyramidParams
-from .nms import non_max_suppression
+from .pyramid_detector import PyramidDetector
 
 __all__ = ["CNN_WINDOW", "STRIDE", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
            "network_input", "contrast_normalised", "load_cnn", "onnx_weights", "cnn_windows",
@@ -206,7 +205,7 @@ def cnn_windows(net, gray: np.ndarray, params: PyramidParams, threshold: float |
     return np.concatenate(boxes), np.concatenate(scores)
 
 
-class CnnPyramidDetector:
+class CnnPyramidDetector(PyramidDetector):
     """The convolutional family over an image pyramid, NMS: the ``DetectorBlock`` interface
     (``detect(rgb) -> boxes``, ``detect_scored``, ``locate``, ``reset``). ``model``: an ONNX
     file path or a ``cv2.dnn.Net``."""
@@ -215,28 +214,6 @@ class CnnPyramidDetector:
         self.net = load_cnn(model) if isinstance(model, (str, Path)) else model
         self.params, self.name, self.shifts = params, name, int(shifts)
 
-    def detect_scored(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
-        """Boxes (x, y, w, h) px after NMS, strongest first, with their logits."""
-        gray = to_gray(image)
-        boxes, scores = cnn_windows(self.net, gray, self.params, shifts=self.shifts)
-        keep = non_max_suppression(boxes, scores, self.params.nms_iou)
-        Hi, Wi = gray.shape[:2]
-        out, sc = [], []
-        for i in keep:
-            x, y, w, h = boxes[i]
-            x0, y0 = int(round(x)), int(round(y))
-            x1, y1 = min(Wi, int(round(x + w))), min(Hi, int(round(y + h)))
-            out.append((x0, y0, x1 - x0, y1 - y0))
-            sc.append(float(scores[i]))
-        return out, sc
-
-    def detect(self, image: np.ndarray) -> list[Box]:
-        return self.detect_scored(image)[0]
-
-    def locate(self, image: np.ndarray) -> Box | None:
-        """The strongest box (the one a target selector takes on a first frame), or None."""
-        boxes = self.detect(image)
-        return boxes[0] if boxes else None
-
-    def reset(self) -> None:
-        """Nothing to forget (one image at a time)."""
+    def windows(self, gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every window of the pyramid above the threshold: (boxes (n, 4) px, logits)."""
+        return cnn_windows(self.net, gray, self.params, shifts=self.shifts)

@@ -22,8 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..common.io import atomic_write_with
-from .detector import Box, to_gray
-from .nms import non_max_suppression
+from .pyramid_detector import PyramidDetector
 
 __all__ = ["HogGeometry", "HOG_FOLLOWING", "PyramidParams", "hog_for", "save_hog_model", "load_hog_model",
            "HogPyramidDetector", "pyramid_windows"]
@@ -144,7 +143,7 @@ def pyramid_windows(hog, gray: np.ndarray, params: PyramidParams, threshold: flo
     return np.concatenate(boxes), np.concatenate(scores)
 
 
-class HogPyramidDetector:
+class HogPyramidDetector(PyramidDetector):
     """HOG + linear SVM over an image pyramid, NMS: the ``DetectorBlock`` interface
     (``detect(rgb) -> boxes``, ``detect_scored``, ``reset``). ``model``: a HOG file path or
     a ``(cv2.HOGDescriptor, w, b)`` triple."""
@@ -156,28 +155,6 @@ class HogPyramidDetector:
         hog.setSVMDetector(np.concatenate([np.asarray(w, np.float32).ravel(), np.float32([b])]))
         self.hog, self.w, self.b, self.params, self.name = hog, np.asarray(w, np.float32), float(b), params, name
 
-    def detect_scored(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
-        """Boxes (x, y, w, h) px after NMS, strongest first, with their SVM margins."""
-        gray = to_gray(image)
-        boxes, scores = pyramid_windows(self.hog, gray, self.params)
-        keep = non_max_suppression(boxes, scores, self.params.nms_iou)
-        Hi, Wi = gray.shape[:2]
-        out, sc = [], []
-        for i in keep:
-            x, y, w, h = boxes[i]
-            x0, y0 = int(round(x)), int(round(y))
-            x1, y1 = min(Wi, int(round(x + w))), min(Hi, int(round(y + h)))
-            out.append((x0, y0, x1 - x0, y1 - y0))
-            sc.append(float(scores[i]))
-        return out, sc
-
-    def detect(self, image: np.ndarray) -> list[Box]:
-        return self.detect_scored(image)[0]
-
-    def locate(self, image: np.ndarray) -> Box | None:
-        """The strongest box (the one a target selector takes on a first frame), or None."""
-        boxes = self.detect(image)
-        return boxes[0] if boxes else None
-
-    def reset(self) -> None:
-        """Nothing to forget (one image at a time)."""
+    def windows(self, gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every window of the pyramid above the threshold: (boxes (n, 4) px, SVM margins)."""
+        return pyramid_windows(self.hog, gray, self.params)

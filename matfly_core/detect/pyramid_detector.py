@@ -1,0 +1,49 @@
+"""What the sliding-window families share once their windows are scored: the boxes thinned by
+non-maximum suppression, clipped to the image, strongest first, and the ``DetectorBlock``
+methods on top (:class:`PyramidDetector`; the HOG family, :mod:`.hog_pyramid`, and the CNN
+family, :mod:`.cnn_pyramid`, each give it their ``windows``)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .detector import Box, to_gray
+from .nms import non_max_suppression
+
+__all__ = ["PyramidDetector"]
+
+
+class PyramidDetector:
+    """A detector block (``detect(rgb) -> boxes``, ``detect_scored``, ``locate``, ``reset``)
+    over ``windows(gray) -> (boxes (n, 4) float px, scores (n,))``, a subclass's; ``params``
+    (a :class:`.hog_pyramid.PyramidParams`) gives the NMS overlap."""
+
+    params = None
+
+    def windows(self, gray: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        raise NotImplementedError
+
+    def detect_scored(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
+        """Boxes (x, y, w, h) px after NMS, clipped to the image, strongest first, with their scores."""
+        gray = to_gray(image)
+        boxes, scores = self.windows(gray)
+        keep = non_max_suppression(boxes, scores, self.params.nms_iou)
+        Hi, Wi = gray.shape[:2]
+        out, sc = [], []
+        for i in keep:
+            x, y, w, h = boxes[i]
+            x0, y0 = int(round(x)), int(round(y))
+            x1, y1 = min(Wi, int(round(x + w))), min(Hi, int(round(y + h)))
+            out.append((x0, y0, x1 - x0, y1 - y0))
+            sc.append(float(scores[i]))
+        return out, sc
+
+    def detect(self, image: np.ndarray) -> list[Box]:
+        return self.detect_scored(image)[0]
+
+    def locate(self, image: np.ndarray) -> Box | None:
+        """The strongest box (the one a target selector takes on a first frame), or None."""
+        boxes = self.detect(image)
+        return boxes[0] if boxes else None
+
+    def reset(self) -> None:
+        """Nothing to forget (one image at a time)."""
