@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .hog_pyramid import PyramidParams
+from .hog_pyramid import PyramidParams, pyramid_levels
 from .pyramid_detector import PyramidDetector
 
 __all__ = ["CNN_WINDOW", "STRIDE", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
@@ -174,20 +174,14 @@ def cnn_windows(net, gray: np.ndarray, params: PyramidParams, threshold: float |
     more, so that the windows lie ``STRIDE / shifts`` px apart (1: one pass, 8 px; 2: four
     passes, 4 px). ``score_map(level) -> (h, w) logits`` runs the network on a level (default:
     ``net``, a ``cv2.dnn.Net``; the trainer passes its own)."""
-    import cv2
     W, H = CNN_WINDOW
     if shifts < 1 or STRIDE % shifts:
         raise ValueError(f"shifts must divide the stride {STRIDE}, got {shifts}")
     step = STRIDE // shifts
     thr = params.threshold if threshold is None else float(threshold)
     run = score_map or (lambda level: _score_map(net, level))
-    Hi, Wi = gray.shape[:2]
-    f = W / float(params.min_width)              # resize factor of the first level
     boxes, scores = [], []
-    while Wi * f >= W and Hi * f >= H:
-        size = (int(round(Wi * f)), int(round(Hi * f)))
-        level = cv2.resize(gray, size, interpolation=cv2.INTER_LINEAR if f > 1 else cv2.INTER_AREA)
-        sx, sy = Wi / size[0], Hi / size[1]
+    for level, sx, sy in pyramid_levels(gray, CNN_WINDOW, params):
         for oy in range(0, STRIDE, step):
             for ox in range(0, STRIDE, step):
                 part = level[oy:, ox:]
@@ -199,7 +193,6 @@ def cnn_windows(net, gray: np.ndarray, params: PyramidParams, threshold: float |
                     boxes.append(np.column_stack([(jj * STRIDE + ox) * sx, (ii * STRIDE + oy) * sy,
                                                   np.full(len(ii), W * sx), np.full(len(ii), H * sy)]))
                     scores.append(m[ii, jj].astype(float))
-        f /= params.scale_step
     if not boxes:
         return np.zeros((0, 4)), np.zeros(0)
     return np.concatenate(boxes), np.concatenate(scores)

@@ -25,7 +25,7 @@ from ..common.io import atomic_write_with
 from .pyramid_detector import PyramidDetector
 
 __all__ = ["HogGeometry", "HOG_FOLLOWING", "PyramidParams", "hog_for", "save_hog_model", "load_hog_model",
-           "HogPyramidDetector", "pyramid_windows"]
+           "HogPyramidDetector", "pyramid_levels", "pyramid_windows"]
 
 
 @dataclass(frozen=True)
@@ -115,29 +115,38 @@ class PyramidParams:
             raise ValueError(f"stride must be >= 1 cell, got {self.stride}")
 
 
+def pyramid_levels(gray: np.ndarray, window: tuple[int, int], params: PyramidParams):
+    """The levels of the pyramid a ``window`` (W, H) px slides over: ``(level, sx, sy)``, the
+    resized image and its factors back to ``gray``'s pixels. The first level makes a car
+    ``params.min_width`` px wide fill the window, each next one is ``1 / params.scale_step``
+    of the previous, down to the window's size."""
+    import cv2
+    W, H = window
+    Hi, Wi = gray.shape[:2]
+    f = W / float(params.min_width)              # resize factor of the first level
+    while Wi * f >= W and Hi * f >= H:
+        size = (int(round(Wi * f)), int(round(Hi * f)))
+        level = cv2.resize(gray, size, interpolation=cv2.INTER_LINEAR if f > 1 else cv2.INTER_AREA)
+        yield level, Wi / size[0], Hi / size[1]
+        f /= params.scale_step
+
+
 def pyramid_windows(hog, gray: np.ndarray, params: PyramidParams, threshold: float | None = None):
     """Every window of the pyramid scoring above ``threshold`` (default ``params.threshold``):
     (boxes (n, 4) float px in ``gray``'s pixels, scores (n,), level crops' origin not needed).
     The score is ``HOGDescriptor.detect``'s weight: w . hog(window) + b."""
-    import cv2
     W, H = hog.winSize
     c = hog.cellSize[0]
     thr = params.threshold if threshold is None else float(threshold)
-    Hi, Wi = gray.shape[:2]
-    f = W / float(params.min_width)              # resize factor of the first level
     boxes, scores = [], []
-    while Wi * f >= W and Hi * f >= H:
-        size = (int(round(Wi * f)), int(round(Hi * f)))
-        level = cv2.resize(gray, size, interpolation=cv2.INTER_LINEAR if f > 1 else cv2.INTER_AREA)
+    for level, sx, sy in pyramid_levels(gray, (W, H), params):
         loc, wts = hog.detect(level, hitThreshold=thr, winStride=(c * params.stride, c * params.stride),
                               padding=(0, 0))
         loc = np.asarray(loc, float).reshape(-1, 2)
         if len(loc):
-            sx, sy = Wi / size[0], Hi / size[1]
             boxes.append(np.column_stack([loc[:, 0] * sx, loc[:, 1] * sy,
                                           np.full(len(loc), W * sx), np.full(len(loc), H * sy)]))
             scores.append(np.asarray(wts, float).ravel())
-        f /= params.scale_step
     if not boxes:
         return np.zeros((0, 4)), np.zeros(0)
     return np.concatenate(boxes), np.concatenate(scores)
