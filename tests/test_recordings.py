@@ -182,6 +182,34 @@ def test_mcap_container_reads_with_the_mcap_package(flight):
     assert np.array_equal(np.asarray(ci.k).reshape(3, 3), res.blocks.camera.K)
 
 
+def test_bag_messages_are_the_bytes_rosbags_serialises(flight):
+    """The bag's messages are serialised by the book's own CDR writer (:mod:`.cdr`); the
+    second implementation is rosbags': every message of the bag, read by rosbags'
+    deserialiser and serialised again by rosbags, gives the same bytes (alignment, string
+    and sequence lengths, field order). Empty sequences and a non-ASCII string too."""
+    from rosbags.rosbag2 import Reader
+    from matfly_core.loop.recordings.cdr import CdrWriter
+    from matfly_core.loop.recordings.rosbag import _detections
+    out, res, log = flight
+    ts = typestore()
+    counts: dict = {}
+    with Reader(out / "rosbag") as reader:
+        for conn, _t, raw in reader.messages():
+            again = ts.serialize_cdr(ts.deserialize_cdr(raw, conn.msgtype), conn.msgtype)
+            assert bytes(again) == bytes(raw), conn.topic
+            counts[conn.topic] = counts.get(conn.topic, 0) + 1
+    assert set(counts) >= set(TOPICS)
+    T = ts.types
+    stamp = T["builtin_interfaces/msg/Time"](sec=3, nanosec=5)
+    empty = T["vision_msgs/msg/Detection2DArray"](
+        header=T["std_msgs/msg/Header"](stamp=stamp, frame_id="camera_optical_frame"), detections=[])
+    assert _detections(3_000_000_005, []) == bytes(ts.serialize_cdr(empty, empty.__msgtype__))
+    w = CdrWriter()
+    w.string("détecteur: voiture")
+    msg = T["std_msgs/msg/String"](data="détecteur: voiture")
+    assert w.bytes() == bytes(ts.serialize_cdr(msg, msg.__msgtype__))
+
+
 def test_foxglove_layout_names_topics_of_the_bag(flight):
     out, res, log = flight
     text = (out / "foxglove_layout.json").read_text()

@@ -60,8 +60,7 @@ def test_the_onboard_video_holds_every_frame_as_drawn(tmp_path):
     """``onboard.mp4``, decoded by imageio's ffmpeg: a frame a vision frame, each within the
     codec's loss of the frame drawn (the overlay of the rendered image: the reference is
     ``draw_overlay`` of the renderer's own frame), for an even and an odd frame size (the odd
-    one scaled to even for the encoder's YUV 4:2:0)."""
-    import cv2
+    one padded to even for the encoder's YUV 4:2:0 with a copy of its last row and column)."""
     import imageio.v2 as imageio
     from matfly_core.loop.flight_outputs import draw_overlay
     from matfly_core.loop.recordings import RecordingSink
@@ -80,12 +79,12 @@ def test_the_onboard_video_holds_every_frame_as_drawn(tmp_path):
         frames = [f for f in imageio.get_reader(folder / "onboard.mp4")]   # (its length is unknown: inf)
         assert len(frames) == len(drawn) == 21
         for got, want in zip(frames, drawn):
-            assert got.shape[:2] == (h + h % 2, w + w % 2)         # an odd size scaled to even
-            bound = 4.0                                            # the codec's loss, grey levels
-            if got.shape[:2] != (h, w):
-                got = cv2.resize(np.asarray(got), (w, h), interpolation=cv2.INTER_AREA)
-                bound = 8.0                                        # and two resamplings of a tiny frame
-            assert np.abs(np.asarray(got, int) - want).mean() < bound
+            assert got.shape[:2] == (h + h % 2, w + w % 2)         # an odd size padded to even
+            got = np.asarray(got, int)
+            assert np.abs(got[:h, :w] - want).mean() < 4.0          # the codec's loss, grey levels
+            if got.shape[:2] != (h, w):                            # the pad: the last row and column again
+                assert np.abs(got[h, :w] - want[-1]).mean() < 8.0
+                assert np.abs(got[:h, w] - want[:, -1]).mean() < 8.0
 
 
 def test_ground_truth_flight_keeps_the_car_centred_at_the_standoff(short_flight):

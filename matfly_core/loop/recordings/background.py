@@ -18,7 +18,7 @@ from typing import Any, Iterable
 __all__ = ["BackgroundWriter", "RecordingError", "close_all", "QUEUE_FRAMES"]
 
 #: frames the queue holds (about 2.5 s of flight at 20 Hz; 28 MB of 800 x 600 images)
-QUEUE_FRAMES = 48
+QUEUE_FRAMES = 400
 
 _STOP = object()
 

@@ -1,6 +1,7 @@
 """A flight as a ROS 2 bag with MCAP storage (a folder: ``metadata.yaml`` beside the
-``.mcap``, as ``ros2 bag record -s mcap`` leaves it), written with ``rosbags`` (no ROS
-install), standard message types only (the flight's configuration as JSON in
+``.mcap``, as ``ros2 bag record -s mcap`` leaves it), written with ``rosbags``' writer (no
+ROS install; the messages serialised to CDR by :mod:`.cdr`, checked against rosbags' own
+serialiser), standard message types only (the flight's configuration as JSON in
 ``metadata.yaml``'s custom data, key ``matfly.flight``), and a Foxglove layout beside it
 (:mod:`matfly_core.loop.recordings.foxglove`).
 
@@ -41,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from .cdr import CdrWriter
 from .poses import quat_from_matrix
 from ..flight_outputs import json_default
 from .stream import FlightInfo, FrameSample, info_json
@@ -105,70 +107,76 @@ def _latched_qos() -> list:
                 QosLiveliness.AUTOMATIC, zero, False)]
 
 
-class _Msgs:
-    """Builders of the standard messages from numpy values."""
-
-    def __init__(self, ts: Any) -> None:
-        self.ts = ts
-        T = ts.types
-        self.Time, self.Header = T["builtin_interfaces/msg/Time"], T["std_msgs/msg/Header"]
-        self.Vector3, self.Point, self.Quaternion = (T["geometry_msgs/msg/Vector3"], T["geometry_msgs/msg/Point"],
-                                                     T["geometry_msgs/msg/Quaternion"])
-        self.T = T
-        self._no_pose = None
-
-    def header(self, t_ns: int, frame: str) -> Any:
-        return self.Header(stamp=self.Time(sec=t_ns // 1_000_000_000, nanosec=t_ns % 1_000_000_000), frame_id=frame)
-
-    def quat(self, R: np.ndarray) -> Any:
-        x, y, z, w = quat_from_matrix(R)
-        return self.Quaternion(x=x, y=y, z=z, w=w)
-
-    def pose(self, P: np.ndarray) -> Any:
-        p = P[:3, 3]
-        return self.T["geometry_msgs/msg/Pose"](position=self.Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
-                                                orientation=self.quat(P))
-
-    def transform(self, t_ns: int, parent: str, child: str, P: np.ndarray) -> Any:
-        p = P[:3, 3]
-        tf = self.T["geometry_msgs/msg/Transform"](
-            translation=self.Vector3(x=float(p[0]), y=float(p[1]), z=float(p[2])), rotation=self.quat(P))
-        return self.T["geometry_msgs/msg/TransformStamped"](header=self.header(t_ns, parent), child_frame_id=child,
-                                                            transform=tf)
-
-    def detection(self, t_ns: int, box: tuple, ident: str, class_id: str, score: float) -> Any:
-        T = self.T
-        x, y, w, h = box
-        center = T["vision_msgs/msg/Pose2D"](position=T["vision_msgs/msg/Point2D"](x=x + w / 2, y=y + h / 2), theta=0.0)
-        if self._no_pose is None:               # a 2-D detection has no 3-D pose: identity, zero covariance
-            self._no_pose = T["geometry_msgs/msg/PoseWithCovariance"](pose=self.pose(np.eye(4)),
-                                                                      covariance=np.zeros(36))
-        hyp = T["vision_msgs/msg/ObjectHypothesisWithPose"](
-            hypothesis=T["vision_msgs/msg/ObjectHypothesis"](class_id=class_id, score=score), pose=self._no_pose)
-        return T["vision_msgs/msg/Detection2D"](header=self.header(t_ns, CAMERA_FRAME), results=[hyp],
-                                                bbox=T["vision_msgs/msg/BoundingBox2D"](center=center, size_x=w,
-                                                                                       size_y=h), id=ident)
+def _pose(w: CdrWriter, P: np.ndarray) -> None:
+    """A ``geometry_msgs/Pose`` of the 4 x 4 pose ``P`` [m]: position, then the quaternion
+    (a ``Transform`` is laid out the same: translation, rotation)."""
+    p = P[:3, 3]
+    w.float64(float(p[0]), float(p[1]), float(p[2]), *quat_from_matrix(P))
 
 
-_COLORS: dict = {}
+_NO_COVARIANCE = np.zeros(36)
+_IDENTITY = np.eye(4)
+#: the markers' colours (r, g, b, a in 0-1): true box, detector's box, tracker's box, distance vector
+_GREEN, _MAGENTA, _ORANGE, _CYAN, _WHITE = ((r / 255, g / 255, b / 255, 1.0) for r, g, b in
+                                            ((40, 220, 40), (255, 60, 255), (255, 150, 0), (0, 230, 255),
+                                             (255, 255, 255)))
 
 
-def _color(ts: Any, rgb: tuple) -> Any:
-    c = _COLORS.get(rgb)
-    if c is None:
-        c = _COLORS[rgb] = ts.types["std_msgs/msg/ColorRGBA"](r=rgb[0] / 255, g=rgb[1] / 255, b=rgb[2] / 255, a=1.0)
-    return c
+def _tf_message(t_ns: int, transforms: list) -> bytes:
+    """A ``tf2_msgs/TFMessage`` of (parent, child, 4 x 4 pose) triples."""
+    w = CdrWriter()
+    w.uint32(len(transforms))
+    for parent, child, P in transforms:
+        w.header(t_ns, parent)
+        w.string(child)
+        _pose(w, P)
+    return w.bytes()
+
+
+def _stamped_pose(t_ns: int, frame: str, P: np.ndarray) -> bytes:
+    """A ``geometry_msgs/PoseStamped``."""
+    w = CdrWriter()
+    w.header(t_ns, frame)
+    _pose(w, P)
+    return w.bytes()
+
+
+def _stamped_vectors(t_ns: int, frame: str, *vectors: tuple) -> bytes:
+    """A ``Vector3Stamped`` (one vector) or a ``TwistStamped`` (linear, angular)."""
+    w = CdrWriter()
+    w.header(t_ns, frame)
+    w.float64(*(float(v) for vec in vectors for v in vec))
+    return w.bytes()
+
+
+def _detections(t_ns: int, items: list) -> bytes:
+    """A ``vision_msgs/Detection2DArray`` of (box (x, y, w, h) [px], id) pairs: each one
+    hypothesis "car" of score 1 with no 3-D pose (identity, zero covariance)."""
+    w = CdrWriter()
+    w.header(t_ns, CAMERA_FRAME)
+    w.uint32(len(items))
+    for (x, y, bw, bh), ident in items:
+        w.header(t_ns, CAMERA_FRAME)
+        w.uint32(1)                              # results: one ObjectHypothesisWithPose
+        w.string("car")
+        w.float64(1.0)
+        _pose(w, _IDENTITY)
+        w.float64_array(_NO_COVARIANCE)
+        w.float64(float(x + bw / 2), float(y + bh / 2), 0.0, float(bw), float(bh))   # centre, theta, size
+        w.string(ident)
+    return w.bytes()
 
 
 class RosbagRecorder:
     """Write a flight's :class:`FrameSample` stream into the bag folder ``path`` (it must
-    not exist; rosbags writes ``metadata.yaml`` when closed, the ``.mcap`` as it goes)."""
+    not exist; rosbags writes ``metadata.yaml`` when closed, the ``.mcap`` as it goes). The
+    messages are serialised by :mod:`.cdr`; rosbags' writer lays out the bag, its MCAP
+    schemas (from its typestore) and its index."""
 
     def __init__(self, path: str | Path, info: FlightInfo) -> None:
         from rosbags.rosbag2 import StoragePlugin, Writer
         self.path, self.info = Path(path), info
         self.ts = typestore()
-        self.m = _Msgs(self.ts)
         self.writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
         self.writer.set_custom_data("matfly.flight", json.dumps(info_json(info), default=json_default))
         self.writer.open()
@@ -179,104 +187,136 @@ class RosbagRecorder:
         self.car_topics = [f"/cars/{n}/pose" for n in info.car_names]
         for topic in self.car_topics:
             self.conn[topic] = self.writer.add_connection(topic, "geometry_msgs/msg/PoseStamped", typestore=self.ts)
+        K = info.K
+        self._K = np.asarray(K, float).reshape(9)
+        self._P = np.array([K[0, 0], 0.0, K[0, 2], 0.0, 0.0, K[1, 1], K[1, 2], 0.0, 0.0, 0.0, 1.0, 0.0])
+        self._lifetime_ns = int(round(info.vision_dt * 1e9))
         self.frames = 0
 
-    def _write(self, topic: str, t_ns: int, msg: Any) -> None:
-        self.writer.write(self.conn[topic], t_ns, self.ts.serialize_cdr(msg, msg.__msgtype__))
+    def _write(self, topic: str, t_ns: int, data: bytes) -> None:
+        self.writer.write(self.conn[topic], t_ns, data)
 
-    def _camera_info(self, t_ns: int) -> Any:
-        info, T = self.info, self.ts.types
-        K = info.K
-        P = np.array([K[0, 0], 0.0, K[0, 2], 0.0, 0.0, K[1, 1], K[1, 2], 0.0, 0.0, 0.0, 1.0, 0.0])
-        roi = T["sensor_msgs/msg/RegionOfInterest"](x_offset=0, y_offset=0, height=0, width=0, do_rectify=False)
-        return T["sensor_msgs/msg/CameraInfo"](header=self.m.header(t_ns, CAMERA_FRAME), height=info.height,
-                                               width=info.width, distortion_model="plumb_bob", d=np.zeros(5),
-                                               k=K.reshape(9).astype(float), r=np.eye(3).reshape(9), p=P,
-                                               binning_x=0, binning_y=0, roi=roi)
+    def _camera_info(self, t_ns: int) -> bytes:
+        """``sensor_msgs/CameraInfo``: K, P = [K | 0], no distortion (plumb_bob, d = 0), R = I."""
+        info, w = self.info, CdrWriter()
+        w.header(t_ns, CAMERA_FRAME)
+        w.uint32(info.height)
+        w.uint32(info.width)
+        w.string("plumb_bob")
+        w.float64_sequence(np.zeros(5))
+        w.float64(*self._K)
+        w.float64(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+        w.float64(*self._P)
+        w.uint32(0)                              # binning_x, binning_y
+        w.uint32(0)
+        for _ in range(4):                       # roi: the whole image (x_offset, y_offset, height, width 0)
+            w.uint32(0)
+        w.uint8(False)                           # roi.do_rectify
+        return w.bytes()
 
-    def _markers(self, s: FrameSample, t_ns: int) -> Any:
-        """One LINE_LIST on the image: true box (green), estimate (orange: tracker, magenta:
-        detector) and the distance vector from the image centre (cyan)."""
-        T = self.ts.types
-        pts, cols = [], []
+    def _markers(self, s: FrameSample, t_ns: int) -> bytes:
+        """One ``visualization_msgs/ImageMarker`` LINE_LIST on the image: true box (green),
+        estimate (orange: tracker, magenta: detector) and the distance vector from the
+        image centre (cyan)."""
+        segs: list = []
 
-        def seg(a: tuple, b: tuple, rgb: tuple) -> None:
-            for p in (a, b):
-                pts.append(T["geometry_msgs/msg/Point"](x=float(p[0]), y=float(p[1]), z=0.0))
-                cols.append(_color(self.ts, rgb))
-
-        def rect(box: tuple, rgb: tuple) -> None:
+        def rect(box: tuple, rgba: tuple) -> None:
             x, y, w, h = box
             c = [(x, y), (x + w, y), (x + w, y + h), (x, y + h)]
-            for i in range(4):
-                seg(c[i], c[(i + 1) % 4], rgb)
+            segs.extend((c[i], c[(i + 1) % 4], rgba) for i in range(4))
 
         if s.box_truth is not None:
-            rect(s.box_truth, (40, 220, 40))
+            rect(s.box_truth, _GREEN)
         if s.box_estimate is not None:
-            rect(s.box_estimate, (255, 60, 255) if s.source == "detector" else (255, 150, 0))
+            rect(s.box_estimate, _MAGENTA if s.source == "detector" else _ORANGE)
             x, y, w, h = s.box_estimate
-            seg((self.info.K[0, 2], self.info.K[1, 2]), (x + w / 2, y + h / 2), (0, 230, 255))
-        white = _color(self.ts, (255, 255, 255))
-        dur = T["builtin_interfaces/msg/Duration"](sec=0, nanosec=int(round(self.info.vision_dt * 1e9)))
-        M = T["visualization_msgs/msg/ImageMarker"]
-        return M(
-            header=self.m.header(t_ns, CAMERA_FRAME), ns="matfly", id=0, type=M.LINE_LIST, action=M.ADD,
-            position=T["geometry_msgs/msg/Point"](x=0.0, y=0.0, z=0.0), scale=2.0, outline_color=white,
-            filled=0, fill_color=white, lifetime=dur, points=pts, outline_colors=cols)
+            segs.append(((self.info.K[0, 2], self.info.K[1, 2]), (x + w / 2, y + h / 2), _CYAN))
+        w = CdrWriter()
+        w.header(t_ns, CAMERA_FRAME)
+        w.string("matfly")
+        w.int32(0)                               # id
+        w.int32(_LINE_LIST)                      # type
+        w.int32(0)                               # action: ADD
+        w.float64(0.0, 0.0, 0.0)                 # position
+        w.float32(2.0)                           # scale: line width [px]
+        w.float32(*_WHITE)                       # outline_color
+        w.uint8(0)                               # filled
+        w.float32(*_WHITE)                       # fill_color
+        w.time(self._lifetime_ns)                # lifetime: one vision frame
+        w.uint32(2 * len(segs))                  # points
+        for a, b, _ in segs:
+            w.float64(float(a[0]), float(a[1]), 0.0, float(b[0]), float(b[1]), 0.0)
+        w.uint32(2 * len(segs))                  # outline_colors, one a point
+        for _, _, rgba in segs:
+            w.float32(*rgba)
+            w.float32(*rgba)
+        return w.bytes()
+
+    def _odometry(self, s: FrameSample, t_ns: int) -> bytes:
+        """``nav_msgs/Odometry``: the pose in ``map``, the twist in ``base_link`` (REP 105)."""
+        x = s.drone_state
+        v_body = s.T_world_body[:3, :3].T @ np.asarray(x[3:6], float)
+        w = CdrWriter()
+        w.header(t_ns, MAP)
+        w.string(BASE_LINK)
+        _pose(w, s.T_world_body)
+        w.float64_array(_NO_COVARIANCE)
+        w.float64(float(v_body[0]), float(v_body[1]), float(v_body[2]), float(x[9]), float(x[10]), float(x[11]))
+        w.float64_array(_NO_COVARIANCE)
+        return w.bytes()
+
+    def _rotor_speeds(self, s: FrameSample, t_ns: int) -> bytes:
+        """``sensor_msgs/JointState``: velocity = the commanded rotor speeds [rad/s]."""
+        w = CdrWriter()
+        w.header(t_ns, BASE_LINK)
+        w.string_sequence(_ROTORS)
+        w.float64_sequence(())                   # position
+        w.float64_sequence(s.rotor_speeds)       # velocity
+        w.float64_sequence(())                   # effort
+        return w.bytes()
 
     def __call__(self, s: FrameSample) -> None:
-        T, m, t_ns = self.ts.types, self.m, s.time_ns
+        t_ns = s.time_ns
         if self.frames == 0:
-            tf = m.transform(t_ns, BASE_LINK, CAMERA_FRAME, self.info.T_body_camera)
-            self._write("/tf_static", t_ns, T["tf2_msgs/msg/TFMessage"](transforms=[tf]))
-        self._write("/camera/image/compressed", t_ns, T["sensor_msgs/msg/CompressedImage"](
-            header=m.header(t_ns, CAMERA_FRAME), format="jpeg", data=np.frombuffer(s.jpeg(), np.uint8)))
+            self._write("/tf_static", t_ns, _tf_message(t_ns, [(BASE_LINK, CAMERA_FRAME, self.info.T_body_camera)]))
+        w = CdrWriter()
+        w.header(t_ns, CAMERA_FRAME)
+        w.string("jpeg")
+        w.uint8_sequence(s.jpeg())
+        self._write("/camera/image/compressed", t_ns, w.bytes())
         self._write("/camera/camera_info", t_ns, self._camera_info(t_ns))
         self._write("/camera/image_markers", t_ns, self._markers(s, t_ns))
-        tfs = [m.transform(t_ns, MAP, BASE_LINK, s.T_world_body)]
-        tfs += [m.transform(t_ns, MAP, n, P) for n, P in zip(self.info.car_names, s.car_poses)]
-        self._write("/tf", t_ns, T["tf2_msgs/msg/TFMessage"](transforms=tfs))
-        x = s.drone_state
-        R = s.T_world_body[:3, :3]
-        v_body = R.T @ np.asarray(x[3:6])
-        cov = np.zeros(36)
-        odom = T["nav_msgs/msg/Odometry"](
-            header=m.header(t_ns, MAP), child_frame_id=BASE_LINK,
-            pose=T["geometry_msgs/msg/PoseWithCovariance"](pose=m.pose(s.T_world_body), covariance=cov),
-            twist=T["geometry_msgs/msg/TwistWithCovariance"](
-                twist=T["geometry_msgs/msg/Twist"](linear=m.Vector3(x=float(v_body[0]), y=float(v_body[1]),
-                                                                    z=float(v_body[2])),
-                                                   angular=m.Vector3(x=x[9], y=x[10], z=x[11])), covariance=cov))
-        self._write("/drone/odometry", t_ns, odom)
-        self._write("/drone/rotor_speeds", t_ns, T["sensor_msgs/msg/JointState"](
-            header=m.header(t_ns, BASE_LINK), name=[f"rotor_{i + 1}" for i in range(4)],
-            position=np.zeros(0), velocity=np.asarray(s.rotor_speeds, float), effort=np.zeros(0)))
+        tfs = [(MAP, BASE_LINK, s.T_world_body)] + [(MAP, n, P) for n, P in zip(self.info.car_names, s.car_poses)]
+        self._write("/tf", t_ns, _tf_message(t_ns, tfs))
+        self._write("/drone/odometry", t_ns, self._odometry(s, t_ns))
+        self._write("/drone/rotor_speeds", t_ns, self._rotor_speeds(s, t_ns))
         for topic, P in zip(self.car_topics, s.car_poses):
-            self._write(topic, t_ns, T["geometry_msgs/msg/PoseStamped"](header=m.header(t_ns, MAP), pose=m.pose(P)))
-        est = [] if s.box_estimate is None else [m.detection(t_ns, s.box_estimate, s.source, "car", 1.0)]
-        self._write("/vision/detections", t_ns, T["vision_msgs/msg/Detection2DArray"](
-            header=m.header(t_ns, CAMERA_FRAME), detections=est))
-        truth = [m.detection(t_ns, b, n, "car", 1.0) for n, b in zip(self.info.car_names, s.boxes_truth)
-                 if b is not None]
-        self._write("/vision/ground_truth", t_ns, T["vision_msgs/msg/Detection2DArray"](
-            header=m.header(t_ns, CAMERA_FRAME), detections=truth))
-        self._write("/vision/distance_vector", t_ns, T["geometry_msgs/msg/Vector3Stamped"](
-            header=m.header(t_ns, CAMERA_FRAME), vector=m.Vector3(x=s.e_u, y=s.e_v, z=s.range_m)))
+            self._write(topic, t_ns, _stamped_pose(t_ns, MAP, P))
+        est = [] if s.box_estimate is None else [(s.box_estimate, s.source)]
+        self._write("/vision/detections", t_ns, _detections(t_ns, est))
+        truth = [(b, n) for n, b in zip(self.info.car_names, s.boxes_truth) if b is not None]
+        self._write("/vision/ground_truth", t_ns, _detections(t_ns, truth))
+        self._write("/vision/distance_vector", t_ns,
+                    _stamped_vectors(t_ns, CAMERA_FRAME, (s.e_u, s.e_v, s.range_m)))
         flags = f" [{','.join(s.flags)}]" if s.flags else ""
-        self._write("/vision/selector", t_ns, T["std_msgs/msg/String"](data=f"{s.source}: {s.reason}{flags}"))
+        w = CdrWriter()
+        w.string(f"{s.source}: {s.reason}{flags}")
+        self._write("/vision/selector", t_ns, w.bytes())
         ref = s.reference
         Pr = np.eye(4)
         Pr[:3, :3] = [[math.cos(ref[3]), -math.sin(ref[3]), 0.0], [math.sin(ref[3]), math.cos(ref[3]), 0.0],
                       [0.0, 0.0, 1.0]]
         Pr[:3, 3] = ref[:3]
-        self._write("/control/reference", t_ns, T["geometry_msgs/msg/PoseStamped"](header=m.header(t_ns, MAP),
-                                                                                   pose=m.pose(Pr)))
-        self._write("/control/reference_velocity", t_ns, T["geometry_msgs/msg/TwistStamped"](
-            header=m.header(t_ns, MAP), twist=T["geometry_msgs/msg/Twist"](
-                linear=m.Vector3(x=ref[4], y=ref[5], z=0.0), angular=m.Vector3(x=0.0, y=0.0, z=0.0))))
+        self._write("/control/reference", t_ns, _stamped_pose(t_ns, MAP, Pr))
+        self._write("/control/reference_velocity", t_ns,
+                    _stamped_vectors(t_ns, MAP, (ref[4], ref[5], 0.0), (0.0, 0.0, 0.0)))
         self.frames += 1
 
     def close(self) -> None:
         """Finish the ``.mcap`` (its index) and write ``metadata.yaml``."""
         self.writer.close()
+
+
+_ROTORS = tuple(f"rotor_{i + 1}" for i in range(4))
+#: visualization_msgs/ImageMarker's LINE_LIST
+_LINE_LIST = 2
