@@ -69,3 +69,34 @@ def test_a_script_without_the_main_guard_writes_its_flight(tmp_path):
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.count("flown once") == 1
     assert {"trajectory.png", "replay.html", "flight.rrd", "rosbag", "log.npz"} <= {p.name for p in (tmp_path / "out").iterdir()}
+
+
+def test_a_drawing_process_started_ahead_is_the_one_that_draws(result, tmp_path):
+    """``prestart`` (the ``fly`` command, before the scenario is loaded): the next drawing of
+    the same files takes that process (its pid) and draws into the folder it is handed then;
+    the plot is the one drawn in this process."""
+    from matfly_core.loop import after_flight
+    after_flight.prestart(plot=True, replay=True)
+    pid = after_flight._PRESTARTED[0].pid
+    drawn = AfterFlightFiles.start(tmp_path, plot=True, replay=True)
+    assert drawn._proc.pid == pid and after_flight._PRESTARTED is None
+    drawn.submit(result)
+    drawn.wait()
+    plot_trajectory(result, tmp_path / "here.png")
+    assert (tmp_path / "trajectory.png").read_bytes() == (tmp_path / "here.png").read_bytes()
+    assert (tmp_path / "replay.html").is_file()
+
+
+def test_a_drawing_process_started_for_other_files_is_stopped(result, tmp_path):
+    from matfly_core.loop import after_flight
+    after_flight.prestart(plot=True, replay=True)
+    ahead = after_flight._PRESTARTED[0]
+    drawn = AfterFlightFiles.start(tmp_path, plot=True, replay=False)
+    assert drawn._proc.pid != ahead.pid and not ahead.is_alive()
+    drawn.submit(result)
+    drawn.wait()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["trajectory.png"]
+    after_flight.prestart(plot=True, replay=False)
+    ahead = after_flight._PRESTARTED[0]
+    after_flight.discard_prestarted()                 # no flight came: stopped, nothing drawn
+    assert not ahead.is_alive() and after_flight._PRESTARTED is None

@@ -445,6 +445,61 @@ def test_the_writer_process_gets_every_frame_as_the_loop_made_it(tmp_path):
     assert set(writer.cpu_s) == {"a", "b"} and writer.elapsed_s == {"a": None, "b": None}
 
 
+def test_a_writer_started_ahead_of_its_flight_writes_it(tmp_path, monkeypatch):
+    """``prestart`` (the ``fly`` command starts the writer before the scenario is loaded): the
+    flight's writers are that process (its pid), and its recordings read back whole; a writer
+    started for other recorders is stopped and writes nothing, one no flight takes as well."""
+    from matfly_core.loop.recordings import process
+    cfg = FlightConfig(vision="ground_truth", duration=1.0, record=("rerun", "rosbag"))
+    shape = (cfg.height, cfg.width, 3)
+    process.prestart(("rerun", "rosbag", "video"), shape)
+    ahead = process._PRESTARTED
+    used = []
+    writers_for = process.writers_for
+    monkeypatch.setattr(process, "writers_for", lambda *a, **k: used.extend(writers_for(*a, **k)) or used)
+    write_flight(cfg, tmp_path / "f", video=True, replay=False, plot=False)
+    assert [w._proc.pid for w in used] == [ahead._proc.pid] and process._PRESTARTED is None
+    log = dict(np.load(tmp_path / "f" / "log.npz"))
+    for fmt in ("rerun", "rosbag"):
+        assert np.allclose(recordings.read(tmp_path / "f" / recordings.FILE_NAMES[fmt])["t"], log["t"], rtol=0, atol=1e-9), fmt
+    assert (tmp_path / "f" / "onboard.mp4").stat().st_size > 0
+    # started for other recorders: stopped, never written
+    used.clear()
+    process.prestart(("rerun",), shape)
+    ahead = process._PRESTARTED
+    write_flight(cfg.with_(record=("rosbag",)), tmp_path / "g", video=False, replay=False, plot=False)
+    assert used[0]._proc.pid != ahead._proc.pid and not ahead._proc.is_alive()
+    assert not (tmp_path / "g" / "flight.rrd").exists() and (tmp_path / "g" / "rosbag").is_dir()
+    # a frame size other than the flight's: not that writer either
+    process.prestart(("rosbag",), (shape[0] + 2, shape[1], 3))
+    ahead = process._PRESTARTED
+    used.clear()
+    write_flight(cfg.with_(record=("rosbag",)), tmp_path / "h", video=False, replay=False, plot=False)
+    assert used[0]._proc.pid != ahead._proc.pid and not ahead._proc.is_alive()
+    # no flight comes
+    process.prestart(("rosbag",), shape)
+    ahead = process._PRESTARTED
+    process.discard_prestarted()
+    assert not ahead._proc.is_alive() and process._PRESTARTED is None
+
+
+def test_a_failing_fly_command_stops_the_processes_it_started(tmp_path):
+    """``fly`` starts its writer and drawing processes after its arguments are checked and
+    before the scenario is loaded: a detector file that does not parse fails after that, and
+    leaves no process and no folder."""
+    import multiprocessing
+    from matfly_core.cli import main
+    from matfly_core.loop import after_flight
+    from matfly_core.loop.recordings import process
+    bad = tmp_path / "bad.xml"
+    bad.write_text("not xml", encoding="utf-8")
+    assert main(["fly", "--detector", str(bad), "--duration", "1", "--record", "rosbag", "--quiet",
+                 "--out", str(tmp_path / "f")]) == 2
+    assert process._PRESTARTED is None and after_flight._PRESTARTED is None
+    assert not [p for p in multiprocessing.active_children() if p.name.startswith("matfly-")]
+    assert not (tmp_path / "f").exists()
+
+
 def test_frame_ring_bad_input():
     from matfly_core.loop.recordings.frame_ring import FrameRing
     with pytest.raises(ValueError, match="at least 3 slots, not 2"):

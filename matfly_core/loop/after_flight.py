@@ -6,7 +6,9 @@ is mostly Python (matplotlib draws the figure, MeshCat packs the meshes), which 
 interpreter would take turns with everything else. :class:`AfterFlightFiles` starts a child
 (forked before the flight's threads start, :mod:`matfly_core.common.spawned`) as the flight begins: it imports matplotlib and the viewer
 on another core while the loop flies, then draws both files from the log it is handed at the
-end, while the parent closes the recordings and writes ``log.npz``. Inside a daemonic process
+end, while the parent closes the recordings and writes ``log.npz``. A command that flies once
+(``fly``) starts it earlier still (:func:`prestart`, before the scenario is loaded), so that its
+imports run while the flight is set up. Inside a daemonic process
 (a Dask worker), where no child may be started, the same functions run in this process.
 
 A drawing that fails raises :class:`AfterFlightError`, one line naming the file and the error.
@@ -21,7 +23,7 @@ from typing import Any
 
 from ..common.spawned import CONTEXT, start_child
 
-__all__ = ["AfterFlightFiles", "AfterFlightError", "PLOT_FILE", "REPLAY_FILE"]
+__all__ = ["AfterFlightFiles", "AfterFlightError", "PLOT_FILE", "REPLAY_FILE", "prestart", "discard_prestarted"]
 
 PLOT_FILE = "trajectory.png"
 REPLAY_FILE = "replay.html"
@@ -48,7 +50,7 @@ def _named(name: str, draw: Any, *args: Any) -> None:
             from exc
 
 
-def _child(folder: str, jobs: Any, parent: int, replay: bool = True) -> None:
+def _child(jobs: Any, parent: int, replay: bool = True) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)      # not the parent's clean-up handler (forked)       # the parent stops it
     import matplotlib.figure  # noqa: F401  - warm while the drone flies
@@ -65,12 +67,60 @@ def _child(folder: str, jobs: Any, parent: int, replay: bool = True) -> None:
     if job is None:
         return
     try:
-        _draw(Path(folder), *job)
+        folder, plot, scene = job
+        _draw(Path(folder), plot, scene)
         jobs.send(("ok", ""))
     except AfterFlightError as exc:
         jobs.send(("error", str(exc)))
     except BaseException as exc:  # noqa: BLE001 - reported to the parent
         jobs.send(("error", f"{type(exc).__name__}: {exc}"))
+
+
+#: the drawing process started ahead of its flight (:func:`prestart`): (process, pipe, plot, replay)
+_PRESTARTED: tuple | None = None
+
+
+def prestart(plot: bool = True, replay: bool = True) -> None:
+    """Start the drawing process now, ahead of the flight (a command that flies once: its
+    imports then run while the flight is set up); the next :class:`AfterFlightFiles` asking
+    for the same files takes it. Nothing where no process may be started or no file is asked
+    for. A process no flight takes stops with this one, having drawn nothing."""
+    global _PRESTARTED
+    if not (plot or replay) or multiprocessing.current_process().daemon:
+        return
+    _discard(_PRESTARTED)
+    pipe, child_end = CONTEXT.Pipe(duplex=True)
+    proc = start_child(_child, (child_end, os.getpid(), bool(replay)), "matfly-after-flight")
+    child_end.close()
+    _PRESTARTED = (proc, pipe, bool(plot), bool(replay))
+
+
+def _discard(started: tuple | None) -> None:
+    if started is not None:
+        proc, pipe = started[:2]
+        proc.terminate()
+        proc.join()
+        pipe.close()
+
+
+def discard_prestarted() -> None:
+    """Stop the drawing process :func:`prestart` started if no flight took it (it has drawn nothing)."""
+    global _PRESTARTED
+    started, _PRESTARTED = _PRESTARTED, None
+    _discard(started)
+
+
+def _take_prestarted(plot: bool, replay: bool) -> tuple | None:
+    """(process, pipe) started by :func:`prestart` for the same files; None otherwise (one
+    started for other files is stopped)."""
+    global _PRESTARTED
+    started, _PRESTARTED = _PRESTARTED, None
+    if started is None:
+        return None
+    if started[2:] == (plot, replay) and started[0].is_alive():
+        return started[0], started[1]
+    _discard(started)
+    return None
 
 
 class AfterFlightFiles:
@@ -83,10 +133,13 @@ class AfterFlightFiles:
         self._proc = self._pipe = None
         self._job: tuple | None = None
         if (self.plot or self.replay) and in_process and not multiprocessing.current_process().daemon:
-            self._pipe, child_end = CONTEXT.Pipe(duplex=True)
-            self._proc = start_child(_child, (str(self.folder), child_end, os.getpid(), self.replay),
-                                     "matfly-after-flight")
-            child_end.close()
+            taken = _take_prestarted(self.plot, self.replay)
+            if taken is not None:
+                self._proc, self._pipe = taken
+            else:
+                self._pipe, child_end = CONTEXT.Pipe(duplex=True)
+                self._proc = start_child(_child, (child_end, os.getpid(), self.replay), "matfly-after-flight")
+                child_end.close()
 
     @property
     def drawing(self) -> bool:
@@ -107,7 +160,7 @@ class AfterFlightFiles:
         scene = replay_scene(result) if self.replay else None
         self._job = (plot, scene)
         if self._proc is not None:
-            self._pipe.send(self._job)
+            self._pipe.send((str(self.folder),) + self._job)
 
     def wait(self) -> None:
         """Wait until both files are written; AfterFlightError naming the one that failed."""

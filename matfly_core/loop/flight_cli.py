@@ -51,14 +51,39 @@ def config_from_args(args: argparse.Namespace) -> FlightConfig:
                                      tracker=args.tracker)
 
 
+def _prestart_children(cfg: FlightConfig, video: bool, replay: bool) -> None:
+    """Start the flight's writer and drawing processes before the scenario and the detector
+    are loaded (0.3 s on this 2-core machine), so that they load Rerun, rosbags, ffmpeg,
+    matplotlib and MeshCat on the core this process leaves idle meanwhile; ``write_flight``
+    takes them (:func:`matfly_core.loop.recordings.process.prestart`,
+    :func:`matfly_core.loop.after_flight.prestart`)."""
+    from .after_flight import prestart as prestart_drawing
+    from .recordings.process import prestart as prestart_writer
+    prestart_writer(tuple(cfg.record) + (("video",) if video else ()), (cfg.height, cfg.width, 3))
+    prestart_drawing(plot=True, replay=replay)
+
+
+def _stop_unused_children() -> None:
+    """Stop the processes :func:`_prestart_children` started that no flight took (the flight
+    failed before it started): they have written nothing."""
+    from .after_flight import discard_prestarted as discard_drawing
+    from .recordings.process import discard_prestarted as discard_writer
+    discard_writer()
+    discard_drawing()
+
+
 def _cmd(args: argparse.Namespace) -> int:
     cfg = config_from_args(args)
     from ..common.limits import check_frames_fit
     out = check_output_dir(args.out or f"runs/fly/{cfg.scenario}", "fly", force=args.force, what="flight folder",
                            inputs=(cfg.detector, cfg.car_model))
     check_frames_fit(cfg.width, cfg.height)
-    res = write_flight(cfg, out, video=not args.no_video, replay=not args.no_replay,
-                       progress=not args.quiet, force=args.force)
+    _prestart_children(cfg, video=not args.no_video, replay=not args.no_replay)
+    try:
+        res = write_flight(cfg, out, video=not args.no_video, replay=not args.no_replay,
+                           progress=not args.quiet, force=args.force)
+    finally:
+        _stop_unused_children()
     s = res.summary
     keys = ("status", "message", "ended_at_s", "sim_s", "wall_s", "tracked_fraction", "iou_ok_fraction",
             "standoff_rms_m", "standoff_range_m", "ended_on_car")

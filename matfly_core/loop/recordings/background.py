@@ -2,7 +2,7 @@
 
 The loop hands each :class:`~matfly_core.loop.recordings.stream.FrameSample` to
 :class:`BackgroundWriter` (``writer(sample)``: a queue put, microseconds) and flies on;
-the thread encodes and writes. The queue is bounded (:data:`QUEUE_FRAMES`), so a writer
+the thread encodes and writes. The queue is bounded (:func:`queue_frames`), so a writer
 slower than the loop slows the loop down instead of filling the memory. A writer that
 fails stops the flight: the next ``writer(sample)`` (or ``close()``) raises
 :class:`RecordingError`, one line naming the writer and its error; what it had written is
@@ -15,10 +15,22 @@ import threading
 import time
 from typing import Any, Iterable
 
-__all__ = ["BackgroundWriter", "RecordingError", "close_all", "QUEUE_FRAMES"]
+__all__ = ["BackgroundWriter", "RecordingError", "close_all", "QUEUE_FRAMES", "QUEUE_BYTES", "queue_frames"]
 
-#: frames the queue holds (about 2.5 s of flight at 20 Hz; 28 MB of 800 x 600 images)
-QUEUE_FRAMES = 400
+#: frames a queue holds where the frame size is not known
+QUEUE_FRAMES = 48
+#: the memory the frames waiting for a writer may take [bytes]: a writer that starts (it loads
+#: Rerun, rosbags and ffmpeg first: about a second) or runs slower than the loop for a while
+#: does not hold the loop up; 128 MiB is 372 frames (18.6 s of flight at 20 Hz) at 400 x 300,
+#: 93 at 800 x 600
+QUEUE_BYTES = 128 * 2**20
+
+
+def queue_frames(frame_shape: tuple) -> int:
+    """The frames a writer's queue holds for images of ``frame_shape`` (H, W, 3):
+    :data:`QUEUE_BYTES` of them, at least 16 and at most 1000."""
+    frame_bytes = max(1, int(frame_shape[0]) * int(frame_shape[1]) * 3)
+    return int(min(1000, max(16, QUEUE_BYTES // frame_bytes)))
 
 _STOP = object()
 
