@@ -32,7 +32,7 @@ from .hog_pyramid import PyramidParams, pyramid_levels
 from .pyramid_detector import PyramidDetector
 
 __all__ = ["CNN_WINDOW", "STRIDE", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
-           "network_input", "contrast_normalised", "load_cnn", "onnx_weights", "cnn_windows",
+           "network_input", "contrast_normalised", "contrast_input", "window_logits", "load_cnn", "onnx_weights", "cnn_windows",
            "CnnPyramidDetector"]
 
 #: the window (W, H) px a logit scores: the HOG family's 32 x 24 (a car from behind, 1.33:1)
@@ -161,9 +161,32 @@ def onnx_weights(path: str | Path) -> dict[str, np.ndarray]:
     return out
 
 
+def contrast_input(gray: np.ndarray) -> np.ndarray:
+    """What the ONNX file's network takes for a grey image (H, W) uint8: :func:`network_input`
+    then :func:`contrast_normalised`, as a (1, 1, H, W) float32 blob."""
+    return contrast_normalised(network_input(gray)[0, 0])[None, None]
+
+
 def _score_map(net, level: np.ndarray) -> np.ndarray:
-    net.setInput(contrast_normalised(network_input(level)[0, 0])[None, None])
+    net.setInput(contrast_input(level))
     return np.asarray(net.forward(), np.float32)[0, 0]
+
+
+def window_logits(net, windows) -> np.ndarray:
+    """The logit (n,) float64 of each window-sized grey sample (n, H, W) uint8, (H, W) the
+    :data:`CNN_WINDOW`'s 24 x 32, each scored alone as in training (the contrast stage's edges
+    reflected at the window's own edges), in one batched forward pass of ``net`` (a
+    ``cv2.dnn.Net``); ValueError naming a wrong shape or dtype."""
+    W, H = CNN_WINDOW
+    windows = np.asarray(windows)
+    if windows.ndim != 3 or windows.shape[1:] != (H, W):
+        raise ValueError(f"windows must be (n, {H}, {W}), got shape {windows.shape}")
+    if windows.dtype != np.uint8:
+        raise ValueError(f"windows must be uint8, got {windows.dtype}")
+    if len(windows) == 0:
+        return np.zeros(0)
+    net.setInput(np.concatenate([contrast_input(w) for w in windows]))
+    return np.asarray(net.forward(), np.float64).reshape(len(windows))
 
 
 def cnn_windows(net, gray: np.ndarray, params: PyramidParams, threshold: float | None = None,

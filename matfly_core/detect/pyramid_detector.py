@@ -26,8 +26,13 @@ class PyramidDetector:
         """Boxes (x, y, w, h) px after NMS, clipped to the image, strongest first, with their scores."""
         gray = to_gray(image)
         boxes, scores = self.windows(gray)
+        return self.thinned(boxes, scores, gray.shape[:2])
+
+    def thinned(self, boxes: np.ndarray, scores: np.ndarray, shape: tuple[int, int]) -> tuple[list[Box], list[float]]:
+        """Windows (n, 4) float px with their scores, thinned by NMS at ``params.nms_iou``,
+        rounded to whole pixels and clipped to an image of ``shape`` (H, W) px, strongest first."""
         keep = non_max_suppression(boxes, scores, self.params.nms_iou)
-        Hi, Wi = gray.shape[:2]
+        Hi, Wi = shape[:2]
         out, sc = [], []
         for i in keep:
             x, y, w, h = boxes[i]
