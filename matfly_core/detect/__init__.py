@@ -1,4 +1,5 @@
-"""Car detectors: the book's default detector, the cascade, HOG and CNN families, their training.
+"""Car detectors: the book's default detector, the cascade, HOG and CNN families, their training,
+and the two-stage detector of the last two.
 
     from matfly_core.detect import default_detector
     det = default_detector()                 # the shipped Haar cascade, fused and refined
@@ -23,6 +24,7 @@ name                       from                what
 ``train_hog_family``       :mod:`.hog_training` its recipe: hard negatives, real negatives
 ``CnnPyramidDetector``     :mod:`.cnn_pyramid`  the CNN family: ONNX run by ``cv2.dnn`` (``cnn``)
 ``train_cnn_family``       :mod:`.cnn_training` its recipe, with PyTorch (environment-train.txt)
+``VerifiedDetector``       :mod:`.verified`    two stages: HOG proposes, the CNN verifies (``hog+cnn``)
 ``Cascade``                :mod:`.model`       a trained cascade (stages of weak trees)
 ``train_detector``         :mod:`.training`    the trainer: Haar, LBP or HOG on a dataset
 ``load_cascade``           :mod:`.opencv_xml`  an OpenCV cascade XML as a :class:`Cascade`
@@ -46,6 +48,7 @@ _WHERE = {
     "HogDetector": "hog", "train_hog": "hog",
     "HogPyramidDetector": "hog_pyramid", "train_hog_family": "hog_training",
     "CnnPyramidDetector": "cnn_pyramid", "train_cnn_family": "cnn_training",
+    "VerifiedDetector": "verified",
     "Cascade": "model",
     "train_detector": "training",
     "load_cascade": "opencv_xml", "save_cascade": "opencv_xml",

@@ -25,6 +25,10 @@
                        (``data/detectors/cnn_following_400x300.onnx``, built by
                        ``assets/build_cnn.py``)
 ``cnn:FILE``           the same on an ONNX model you trained (``train --recipe cnn``)
+``hog+cnn``            two stages (:mod:`matfly_core.detect.verified`): the HOG family
+                       proposes boxes (down to the SVM margin -0.75), the CNN family
+                       scores each box's crop and keeps those at or above its
+                       operating point; every box kept
 ``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
                        sweep's plug-ins (:mod:`matfly_core.plugins`)
 =====================  ===============================================================
@@ -45,7 +49,7 @@ HOG_DETECTOR_FILE = "detectors/hog_following_400x300.yml"
 #: the convolutional family's network trained on the randomised renders (package data)
 CNN_DETECTOR_FILE = "detectors/cnn_following_400x300.onnx"
 #: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
-BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog", "cnn")
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog", "cnn", "hog+cnn")
 
 
 class GroupedBoxes:
@@ -97,6 +101,13 @@ def detector_by_spec(spec: str) -> Any:
             hint = " (build it: python assets/build_cnn.py)" if spec == "cnn" else ""
             raise ValueError(f"CNN model file {str(path)!r} does not exist{hint}")
         return CnnPyramidDetector(Path(path), name=detector_label(spec))
+    if spec == "hog+cnn":
+        from ...detect.verified import VerifiedDetector
+        for what, file, build in (("HOG", HOG_DETECTOR_FILE, "build_hog"), ("CNN", CNN_DETECTOR_FILE, "build_cnn")):
+            if not Path(data_file(file)).is_file():
+                raise ValueError(f"{what} model file {str(data_file(file))!r} does not exist "
+                                 f"(build it: python assets/{build}.py)")
+        return VerifiedDetector(data_file(HOG_DETECTOR_FILE), data_file(CNN_DETECTOR_FILE), name=spec)
     for head in ("default:", "default-boxes:"):
         if spec.startswith(head):
             d = default_detector(path=Path(spec[len(head):]))
