@@ -137,3 +137,17 @@ def test_its_name_for_scoring():
     assert d.params == VerifiedParams()
     import matfly_core.detect as detect
     assert detect.VerifiedDetector is VerifiedDetector
+
+
+def test_the_choices_shortcut_is_the_detector_at_each_margin(photos):
+    """choose_hog_threshold finds a frame's windows once at the loosest margin and keeps each
+    margin's own: the same boxes as the detector built at that margin."""
+    from matfly_core.detect.detector import to_gray
+    from matfly_core.detect.hog_pyramid import pyramid_windows
+    loose = VerifiedDetector(params=VerifiedParams(hog_threshold=-1.0))
+    gray = to_gray(photos[3])
+    boxes, scores = pyramid_windows(loose.hog.hog, gray, loose.hog.params, threshold=-1.0)
+    for t in (0.0, -0.5):
+        m = scores >= t
+        got = loose.hog.thinned(boxes[m], scores[m], gray.shape)
+        assert got == VerifiedDetector(params=VerifiedParams(hog_threshold=t)).proposals(photos[3])
