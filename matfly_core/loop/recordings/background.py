@@ -17,20 +17,20 @@ from typing import Any, Iterable
 
 __all__ = ["BackgroundWriter", "RecordingError", "close_all", "QUEUE_FRAMES", "QUEUE_BYTES", "queue_frames"]
 
-#: frames a queue holds where the frame size is not known
+#: frames a queue holds where the frame size is not known, and at least
 QUEUE_FRAMES = 48
-#: the memory the frames waiting for a writer may take [bytes]: a writer that starts (it loads
-#: Rerun, rosbags and ffmpeg first: about a second) or runs slower than the loop for a while
-#: does not hold the loop up; 128 MiB is 372 frames (18.6 s of flight at 20 Hz) at 400 x 300,
-#: 93 at 800 x 600
-QUEUE_BYTES = 128 * 2**20
+#: the memory the frames waiting for a writer may take [bytes]: 93 frames at 400 x 300 (4.6 s of
+#: flight at 20 Hz), so that a writer still loading its libraries (Rerun, rosbags, ffmpeg:
+#: about a second) holds the loop up less. 128 MiB made the 33 s flight's whole ``fly``
+#: command no quicker (1.01x, paired by farm-bench, 6 runs each) for 95 MiB more memory.
+QUEUE_BYTES = 32 * 2**20
 
 
 def queue_frames(frame_shape: tuple) -> int:
     """The frames a writer's queue holds for images of ``frame_shape`` (H, W, 3):
-    :data:`QUEUE_BYTES` of them, at least 16 and at most 1000."""
+    :data:`QUEUE_BYTES` of them, at least :data:`QUEUE_FRAMES` and at most 1000."""
     frame_bytes = max(1, int(frame_shape[0]) * int(frame_shape[1]) * 3)
-    return int(min(1000, max(16, QUEUE_BYTES // frame_bytes)))
+    return int(min(1000, max(QUEUE_FRAMES, QUEUE_BYTES // frame_bytes)))
 
 _STOP = object()
 
