@@ -183,6 +183,16 @@ def test_training_is_seeded_and_opencv_runs_the_export_as_torch_does(toy, tmp_pa
     assert a.read_bytes() == b.read_bytes()
     assert rep["hard"] and rep["n_pos"] == 40 and len(rep["loss"]) == 2
     assert rep["operating_point"]["holdout_with_a_box"] <= SMALL.get("false_frames", 0.05) + 1 / 6
+    # the operating point holds for the detector as it runs: OpenCV's network on the exported
+    # file, the detector's own passes a level (CnnPyramidDetector's default), on the same
+    # held-out car-free renders; the trainer counted them with torch's score maps
+    from matfly_core.detect.cnn_pyramid import CNN_SHIFTS, CnnPyramidDetector
+    from matfly_core.detect.data import NegativeImages
+    op, negs = rep["operating_point"], NegativeImages(toy)
+    detector = CnnPyramidDetector(a)
+    assert detector.shifts == op["shifts"] == CNN_SHIFTS and len(op["holdout"]) == op["holdout_images"] > 0
+    boxed = np.mean([len(detector.windows(negs[i])[1]) > 0 for i in op["holdout"]])
+    assert abs(boxed - op["holdout_with_a_box"]) <= 1 / len(op["holdout"]) + 1e-9
     gray = cv2.imread(str(toy / "positives/000000.png"), cv2.IMREAD_GRAYSCALE)
     cv = load_cnn(a)
     cv.setInput(contrast_normalised(network_input(gray)[0, 0])[None, None])

@@ -31,7 +31,7 @@ import numpy as np
 from .hog_pyramid import PyramidParams, pyramid_levels
 from .pyramid_detector import PyramidDetector
 
-__all__ = ["CNN_WINDOW", "STRIDE", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
+__all__ = ["CNN_WINDOW", "STRIDE", "CNN_SHIFTS", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
            "network_input", "contrast_normalised", "contrast_input", "window_logits", "load_cnn", "onnx_weights", "cnn_windows",
            "CnnPyramidDetector"]
 
@@ -39,6 +39,10 @@ __all__ = ["CNN_WINDOW", "STRIDE", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIG
 CNN_WINDOW = (32, 24)
 #: px between the windows of one pass (three 2 x 2 poolings)
 STRIDE = 8
+#: the detector's passes a level per axis (:func:`cnn_windows`' ``shifts``: windows 4 px apart);
+#: the operating point is set with the same passes (:mod:`.cnn_training`), since more windows
+#: a frame give a car-free frame more chances of a box
+CNN_SHIFTS = 2
 #: the contrast normalisation's floor on the local spread, in the input's units (1 = 255 grey
 #: levels): 0.1, 25 grey levels, three times the largest noise the training adds (8 levels), so
 #: that a flat patch's sensor noise is not blown up into texture
@@ -226,7 +230,8 @@ class CnnPyramidDetector(PyramidDetector):
     (``detect(rgb) -> boxes``, ``detect_scored``, ``locate``, ``reset``). ``model``: an ONNX
     file path or a ``cv2.dnn.Net``."""
 
-    def __init__(self, model, params: PyramidParams = PyramidParams(), name: str = "cnn", shifts: int = 2) -> None:
+    def __init__(self, model, params: PyramidParams = PyramidParams(), name: str = "cnn",
+                 shifts: int = CNN_SHIFTS) -> None:
         self.net = load_cnn(model) if isinstance(model, (str, Path)) else model
         self.params, self.name, self.shifts = params, name, int(shifts)
 

@@ -19,7 +19,8 @@ The recipe (:data:`CNN_TRAINING`), seeded throughout, on the HOG family's data
    ``hard_per_image`` strongest windows of each with a logit above ``hard_margin`` (after NMS)
    become negatives, and it trains ``hard_epochs`` more epochs on everything.
 5. **The operating point**: the network's strongest logit on each of ``holdout_images``
-   car-free renders that no step above saw; the last bias is lowered so that at most
+   car-free renders that no step above saw, over the windows the detector scores (its
+   :data:`.cnn_pyramid.CNN_SHIFTS` passes a level per axis); the last bias is lowered so that at most
    ``false_frames`` of them keep a box (the target's 5 % of car-free frames), never raised.
    The real material never sets it.
 6. **Export**: the learnt layers as ONNX (opset 13), the input's height and width free, which
@@ -36,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cnn_pyramid import CNN_LAYERS, CNN_WINDOW, cnn_windows, network_input
+from .cnn_pyramid import CNN_LAYERS, CNN_SHIFTS, CNN_WINDOW, cnn_windows, network_input
 from .hog_pyramid import PyramidParams
 from .nms import non_max_suppression
 
@@ -214,13 +215,14 @@ def train_cnn_family(root: str | Path, settings: dict | None = None, pyramid: Py
         report["loss"].append(_fit(torch, net, pos, neg, int(t["hard_epochs"]), t, rng, log))
     strongest = []
     for i in hold:
-        _, scores = cnn_windows(None, negs[int(i)], pyramid, threshold=-1e9, score_map=run)
+        _, scores = cnn_windows(None, negs[int(i)], pyramid, threshold=-1e9, score_map=run, shifts=CNN_SHIFTS)
         strongest.append(float(scores.max()) if len(scores) else -1e9)
     strongest = np.asarray(strongest)
     shift = max(0.0, float(np.quantile(strongest, 1 - float(t["false_frames"])))) if len(strongest) else 0.0
     with torch.no_grad():
         net[-1].bias -= shift
-    report["operating_point"] = {"logit": shift, "holdout_images": int(n_hold),
+    report["operating_point"] = {"logit": shift, "holdout_images": int(n_hold), "shifts": CNN_SHIFTS,
+                                 "holdout": [int(i) for i in hold],
                                  "holdout_with_a_box_at_logit_0": float((strongest > 0).mean()) if n_hold else None,
                                  "holdout_with_a_box": float((strongest > shift).mean()) if n_hold else None}
     with torch.no_grad():
