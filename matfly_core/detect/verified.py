@@ -24,14 +24,14 @@ How each setting was chosen (renders only; the real material never set one):
 - ``cnn_threshold`` 0: the logit 0 of the shipped network is its operating point, set
   when it was trained (its last bias lowered so that 5 % of 300 held-out car-free renders
   keep a box, :mod:`.cnn_training`); nothing was tuned here.
-- ``hog_threshold`` -0.75: :func:`choose_hog_threshold` on the book's flight-like views
+- ``hog_threshold`` -1: :func:`choose_hog_threshold` on the book's flight-like views
   (:mod:`matfly_core.training.flight_views`, test worlds and poses the training never saw,
   view seed 1): of the margins 0, -0.25, -0.5, -0.75 and -1 (-1 is the edge of the SVM's
   margin, where the hard negatives were mined), the loosest at which the pair keeps a box on
   at most 5 % of the car-free views (300 clean, 300 through the noisy camera; the target's
-  5 % of car-free frames). The car-free views with a box went 0.7, 1.0, 1.5, 4.0 and 7.0 %
+  5 % of car-free frames). The car-free views with a box went 0.5, 0.7, 1.2, 1.8 and 3.3 %
   down that list; the hits on views with a car (100 each of the blue, white, black and noisy
-  blue car, the first box kept) 62, 67, 69, 69 and 69 % on average: they were reported, they
+  blue car, the first box kept) 59, 63, 64, 65 and 65 % on average: they were reported, they
   did not choose.
 - The crop (``fit`` "pad", no margin round the box): the training's positives were cut so.
 - The HOG stage's pyramid and NMS: the family's own (:class:`.hog_pyramid.PyramidParams`).
@@ -61,7 +61,7 @@ class VerifiedParams:
     family's own operating point); fit: how a box is cut to the CNN's window
     (:func:`.data.crop_to_window`: "pad" to the window's shape, or "stretch")."""
 
-    hog_threshold: float = -0.75
+    hog_threshold: float = -1.0
     cnn_threshold: float = 0.0
     fit: str = "pad"
 
