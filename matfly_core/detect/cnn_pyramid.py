@@ -31,7 +31,10 @@ import numpy as np
 from .hog_pyramid import PyramidParams, pyramid_levels
 from .pyramid_detector import PyramidDetector
 
-__all__ = ["CNN_WINDOW", "STRIDE", "CNN_SHIFTS", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
+#: the family's network trained on the randomised renders (package data, built by ``assets/build_cnn.py``)
+CNN_DETECTOR_FILE = "detectors/cnn_following_400x300.onnx"
+
+__all__ = ["CNN_DETECTOR_FILE", "CNN_WINDOW", "STRIDE", "CNN_SHIFTS", "CNN_LAYERS", "CONTRAST_FLOOR", "CONTRAST_SIGMA", "CONTRAST_KERNEL", "gaussian_kernel",
            "network_input", "contrast_normalised", "contrast_input", "window_logits", "load_cnn", "onnx_weights", "cnn_windows",
            "CnnPyramidDetector"]
 

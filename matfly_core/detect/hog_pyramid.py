@@ -24,7 +24,10 @@ import numpy as np
 from ..common.io import atomic_write_with
 from .pyramid_detector import PyramidDetector
 
-__all__ = ["HogGeometry", "HOG_FOLLOWING", "PyramidParams", "hog_for", "save_hog_model", "load_hog_model",
+#: the family's model trained on the randomised renders (package data, built by ``assets/build_hog.py``)
+HOG_DETECTOR_FILE = "detectors/hog_following_400x300.yml"
+
+__all__ = ["HOG_DETECTOR_FILE", "HogGeometry", "HOG_FOLLOWING", "PyramidParams", "hog_for", "save_hog_model", "load_hog_model",
            "HogPyramidDetector", "pyramid_levels", "pyramid_windows"]
 
 

@@ -94,10 +94,10 @@ class VerifiedDetector:
         from .cnn_pyramid import load_cnn
         from .hog_pyramid import HogPyramidDetector, PyramidParams
         if hog is None:
-            from ..vision.realdata.detectors import HOG_DETECTOR_FILE
+            from .hog_pyramid import HOG_DETECTOR_FILE
             hog = data_file(HOG_DETECTOR_FILE)
         if cnn is None:
-            from ..vision.realdata.detectors import CNN_DETECTOR_FILE
+            from .cnn_pyramid import CNN_DETECTOR_FILE
             cnn = data_file(CNN_DETECTOR_FILE)
         if isinstance(hog, HogPyramidDetector):
             pyramid, hog = hog.params, (hog.hog, hog.w, hog.b)

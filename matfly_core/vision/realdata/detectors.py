@@ -40,14 +40,13 @@ from typing import Any
 
 import numpy as np
 
+from ...detect.cnn_pyramid import CNN_DETECTOR_FILE  # the families' shipped files, named by their own modules
+from ...detect.hog_pyramid import HOG_DETECTOR_FILE
+
 __all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "HOG_DETECTOR_FILE", "CNN_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
 
 #: the cascade trained on the paper's clean set (package data)
 PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
-#: the HOG family's model trained on the randomised renders (package data)
-HOG_DETECTOR_FILE = "detectors/hog_following_400x300.yml"
-#: the convolutional family's network trained on the randomised renders (package data)
-CNN_DETECTOR_FILE = "detectors/cnn_following_400x300.onnx"
 #: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
 BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog", "cnn", "hog+cnn")
 
