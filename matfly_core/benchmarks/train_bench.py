@@ -150,7 +150,8 @@ def run(quick: bool = False) -> list[Row]:
         # the other families (score-real --detector hog / cnn), every box, on the same frames
         from ..vision.realdata.detectors import detector_by_spec
         for spec, what in (("hog", "the HOG family (HOG + linear SVM, pyramid, NMS)"),
-                           ("cnn", "the CNN family (ONNX by cv2.dnn, pyramid, NMS)")):
+                           ("cnn", "the CNN family (ONNX by cv2.dnn, pyramid, NMS)"),
+                           ("hog+cnn", "HOG proposes, the CNN verifies (matfly_core.detect.verified)")):
             fam_ms = _ms_per_frame(detector_by_spec(spec).detect, frames, max(1, reps // 3))
             rows.append(Row("train", size, f"detection, {what}", fam_ms, "ms",
                             peer="the whole default detector, same frames", peer_value=whole_ms,
