@@ -74,6 +74,22 @@ def detector_label(spec: str) -> str:
     return spec
 
 
+#: each sliding-window family: (its name in errors, its shipped file, the script that builds it)
+_FAMILIES = {"hog": ("HOG", HOG_DETECTOR_FILE, "build_hog"), "cnn": ("CNN", CNN_DETECTOR_FILE, "build_cnn")}
+
+
+def _family_file(spec: str, family: str) -> Path:
+    """The model file of ``spec`` ("hog" / "cnn": the shipped one, "hog:FILE" / "cnn:FILE":
+    FILE); ValueError naming it when it does not exist (with how to build the shipped one)."""
+    from ...common.resources import data_file
+    what, shipped, build = _FAMILIES[family]
+    path = Path(data_file(shipped)) if spec == family else Path(spec[len(family) + 1:])
+    if not path.is_file():
+        hint = f" (build it: python assets/{build}.py)" if spec == family else ""
+        raise ValueError(f"{what} model file {str(path)!r} does not exist{hint}")
+    return path
+
+
 def detector_by_spec(spec: str) -> Any:
     """The detector block of ``spec`` (see the module doc); ValueError naming what is wrong."""
     from ...detect.default import default_detector
@@ -88,25 +104,13 @@ def detector_by_spec(spec: str) -> Any:
         return d if spec == "paper" else GroupedBoxes(d, spec)
     if spec == "hog" or spec.startswith("hog:"):
         from ...detect.hog_pyramid import HogPyramidDetector
-        path = data_file(HOG_DETECTOR_FILE) if spec == "hog" else Path(spec[len("hog:"):])
-        if not Path(path).is_file():
-            hint = " (build it: python assets/build_hog.py)" if spec == "hog" else ""
-            raise ValueError(f"HOG model file {str(path)!r} does not exist{hint}")
-        return HogPyramidDetector(Path(path), name=detector_label(spec))
+        return HogPyramidDetector(_family_file(spec, "hog"), name=detector_label(spec))
     if spec == "cnn" or spec.startswith("cnn:"):
         from ...detect.cnn_pyramid import CnnPyramidDetector
-        path = data_file(CNN_DETECTOR_FILE) if spec == "cnn" else Path(spec[len("cnn:"):])
-        if not Path(path).is_file():
-            hint = " (build it: python assets/build_cnn.py)" if spec == "cnn" else ""
-            raise ValueError(f"CNN model file {str(path)!r} does not exist{hint}")
-        return CnnPyramidDetector(Path(path), name=detector_label(spec))
+        return CnnPyramidDetector(_family_file(spec, "cnn"), name=detector_label(spec))
     if spec == "hog+cnn":
         from ...detect.verified import VerifiedDetector
-        for what, file, build in (("HOG", HOG_DETECTOR_FILE, "build_hog"), ("CNN", CNN_DETECTOR_FILE, "build_cnn")):
-            if not Path(data_file(file)).is_file():
-                raise ValueError(f"{what} model file {str(data_file(file))!r} does not exist "
-                                 f"(build it: python assets/{build}.py)")
-        return VerifiedDetector(data_file(HOG_DETECTOR_FILE), data_file(CNN_DETECTOR_FILE), name=spec)
+        return VerifiedDetector(_family_file("hog", "hog"), _family_file("cnn", "cnn"), name=spec)
     for head in ("default:", "default-boxes:"):
         if spec.startswith(head):
             d = default_detector(path=Path(spec[len(head):]))
