@@ -171,7 +171,7 @@ def train_cnn_family(root: str | Path, settings: dict | None = None, pyramid: Py
     torch = require_torch()
     from .data import NegativeImages, crop_to_window, load_positives
     from .default import following_positives
-    from .hog_training import random_windows
+    from .hog_training import random_windows, split_car_free
     t = dict(CNN_TRAINING, **(settings or {}))
     unknown = set(t) - set(CNN_TRAINING)
     if unknown:
@@ -187,10 +187,8 @@ def train_cnn_family(root: str | Path, settings: dict | None = None, pyramid: Py
     pos_set = load_positives(root, "truth", CNN_WINDOW, t["fit"], t["min_beta"], keep, mirror=t["mirror"])
     pos = np.stack(pos_set.samples).astype(np.uint8)
     negs = NegativeImages(root)
-    order = rng.permutation(len(negs))
-    n_hold = min(int(t["holdout_images"]), len(negs) // 3)
-    hold, train_idx = order[:n_hold], order[n_hold:]
-    neg_imgs = [negs[int(i)] for i in train_idx[:max(int(t["hard_images"]), 1) * 4]]
+    hold, neg_imgs = split_car_free(negs, t, rng)
+    n_hold = len(hold)
     log(f"[train] cnn: {len(pos)} positives, {len(negs)} car-free renders ({n_hold} held out for the operating "
         f"point), window {CNN_WINDOW[0]}x{CNN_WINDOW[1]}")
     neg = np.stack(random_windows(neg_imgs, int(t["random_neg"]), CNN_WINDOW, pyramid.min_width, rng)).astype(np.uint8)

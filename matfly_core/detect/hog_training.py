@@ -33,7 +33,7 @@ import numpy as np
 from .hog_pyramid import HOG_FOLLOWING, HogGeometry, PyramidParams, hog_for, pyramid_windows
 from .nms import iou_matrix, non_max_suppression
 
-__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "random_windows",
+__all__ = ["HOG_TRAINING", "train_hog_family", "real_negative_images", "boxes_beside", "random_windows", "split_car_free",
            "IMAGE_SUFFIXES"]
 
 #: image files read as real negatives
@@ -59,6 +59,17 @@ def real_negative_images(folder: str | Path) -> list[tuple[str, np.ndarray]]:
     if not files:
         raise ValueError(f"real negatives folder {str(folder)!r} holds no image ({', '.join(IMAGE_SUFFIXES)})")
     return [(p.name, read_image(p, "gray")) for p in files]
+
+
+def split_car_free(negs, settings: dict, rng: np.random.Generator) -> tuple[np.ndarray, list]:
+    """The car-free renders ``negs`` split by a permutation drawn from ``rng``: (the indices of
+    the ``settings["holdout_images"]`` held out for the operating point, at most a third of
+    them; the training images the negatives are taken from, ``4 * settings["hard_images"]``
+    of the others)."""
+    order = rng.permutation(len(negs))
+    n_hold = min(int(settings["holdout_images"]), len(negs) // 3)
+    hold, train_idx = order[:n_hold], order[n_hold:]
+    return hold, [negs[int(i)] for i in train_idx[:max(int(settings["hard_images"]), 1) * 4]]
 
 
 def random_windows(images, n: int, window: tuple[int, int], min_width: int, rng) -> list[np.ndarray]:
@@ -139,10 +150,8 @@ def train_hog_family(root: str | Path, settings: dict | None = None, real_negati
     negs = NegativeImages(root)
     real = real_negative_images(real_negatives) if real_negatives is not None else []
     rng = np.random.default_rng(int(t["seed"]))
-    order = rng.permutation(len(negs))
-    n_hold = min(int(t["holdout_images"]), len(negs) // 3)
-    hold, train_idx = order[:n_hold], order[n_hold:]
-    neg_imgs = [negs[int(i)] for i in train_idx[:max(int(t["hard_images"]), 1) * 4]]
+    hold, neg_imgs = split_car_free(negs, t, rng)
+    n_hold = len(hold)
     log(f"[train] hog: {len(pos.samples)} positives, {len(negs)} car-free renders ({n_hold} held out for the "
         f"operating point), {len(real)} real negatives, window {geometry.window[0]}x{geometry.window[1]}")
     hog = hog_for(geometry)
