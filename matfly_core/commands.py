@@ -179,7 +179,7 @@ def _detectors(sub: argparse._SubParsersAction) -> None:
                         "network that score-real takes as cnn:FILE); the other training options "
                         "but --seed are then not used")
     p.add_argument("--real-negatives", default=None, metavar="DIR",
-                   help="with --recipe hog: a folder of car-free photographs (PNG/JPEG/BMP/PGM) added as negatives, "
+                   help="with --recipe hog or cnn: a folder of car-free photographs (PNG/JPEG/BMP/PGM) added as negatives, "
                         "hard negatives mined from them too (a separate detector: measure it on other real sources)")
     p.add_argument("--max-offset", type=float, default=None,
                    help="train only on views within this many degrees of end-on (behind or in front; default: all)")
@@ -262,7 +262,7 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
                    help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
     p.add_argument("--detector", action="append", metavar="SPEC",
                    help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
-                        "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | "
+                        "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | hog+cnn:FILE (your CNN verifies) | "
                         "module:Class (repeatable; default: default)")
     p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
     p.add_argument("--track", default=None, action="append", metavar="NAME",

@@ -209,13 +209,59 @@ def test_training_is_seeded_and_opencv_runs_the_export_as_torch_does(toy, tmp_pa
         np.testing.assert_array_equal(back(torch.from_numpy(network_input(gray))).numpy(), want)
 
 
-def test_train_recipe_cnn_refuses_real_negatives_and_names_a_missing_set(tmp_path, capsys):
+def _clutter(folder, n=12, seed=3):
+    """Car-free "photographs" no render holds: 64 x 64 stripes and checks at random angles
+    and periods, with grain."""
+    rng = np.random.default_rng(seed)
+    folder.mkdir()
+    yy, xx = np.mgrid[0:64, 0:64].astype(float)
+    for i in range(n):
+        a, period = rng.uniform(0, np.pi), rng.uniform(5, 16)
+        u = (np.cos(a) * xx + np.sin(a) * yy) / period
+        img = 128 + 90 * (np.sign(np.sin(2 * np.pi * u)) if i % 2 else np.sign(np.sin(2 * np.pi * u) * np.sin(2 * np.pi * yy / period)))
+        cv2.imwrite(str(folder / f"clutter_{i:02d}.png"), np.clip(img + rng.normal(0, 12, img.shape), 0, 255).astype(np.uint8))
+    return folder
+
+
+def test_real_negatives_are_trained_on_and_lower_the_networks_logits_there(toy, tmp_path):
+    """With ``real_negatives`` the recipe takes as many random windows again from them and mines
+    hard ones from every one of them each round; the network's strongest logit on those images
+    (torch's score maps, the detector's own passes, before the operating point) falls against
+    the same recipe without them; seeded as ever; the operating point stays the renders'."""
+    _torch()
+    import torch
+    from matfly_core.detect.cnn_pyramid import CNN_SHIFTS, cnn_windows
+    from matfly_core.detect.cnn_training import _torch_map, train_cnn_family
+    from matfly_core.detect.hog_pyramid import PyramidParams
+    from matfly_core.detect.hog_training import real_negative_images
+    real = _clutter(tmp_path / "real")
+    s = dict(SMALL, seed=4, hard_margin=-3.0)
+    plain, rep0 = train_cnn_family(toy, s, log=None)
+    taught, rep = train_cnn_family(toy, s, log=None, real_negatives=real)
+    again, _ = train_cnn_family(toy, s, log=None, real_negatives=real)
+    assert rep["n_real_negative_images"] == 12 and rep0["n_real_negative_images"] == 0
+    assert rep["n_neg_random"] == 2 * SMALL["random_neg"] and rep0["n_neg_random"] == SMALL["random_neg"]
+    assert rep["hard_real"][0] > 0 and rep0["hard_real"] == [0]
+    assert rep["operating_point"]["holdout"] == rep0["operating_point"]["holdout"]
+    for a, b in zip(taught.parameters(), again.parameters()):
+        assert torch.equal(a, b)
+
+    def strongest(net, op):
+        run = _torch_map(torch, net)
+        return np.array([cnn_windows(None, im, PyramidParams(), threshold=-1e9, score_map=run, shifts=CNN_SHIFTS)[1].max()
+                         for _, im in real_negative_images(real)]) + op["logit"]   # undo the operating point's shift
+    before, after = strongest(plain, rep0["operating_point"]), strongest(taught, rep["operating_point"])
+    assert np.median(after) < np.median(before) - 1.0, (before, after)
+
+
+def test_train_recipe_cnn_takes_real_negatives_and_names_a_missing_set(toy, tmp_path, capsys):
     from matfly_core.cli import main
     out = tmp_path / "cnn.onnx"
     assert main(["train", str(tmp_path / "none"), "--recipe", "cnn", "--out", str(out)]) == 2
     assert "does not exist" in capsys.readouterr().err and not out.exists()
-    data, real = tmp_path / "data", tmp_path / "real"
-    data.mkdir()
-    real.mkdir()
-    assert main(["train", str(data), "--recipe", "cnn", "--real-negatives", str(real), "--out", str(out)]) == 2
-    assert "--recipe hog" in capsys.readouterr().err and not out.exists()
+    assert main(["train", str(toy), "--recipe", "cnn", "--real-negatives", str(tmp_path / "gone"),
+                 "--out", str(out)]) == 2
+    assert "gone" in capsys.readouterr().err and not out.exists()
+    assert main(["train", str(toy), "--recipe", "default", "--real-negatives", str(_clutter(tmp_path / "real")),
+                 "--out", str(tmp_path / "c.xml")]) == 2
+    assert "--recipe hog or --recipe cnn" in capsys.readouterr().err

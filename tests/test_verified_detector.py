@@ -139,6 +139,26 @@ def test_its_name_for_scoring():
     assert detect.VerifiedDetector is VerifiedDetector
 
 
+
+def test_a_cnn_model_of_ones_own_verifies_by_its_file(photos, tmp_path, monkeypatch):
+    """``hog+cnn:FILE``: the network read is FILE's (the load recorded), the shipped HOG model
+    proposes; a copy of the shipped network gives the shipped pair's boxes; a missing file is named."""
+    import shutil
+    from pathlib import Path
+    import matfly_core.detect.cnn_pyramid as cnn_pyramid
+    from matfly_core.common.resources import data_file
+    from matfly_core.vision.realdata.detectors import detector_by_spec, detector_label
+    mine = tmp_path / "mine.onnx"
+    shutil.copyfile(data_file(cnn_pyramid.CNN_DETECTOR_FILE), mine)
+    read = []
+    load = cnn_pyramid.load_cnn
+    monkeypatch.setattr(cnn_pyramid, "load_cnn", lambda path: read.append(Path(path)) or load(path))
+    d = detector_by_spec(f"hog+cnn:{mine}")
+    assert read == [mine] and d.name == detector_label(f"hog+cnn:{mine}") == "hog+cnn:mine.onnx"
+    assert d.detect(photos[3]) == VerifiedDetector().detect(photos[3])
+    with pytest.raises(ValueError, match="missing.onnx"):
+        detector_by_spec(f"hog+cnn:{tmp_path / 'missing.onnx'}")
+
 def test_the_choices_shortcut_is_the_detector_at_each_margin(photos):
     """choose_hog_threshold finds a frame's windows once at the loosest margin and keeps each
     margin's own: the same boxes as the detector built at that margin."""

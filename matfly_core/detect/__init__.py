@@ -23,7 +23,7 @@ name                       from                what
 ``HogPyramidDetector``     :mod:`.hog_pyramid`  the HOG family: pyramid, NMS (``hog``)
 ``train_hog_family``       :mod:`.hog_training` its recipe: hard negatives, real negatives
 ``CnnPyramidDetector``     :mod:`.cnn_pyramid`  the CNN family: ONNX run by ``cv2.dnn`` (``cnn``)
-``train_cnn_family``       :mod:`.cnn_training` its recipe, with PyTorch (environment-train.txt)
+``train_cnn_family``       :mod:`.cnn_training` its recipe (real negatives too), with PyTorch
 ``VerifiedDetector``       :mod:`.verified`    two stages: HOG proposes, the CNN verifies (``hog+cnn``)
 ``Cascade``                :mod:`.model`       a trained cascade (stages of weak trees)
 ``train_detector``         :mod:`.training`    the trainer: Haar, LBP or HOG on a dataset

@@ -94,11 +94,15 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from ..common.io import check_output_file
     check_output_file(args.out, "train", force=args.force, inputs=(args.dir, args.real_negatives),
                       what="detector file", own=_own_detector)
-    if args.real_negatives is not None and args.recipe != "hog":
-        raise ValueError(f"--real-negatives {args.real_negatives!r} needs --recipe hog")
+    if args.real_negatives is not None and args.recipe not in ("hog", "cnn"):
+        raise ValueError(f"--real-negatives {args.real_negatives!r} needs --recipe hog or --recipe cnn "
+                         f"(not {args.recipe!r})")
     root = _dataset(args.dir)
     from .data import read_labels
     read_labels(root, args.labels)             # a bad labels file fails before minutes of training
+    if args.real_negatives is not None:
+        from .hog_training import real_negative_images
+        real_negative_images(args.real_negatives)          # a bad folder fails before minutes of training
     window = parse_window(args.window)
     if args.feature not in ("haar", "lbp", "hog"):
         raise ValueError(f"--feature {args.feature!r} not allowed; allowed: haar, lbp, hog")
@@ -106,9 +110,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if args.recipe == "hog":
         from ..common.io import atomic_write_text
         from .hog_pyramid import save_hog_model
-        from .hog_training import real_negative_images, train_hog_family
-        if args.real_negatives is not None:
-            real_negative_images(args.real_negatives)      # a bad folder fails before minutes of training
+        from .hog_training import train_hog_family
         (hog, w, b), rep = train_hog_family(root, {"seed": args.seed}, real_negatives=args.real_negatives)
         rep["seconds"] = time.perf_counter() - t0
         rep["real_negatives"] = args.real_negatives
@@ -124,8 +126,9 @@ def _cmd_train(args: argparse.Namespace) -> int:
             require_torch()
         except ImportError as exc:
             raise ValueError(str(exc)) from None
-        net, rep = train_cnn_family(root, {"seed": args.seed})
+        net, rep = train_cnn_family(root, {"seed": args.seed}, real_negatives=args.real_negatives)
         rep["seconds"] = time.perf_counter() - t0
+        rep["real_negatives"] = args.real_negatives
         out = Path(args.out)
         save_cnn_model(net, out)
         atomic_write_text(out.with_suffix(".report.json"), json.dumps(rep, indent=1, default=str))

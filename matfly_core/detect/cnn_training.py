@@ -7,7 +7,8 @@ The recipe (:data:`CNN_TRAINING`), seeded throughout, on the HOG family's data
 1. **Positives**: the truth boxes of the following views (within 60 degrees of end-on, at
    least 45 degrees from the top), padded to the 32 x 24 window, each also mirrored.
 2. **Negatives**: random windows of the car-free renders (sizes log-uniform from the smallest
-   car searched to the whole image).
+   car searched to the whole image), and, with ``real_negatives`` (a folder of the user's car-free
+   photographs, :func:`.hog_training.real_negative_images`), as many again from those.
 3. **Augmentation**, drawn anew for every window in every epoch (the camera's look randomised
    once more, on top of the renders' own randomisation): contrast x0.6-1.4 about the window's
    mean, brightness +-25 grey levels, a Gaussian blur of sigma 0-1.2 px on half the windows,
@@ -17,7 +18,7 @@ The recipe (:data:`CNN_TRAINING`), seeded throughout, on the HOG family's data
    256, positives drawn as a quarter of each batch), ``epochs`` epochs; then ``hard_rounds``
    rounds of **hard negatives**: the network slides over ``hard_images`` car-free renders, the
    ``hard_per_image`` strongest windows of each with a logit above ``hard_margin`` (after NMS)
-   become negatives, and it trains ``hard_epochs`` more epochs on everything.
+   become negatives (every real negative is slid over too, every round), and it trains ``hard_epochs`` more epochs on everything.
 5. **The operating point**: the network's strongest logit on each of ``holdout_images``
    car-free renders that no step above saw, over the windows the detector scores (its
    :data:`.cnn_pyramid.CNN_SHIFTS` passes a level per axis); the last bias is lowered so that at most
@@ -163,15 +164,25 @@ def _torch_map(torch, net):
     return run
 
 
+def _hard_windows(img: np.ndarray, run, pyramid: PyramidParams, margin: float, k: int) -> list[np.ndarray]:
+    """The windows (resized to the network's) of the ``k`` strongest boxes of ``img`` with a
+    logit above ``margin``, thinned by NMS; ``run`` scores a pyramid level."""
+    from .data import crop_to_window
+    boxes, scores = cnn_windows(None, img, pyramid, threshold=margin, score_map=run)
+    return [crop_to_window(img, tuple(boxes[k_]), CNN_WINDOW, "stretch")
+            for k_ in non_max_suppression(boxes, scores, pyramid.nms_iou, max_keep=k)]
+
+
 def train_cnn_family(root: str | Path, settings: dict | None = None, pyramid: PyramidParams = PyramidParams(),
-                     log=print):
+                     log=print, real_negatives: str | Path | None = None):
     """Train the convolutional family on the renders of ``root`` (:data:`CNN_TRAINING`,
-    ``settings`` overriding some of it). Returns (torch network, report dict); the last bias
-    holds the operating point."""
+    ``settings`` overriding some of it), with ``real_negatives`` (a folder of car-free
+    photographs) as more negatives. Returns (torch network, report dict); the last bias holds
+    the operating point, which the real negatives never set."""
     torch = require_torch()
-    from .data import NegativeImages, crop_to_window, load_positives
+    from .data import NegativeImages, load_positives
     from .default import following_positives
-    from .hog_training import random_windows, split_car_free
+    from .hog_training import random_windows, real_negative_images, split_car_free
     t = dict(CNN_TRAINING, **(settings or {}))
     unknown = set(t) - set(CNN_TRAINING)
     if unknown:
@@ -187,26 +198,34 @@ def train_cnn_family(root: str | Path, settings: dict | None = None, pyramid: Py
     pos_set = load_positives(root, "truth", CNN_WINDOW, t["fit"], t["min_beta"], keep, mirror=t["mirror"])
     pos = np.stack(pos_set.samples).astype(np.uint8)
     negs = NegativeImages(root)
+    real = [im for _, im in real_negative_images(real_negatives)] if real_negatives is not None else []
     hold, neg_imgs = split_car_free(negs, t, rng)
     n_hold = len(hold)
     log(f"[train] cnn: {len(pos)} positives, {len(negs)} car-free renders ({n_hold} held out for the operating "
-        f"point), window {CNN_WINDOW[0]}x{CNN_WINDOW[1]}")
-    neg = np.stack(random_windows(neg_imgs, int(t["random_neg"]), CNN_WINDOW, pyramid.min_width, rng)).astype(np.uint8)
+        f"point), {len(real)} real negatives, window {CNN_WINDOW[0]}x{CNN_WINDOW[1]}")
+    neg = random_windows(neg_imgs, int(t["random_neg"]), CNN_WINDOW, pyramid.min_width, rng)
+    if real:
+        neg += random_windows(real, int(t["random_neg"]), CNN_WINDOW, pyramid.min_width, rng)
+    neg = np.stack(neg).astype(np.uint8)
     net = build_network()
-    report = {"n_pos": int(len(pos)), "n_neg_random": int(len(neg)), "hard": [], "settings": t,
+    report = {"n_pos": int(len(pos)), "n_neg_random": int(len(neg)), "n_real_negative_images": len(real),
+              "hard": [], "hard_real": [], "settings": t,
               "window": list(CNN_WINDOW), "layers": [list(map(str, s)) for s in CNN_LAYERS],
               "parameters": int(sum(p.numel() for p in net.parameters()))}
     report["loss"] = [_fit(torch, net, pos, neg, int(t["epochs"]), t, rng, log)]
     run = _torch_map(torch, net)
+    margin, per_image = float(t["hard_margin"]), int(t["hard_per_image"])
     for r in range(int(t["hard_rounds"])):
         hard = []
         for i in rng.permutation(len(neg_imgs))[:int(t["hard_images"])]:
-            img = neg_imgs[int(i)]
-            boxes, scores = cnn_windows(None, img, pyramid, threshold=float(t["hard_margin"]), score_map=run)
-            for k in non_max_suppression(boxes, scores, pyramid.nms_iou, max_keep=int(t["hard_per_image"])):
-                hard.append(crop_to_window(img, tuple(boxes[k]), CNN_WINDOW, "stretch"))
+            hard += _hard_windows(neg_imgs[int(i)], run, pyramid, margin, per_image)
+        n_render = len(hard)
+        for img in real:
+            hard += _hard_windows(img, run, pyramid, margin, per_image)
         report["hard"].append(len(hard))
-        log(f"[train] cnn: hard-negative round {r}: {len(hard)} windows")
+        report["hard_real"].append(len(hard) - n_render)
+        log(f"[train] cnn: hard-negative round {r}: {len(hard)} windows ({len(hard) - n_render} of them from the "
+            f"real negatives)")
         if not hard:
             break
         neg = np.concatenate([neg, np.stack(hard).astype(np.uint8)])

@@ -26,9 +26,11 @@
                        ``assets/build_cnn.py``)
 ``cnn:FILE``           the same on an ONNX model you trained (``train --recipe cnn``)
 ``hog+cnn``            two stages (:mod:`matfly_core.detect.verified`): the HOG family
-                       proposes boxes (down to the SVM margin -0.75), the CNN family
+                       proposes boxes (down to the SVM margin -1), the CNN family
                        scores each box's crop and keeps those at or above its
                        operating point; every box kept
+``hog+cnn:FILE``       the same with an ONNX model you trained (``train --recipe cnn``)
+                       as the verifier, the shipped HOG model proposing
 ``module:Class(k=v)``  a detector block of your own (``detect(rgb) -> boxes``), as the
                        sweep's plug-ins (:mod:`matfly_core.plugins`)
 =====================  ===============================================================
@@ -68,7 +70,7 @@ class GroupedBoxes:
 def detector_label(spec: str) -> str:
     """The name a detector is reported under: the spec, with a cascade file by its name."""
     spec = spec.strip()
-    for head in ("cascade:", "default:", "default-boxes:", "hog:", "cnn:"):
+    for head in ("cascade:", "default:", "default-boxes:", "hog:", "cnn:", "hog+cnn:"):
         if spec.startswith(head):
             return head + Path(spec[len(head):]).name
     return spec
@@ -108,9 +110,10 @@ def detector_by_spec(spec: str) -> Any:
     if spec == "cnn" or spec.startswith("cnn:"):
         from ...detect.cnn_pyramid import CnnPyramidDetector
         return CnnPyramidDetector(_family_file(spec, "cnn"), name=detector_label(spec))
-    if spec == "hog+cnn":
+    if spec == "hog+cnn" or spec.startswith("hog+cnn:"):
         from ...detect.verified import VerifiedDetector
-        return VerifiedDetector(_family_file("hog", "hog"), _family_file("cnn", "cnn"), name=spec)
+        cnn = "cnn" if spec == "hog+cnn" else "cnn:" + spec[len("hog+cnn:"):]
+        return VerifiedDetector(_family_file("hog", "hog"), _family_file(cnn, "cnn"), name=detector_label(spec))
     for head in ("default:", "default-boxes:"):
         if spec.startswith(head):
             d = default_detector(path=Path(spec[len(head):]))
@@ -130,5 +133,5 @@ def detector_by_spec(spec: str) -> Any:
         parsed = BlockSpec.parse("vision", spec)       # the plug-in syntax; built as a detector below
         return BlockSpec("detector", parsed.module, parsed.factory, parsed.kwargs).build()
     raise ValueError(f"unknown detector {spec!r}; allowed: {', '.join(BUILT_IN_DETECTORS)}, default:FILE, "
-                     "default-boxes:FILE, cascade:FILE, hog:FILE, cnn:FILE, "
+                     "default-boxes:FILE, cascade:FILE, hog:FILE, cnn:FILE, hog+cnn:FILE, "
                      "or a detector block of your own as module:Class[(key=value,...)]")
