@@ -268,6 +268,11 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--track", default=None, action="append", metavar="NAME",
                    help=f"also score a tracker on the clip's cars (repeatable): {', '.join(TRACKER_NAMES)}")
     p.add_argument("--min-iou", type=float, default=0.4, help="IoU of a hit (default 0.4)")
+    p.add_argument("--curve", action="store_true",
+                   help="also count each ranking detector's operating curve (hog, cnn, hog+cnn and their FILE forms): "
+                        "found at stricter thresholds, and the best found within 0.1 and 1 boxes a frame off any car "
+                        "and within 5 %% of car-free crops boxed, the threshold chosen on the material itself "
+                        "(an upper bound; matfly_core.vision.realdata.curve)")
     p.add_argument("--limit", type=int, default=None, help="at most this many items per source (frames of a clip)")
     p.add_argument("--out", default=None, metavar="DIR",
                    help="folder for score_real.json and the clips' contact sheets: new, empty or an earlier "

@@ -42,6 +42,12 @@ class PyramidDetector:
             sc.append(float(scores[i]))
         return out, sc
 
+    def detect_ranked(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
+        """:meth:`detect_scored`: keeping the boxes scored at or above t is this detector with
+        its threshold raised to t (NMS keeps a box only against stronger ones), so
+        :mod:`matfly_core.vision.realdata.curve` counts its operating curve from them."""
+        return self.detect_scored(image)
+
     def detect(self, image: np.ndarray) -> list[Box]:
         return self.detect_scored(image)[0]
 

@@ -155,6 +155,12 @@ class VerifiedDetector:
         boxes, margins, _ = self.scored(image)
         return boxes, margins
 
+    def detect_ranked(self, image: np.ndarray) -> tuple[list[Box], list[float]]:
+        """The boxes kept with their CNN logits (keeping those at or above t is this detector
+        with ``params.cnn_threshold`` raised to t), for :mod:`matfly_core.vision.realdata.curve`."""
+        boxes, _, logits = self.scored(image)
+        return boxes, logits
+
     def detect(self, image: np.ndarray) -> list[Box]:
         """Every box kept (x, y, w, h) px, strongest HOG margin first."""
         return self.scored(image)[0]

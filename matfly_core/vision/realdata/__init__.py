@@ -3,6 +3,7 @@
 - :mod:`.sources`: crops (one car or none), photos with YOLO / VOC boxes
 - :mod:`.clip_truth`: a fixed-camera clip's moving cars from a background model, a contact sheet
 - :mod:`.scoring`: found, boxes off any car, car-free frames with a box, per car size
+- :mod:`.curve`: a ranking detector's operating curve: found as it is made stricter, the best within a budget
 - :mod:`.detectors`: detector blocks by name (``default``, ``paper``, ``cascade:FILE``, ``module:Class``)
 - :mod:`.tracking`: a tracker started on each car entering a clip, scored until it leaves
 - :mod:`.cli`: ``python -m matfly_core score-real``
@@ -18,6 +19,7 @@ _WHERE = {
     "Sample": "sources", "CROP_CAR_WIDTH_PX": "sources", "FRAME_SIZE": "sources", "place_crop": "sources",
     "read_crops": "sources", "read_labelled_images": "sources", "scale_samples": "sources",
     "SIZE_BINS": "scoring", "SourceTally": "scoring", "score_samples": "scoring", "format_table": "scoring",
+    "operating_curve": "curve", "format_curves": "curve",
     "moving_boxes": "clip_truth", "contact_sheet": "clip_truth",
     "detector_by_spec": "detectors", "tracker_by_name": "tracking", "score_tracking": "tracking",
     "score_real": "cli",

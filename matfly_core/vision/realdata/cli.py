@@ -29,26 +29,43 @@ class Source:
         self.name, self.kind, self.samples = name, kind, samples
 
 
-def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float = 0.4) -> dict:
+def score_real(detectors: dict[str, Any], sources: list[Source], min_iou: float = 0.4, curve: bool = False) -> dict:
     """Every detector on every source: ``{"detectors": {label: {source: figures}}}`` (the
     figures of :meth:`.scoring.SourceTally.summary`). Each sample is read once and given
     to every detector; a detector's ``reset()`` runs before each photo or crop (each is a
-    frame on its own) and once before a clip (a clip is one run)."""
-    from .scoring import SourceTally, score_samples
+    frame on its own) and once before a clip (a clip is one run). With ``curve``, a detector
+    that ranks its boxes (:func:`.curve.ranks_boxes`) is run by ``detect_ranked`` instead (the
+    same boxes) and its operating curve is added: ``{"curves": {label: ...}}``
+    (:func:`.curve.operating_curve`), ``{"no_curve": [labels]}`` naming the others."""
+    from .curve import RankedFrames, operating_curve, ranks_boxes
+    from .scoring import SourceTally
+    if not 0.0 < min_iou <= 1.0:
+        raise ValueError(f"min_iou must be in (0, 1], got {min_iou!r}")
     out: dict = {"min_iou": min_iou, "sources": {s.name: s.kind for s in sources}, "detectors": {}}
     tallies = {d: {} for d in detectors}
+    ranked = {d: {} for d, b in detectors.items() if curve and ranks_boxes(b)}
     for src in sources:
         for d in detectors:
             tallies[d][src.name] = SourceTally(min_iou)
+        for d in ranked:
+            ranked[d][src.name] = (src.kind, RankedFrames())
         for block in detectors.values():
             _reset(block)                           # a clip is one run
         for sample in src.samples():
             for d, block in detectors.items():
                 if src.kind != "video":
                     _reset(block)                   # photos and crops: each frame on its own
-                score_samples(block.detect, [sample], min_iou, tallies[d][src.name])
+                if d in ranked:
+                    boxes, scores = block.detect_ranked(sample.rgb)
+                    ranked[d][src.name][1].add(sample, boxes, scores)
+                else:
+                    boxes = block.detect(sample.rgb)
+                tallies[d][src.name].add(sample, boxes)
     for d in detectors:
         out["detectors"][d] = {s: t.summary() for s, t in tallies[d].items()}
+    if curve:
+        out["curves"] = {d: operating_curve(r, min_iou) for d, r in ranked.items()}
+        out["no_curve"] = [d for d in detectors if d not in ranked]
     return out
 
 
@@ -146,10 +163,10 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
                          adopt=lambda p: (p / "score_real.json").is_file(),
                          force_option="--force to write beside them")
     sources, clips = build_sources(args)
-    results = score_real(detectors, sources, args.min_iou)
+    results = score_real(detectors, sources, args.min_iou, curve=args.curve)
     results["settings"] = {"car_width_px": args.car_width, "fill": args.fill, "min_car_px": args.min_car_px, "roi": args.roi,
                            "background": args.background, "frame_width": args.frame_width, "every": args.every, "limit": args.limit,
-                           "detectors": specs}
+                           "detectors": specs, "curve": args.curve}
     by_tracker = {}
     if tracks:
         from .tracking import score_tracking
@@ -160,6 +177,11 @@ def _cmd_score_real(args: argparse.Namespace) -> int:
             results["tracking_by_tracker"] = by_tracker
     if not args.quiet:
         print(format_table(results))
+        if args.curve:
+            from .curve import format_curves
+            print(format_curves(results))
+            if results["no_curve"]:
+                print(f"no curve (the detector does not rank its boxes): {', '.join(results['no_curve'])}")
         if tracks:
             from .tracking import format_tracking
             lines = [format_tracking(r).splitlines() for r in by_tracker.values()]
