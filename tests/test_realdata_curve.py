@@ -100,7 +100,12 @@ def test_the_budgets_best_points_hand_counted():
 def test_thresholds_and_bad_input():
     assert curve_thresholds(np.zeros(0)) == [-np.inf]
     ts = curve_thresholds(np.array([1.0, 2.0, 2.0, 3.0]), n=4)
-    assert ts[0] == -np.inf and ts[-1] > 3.0 and ts == sorted(ts) and len(set(ts)) == len(ts)
+    assert ts == [-np.inf, 2.0, 3.0, np.nextafter(3.0, np.inf)]            # every distinct score
+    many = np.arange(10000.0)                                               # more scores than points: log ranks
+    ts = curve_thresholds(many, n=20)
+    kept = [int((many >= t).sum()) for t in ts[1:-1]]                       # boxes kept at each threshold
+    assert kept[-1] == 1 and kept[0] >= 5000 and all(a > b for a, b in zip(kept, kept[1:]))
+    assert max(a / b for a, b in zip(kept, kept[1:])) <= 2.0                # as fine among the strongest as the weakest
     with pytest.raises(ValueError, match="2 boxes but 1 scores"):
         RankedFrames().add(_frame("x", []), [(0, 0, 5, 5), (1, 1, 5, 5)], [0.5])
     with pytest.raises(ValueError, match="min_iou"):

@@ -5,8 +5,8 @@ boxes scored at or above ``t`` is the same detector with its threshold raised to
 sliding-window families by their window score, :class:`matfly_core.detect.pyramid_detector.PyramidDetector`;
 the two-stage detector by its verifier's logit, :class:`matfly_core.detect.verified.VerifiedDetector`)
 is run once on each frame at its own operating point, and the figures of :mod:`.scoring` are
-counted again at stricter thresholds (its scores on the material, or ``CURVE_POINTS`` quantiles
-of them when there are more): found against boxes off any car a frame, the miss rate against false positives per
+counted again at stricter thresholds (its scores on the material, or those of ``CURVE_POINTS``
+ranks spaced evenly in log(rank) when there are more): found against boxes off any car a frame, the miss rate against false positives per
 image of the pedestrian benchmarks (Dollar et al., "Pedestrian detection: an evaluation of the
 state of the art", 2012), and found against car-free crops with a box.
 
@@ -68,13 +68,17 @@ class RankedFrames:
 
 def curve_thresholds(scores: np.ndarray, n: int = CURVE_POINTS) -> list[float]:
     """``-inf`` (every box: the detector's own point), then every distinct score when there are
-    at most ``n``, else ``n`` distinct quantiles of them, rising, and one above the highest (no box)."""
+    at most ``n``, else the scores of ``n`` ranks spaced evenly in log(rank) from the strongest
+    box to the weakest (a curve drawn against log boxes a frame is as fine at 0.1 a frame as at
+    10), rising, and one above the highest (no box)."""
     scores = np.asarray(scores, float)
     if not len(scores):
         return [-np.inf]
     qs = np.unique(scores)
     if len(qs) > n:
-        qs = np.unique(np.quantile(scores, np.linspace(0.0, 1.0, int(n) + 1)[1:-1]))
+        desc = np.sort(scores)[::-1]
+        ranks = np.unique(np.round(np.geomspace(1, len(desc), int(n))).astype(int))
+        qs = np.unique(desc[ranks - 1])
     return [-np.inf, *[float(q) for q in qs if q > scores.min()], float(np.nextafter(scores.max(), np.inf))]
 
 
