@@ -128,3 +128,27 @@ def test_the_command_prints_and_writes_the_curves(tmp_path, capsys):
     assert main(["score-real", "--dashcam", "--frame-width", "400", "--detector", "hog", "--quiet",
                  "--out", str(tmp_path / "plain")]) == 0
     assert "curves" not in json.loads((tmp_path / "plain" / "score_real.json").read_text())
+
+
+def test_the_region_budget_counts_only_the_false_boxes_inside_it():
+    """Two frames whose truth holds in the left half (x < 200): a car box scored 0.5 in each, a
+    false box outside the region scored 0.9 and one inside scored 0.2. Within 0.1 a frame of
+    all false boxes no car can stay (the 0.9 boxes outrank them); counting only those inside, both
+    cars stay at 0.5."""
+    region = ((0, 0), (200, 0), (200, 300), (0, 300))
+    car = (20, 20, 40, 30)
+    r = RankedFrames()
+    for name in ("a", "b"):
+        r.add(replace_region(_frame(name, [car]), region), [(300, 20, 40, 30), car, (100, 200, 40, 30)], [0.9, 0.5, 0.2])
+    c = operating_curve({"clip": ("video", r)}, 0.4)
+    assert c["within_off_car"]["clip"]["0.1"]["found"]["k"] == 0
+    inside = c["within_off_car_in_region"]["clip"]["0.1"]
+    assert inside["found"]["k"] == 2 and inside["threshold"] == 0.5 and inside["boxes_off_car_per_frame_in_region"] == 0
+    plain = RankedFrames()
+    plain.add(_frame("a", [car]), [car], [0.5])
+    assert operating_curve({"photos": ("images", plain)}, 0.4)["within_off_car_in_region"] == {}
+
+
+def replace_region(sample, region):
+    from dataclasses import replace
+    return replace(sample, region=region)

@@ -13,7 +13,8 @@ state of the art", 2012), and found against car-free crops with a box.
 From the curve come the figures a target asks for: the most a detector finds with at most
 ``OFF_CAR_BUDGETS`` boxes a frame off any car (the target's 0.1, and 1), and the most of a crop
 source it finds with at most ``CAR_FREE_BUDGET`` of the car-free crops boxed (the target's 5 %).
-The threshold is then chosen on the material measured, so these are **upper bounds** of what a
+On a clip with a region (``--roi``) the budgets are also counted on the boxes off any car whose
+centre lies in it, where the truth holds. The threshold is then chosen on the material measured, so these are **upper bounds** of what a
 threshold set beforehand, on renders, gives there: they say how good the detector's ranking is,
 not what it does as shipped.
 """
@@ -55,6 +56,10 @@ class RankedFrames:
             raise ValueError(f"{sample.name}: {len(boxes)} boxes but {len(scores)} scores")
         self.frames.append((replace(sample, rgb=None), list(boxes), np.asarray(scores, float)))
 
+    def has_region(self) -> bool:
+        """Whether the truth holds only in a region of the frames (a clip's ``--roi``)."""
+        return any(sample.region is not None for sample, _, _ in self.frames)
+
     def scores(self) -> np.ndarray:
         return np.concatenate([s for _, _, s in self.frames]) if self.frames else np.zeros(0)
 
@@ -84,7 +89,9 @@ def curve_thresholds(scores: np.ndarray, n: int = CURVE_POINTS) -> list[float]:
 
 def _point(t: SourceTally, threshold: float) -> dict:
     s = t.summary()
-    return {"threshold": threshold if np.isfinite(threshold) else None, "found": s["found"], "boxes_off_car_per_frame": s["boxes_off_car_per_frame"],
+    return {"threshold": threshold if np.isfinite(threshold) else None, "found": s["found"],
+            "boxes_off_car_per_frame": s["boxes_off_car_per_frame"],
+            "boxes_off_car_per_frame_in_region": s["boxes_off_car_per_frame_in_region"],
             "car_free_with_box": s["car_free_with_box"]}
 
 
@@ -104,12 +111,17 @@ def operating_curve(ranked: dict[str, tuple[str, RankedFrames]], min_iou: float 
     [...]}, "within_off_car": {source: {budget: point}}, "within_car_free": {source: point}}``."""
     ts = curve_thresholds(np.concatenate([r.scores() for _, r in ranked.values()]) if ranked else np.zeros(0), n)
     points = {src: [_point(r.tally_at(t, min_iou), t) for t in ts] for src, (_, r) in ranked.items()}
-    out: dict = {"thresholds": [t if np.isfinite(t) else None for t in ts], "points": points, "within_off_car": {}, "within_car_free": {}}
-    for src, (kind, _) in ranked.items():
+    out: dict = {"thresholds": [t if np.isfinite(t) else None for t in ts], "points": points, "within_off_car": {},
+                 "within_off_car_in_region": {}, "within_car_free": {}}
+    for src, (kind, frames) in ranked.items():
         if kind == "crops-":
             continue
         out["within_off_car"][src] = {str(b): _best(points[src], lambda p, b=b: p["boxes_off_car_per_frame"] <= b)
                                       for b in OFF_CAR_BUDGETS}
+        if frames.has_region():
+            out["within_off_car_in_region"][src] = {
+                str(b): _best(points[src], lambda p, b=b: p["boxes_off_car_per_frame_in_region"] <= b)
+                for b in OFF_CAR_BUDGETS}
     negatives = [src for src, (kind, _) in ranked.items() if kind == "crops-"]
     if negatives:
         free = []
@@ -142,8 +154,9 @@ def format_curves(results: dict) -> str:
             if not pts[0]["found"]["n"]:
                 continue
             own = f"{_found(pts[0])} ({pts[0]['boxes_off_car_per_frame']:.2f})"
-            within = c["within_off_car"].get(src, {})
-            cells = [_found(within.get(str(b))) for b in OFF_CAR_BUDGETS]
+            within, region = c["within_off_car"].get(src, {}), c["within_off_car_in_region"].get(src)
+            cells = [_found(within.get(str(b))) + ("" if region is None else f"; in the region {_found(region[str(b)])}")
+                     for b in OFF_CAR_BUDGETS]
             free = _found(c["within_car_free"][src]) if src in c["within_car_free"] else "-"
             head.append(f"| {det} | {src} | {own} | " + " | ".join(cells) + f" | {free} |")
     return "\n".join(head)
