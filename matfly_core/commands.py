@@ -262,7 +262,8 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
                    help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
     p.add_argument("--detector", action="append", metavar="SPEC",
                    help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
-                        "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | hog+cnn:FILE (your CNN verifies) | "
+                        "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | "
+                        "hog+cnn:FILE (your CNN verifies) | "
                         "module:Class (repeatable; default: default)")
     p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
     p.add_argument("--track", default=None, action="append", metavar="NAME",

@@ -18,7 +18,8 @@ The recipe (:data:`CNN_TRAINING`), seeded throughout, on the HOG family's data
    256, positives drawn as a quarter of each batch), ``epochs`` epochs; then ``hard_rounds``
    rounds of **hard negatives**: the network slides over ``hard_images`` car-free renders, the
    ``hard_per_image`` strongest windows of each with a logit above ``hard_margin`` (after NMS)
-   become negatives (every real negative is slid over too, every round), and it trains ``hard_epochs`` more epochs on everything.
+   become negatives (every real negative is slid over too, every round), and it trains
+   ``hard_epochs`` more epochs on everything.
 5. **The operating point**: the network's strongest logit on each of ``holdout_images``
    car-free renders that no step above saw, over the windows the detector scores (its
    :data:`.cnn_pyramid.CNN_SHIFTS` passes a level per axis); the last bias is lowered so that at most

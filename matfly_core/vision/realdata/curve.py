@@ -2,21 +2,23 @@
 
 A detector that ranks its boxes (``detect_ranked(rgb) -> (boxes, scores)``, where keeping the
 boxes scored at or above ``t`` is the same detector with its threshold raised to ``t``: the
-sliding-window families by their window score, :class:`matfly_core.detect.pyramid_detector.PyramidDetector`;
-the two-stage detector by its verifier's logit, :class:`matfly_core.detect.verified.VerifiedDetector`)
-is run once on each frame at its own operating point, and the figures of :mod:`.scoring` are
-counted again at stricter thresholds (its scores on the material, or those of ``CURVE_POINTS``
-ranks spaced evenly in log(rank) when there are more): found against boxes off any car a frame, the miss rate against false positives per
-image of the pedestrian benchmarks (Dollar et al., "Pedestrian detection: an evaluation of the
-state of the art", 2012), and found against car-free crops with a box.
+sliding-window families by their window score,
+:class:`matfly_core.detect.pyramid_detector.PyramidDetector`; the two-stage detector by its
+verifier's logit, :class:`matfly_core.detect.verified.VerifiedDetector`) is run once on each
+frame at its own operating point. The figures of :mod:`.scoring` are then counted again at
+stricter thresholds: its scores on the material, or those of ``CURVE_POINTS`` ranks spaced
+evenly in log(rank) when there are more. That gives found against boxes off any car a frame
+(the miss rate against false positives per image of the pedestrian benchmarks: Dollar et al.,
+"Pedestrian detection: an evaluation of the state of the art", 2012), and found against
+car-free crops with a box.
 
 From the curve come the figures a target asks for: the most a detector finds with at most
 ``OFF_CAR_BUDGETS`` boxes a frame off any car (the target's 0.1, and 1), and the most of a crop
 source it finds with at most ``CAR_FREE_BUDGET`` of the car-free crops boxed (the target's 5 %).
 On a clip with a region (``--roi``) the budgets are also counted on the boxes off any car whose
-centre lies in it, where the truth holds. The threshold is then chosen on the material measured, so these are **upper bounds** of what a
-threshold set beforehand, on renders, gives there: they say how good the detector's ranking is,
-not what it does as shipped.
+centre lies in it, where the truth holds. The threshold is then chosen on the material
+measured, so these are **upper bounds** of what a threshold set beforehand, on renders, gives
+there: they say how good the detector's ranking is, not what it does as shipped.
 """
 from __future__ import annotations
 
@@ -31,7 +33,7 @@ from .sources import Sample
 __all__ = ["CURVE_POINTS", "OFF_CAR_BUDGETS", "CAR_FREE_BUDGET", "RankedFrames", "curve_thresholds",
            "operating_curve", "format_curves", "ranks_boxes"]
 
-#: the thresholds a curve is counted at, besides the detector's own point (quantiles of its scores)
+#: at most this many thresholds a curve is counted at, besides the detector's own point and "no box"
 CURVE_POINTS = 100
 #: boxes a frame off any car: the target's 0.1, and 1
 OFF_CAR_BUDGETS = (0.1, 1.0)
