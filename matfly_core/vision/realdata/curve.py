@@ -105,12 +105,21 @@ def _best(points: list[dict], ok) -> dict | None:
         if good else None
 
 
+def _within_budgets(points: list[dict], off_car: str) -> dict:
+    """``{budget: the best point with at most that many boxes a frame off any car}`` for each of
+    ``OFF_CAR_BUDGETS``, the boxes counted by the points' ``off_car`` figure."""
+    return {str(b): _best(points, lambda p, b=b: p[off_car] <= b) for b in OFF_CAR_BUDGETS}
+
+
 def operating_curve(ranked: dict[str, tuple[str, RankedFrames]], min_iou: float = 0.4,
                     n: int = CURVE_POINTS) -> dict:
     """The curve of one detector over its sources (``{source: (kind, RankedFrames)}``, the kinds
     of :class:`.cli.Source`): the thresholds (pooled over every source; None: the detector's own
-    point, every box), each source's points, and the best found within each budget (module doc): ``{"thresholds", "points": {source:
-    [...]}, "within_off_car": {source: {budget: point}}, "within_car_free": {source: point}}``."""
+    point, every box), each source's points, and the best found within each budget (module doc):
+    ``{"thresholds", "points": {source: [...]}, "within_off_car": {source: {budget: point}},
+    "within_off_car_in_region": the same counting only the boxes off any car whose centre lies in
+    the source's region (a clip's ``--roi``, where the truth holds), "within_car_free": {source:
+    point}}``."""
     ts = curve_thresholds(np.concatenate([r.scores() for _, r in ranked.values()]) if ranked else np.zeros(0), n)
     points = {src: [_point(r.tally_at(t, min_iou), t) for t in ts] for src, (_, r) in ranked.items()}
     out: dict = {"thresholds": [t if np.isfinite(t) else None for t in ts], "points": points, "within_off_car": {},
@@ -118,12 +127,9 @@ def operating_curve(ranked: dict[str, tuple[str, RankedFrames]], min_iou: float 
     for src, (kind, frames) in ranked.items():
         if kind == "crops-":
             continue
-        out["within_off_car"][src] = {str(b): _best(points[src], lambda p, b=b: p["boxes_off_car_per_frame"] <= b)
-                                      for b in OFF_CAR_BUDGETS}
+        out["within_off_car"][src] = _within_budgets(points[src], "boxes_off_car_per_frame")
         if frames.has_region():
-            out["within_off_car_in_region"][src] = {
-                str(b): _best(points[src], lambda p, b=b: p["boxes_off_car_per_frame_in_region"] <= b)
-                for b in OFF_CAR_BUDGETS}
+            out["within_off_car_in_region"][src] = _within_budgets(points[src], "boxes_off_car_per_frame_in_region")
     negatives = [src for src, (kind, _) in ranked.items() if kind == "crops-"]
     if negatives:
         free = []
