@@ -42,6 +42,30 @@ def test_locate_is_deterministic_and_detect_is_its_list():
     assert det.locate(empty) is None and det.detect(empty) == []
 
 
+def test_boxes_come_in_one_order_each_with_its_own_count():
+    """cv2's threads return the grouped boxes in an order that changes from run to run, and the
+    fusion breaks ties by order: the detector sorts them. Compared against cv2 itself run on one
+    thread: the same boxes, each with the same count of raw windows."""
+    from matfly_core.detect.detector import in_fixed_order
+    det = default_detector()
+    cc = det.cascades[0]
+    img = cv2.cvtColor(cv2.imread(str(data_file("real/udacity_dashcam/test1.jpg"))), cv2.COLOR_BGR2RGB)
+    img = cv2.resize(img, (960, 540), interpolation=cv2.INTER_AREA)      # 17 boxes, cv2 order unsorted
+    boxes, counts = cc.detect_scored(img)
+    assert len(boxes) >= 3 and boxes == sorted(boxes)
+    threads = cv2.getNumThreads()
+    try:
+        cv2.setNumThreads(1)
+        r, n = cc.cc.detectMultiScale2(cv2.cvtColor(img, cv2.COLOR_RGB2GRAY), scaleFactor=cc.scale_factor,
+                                       minNeighbors=cc.min_neighbors, minSize=cc.min_size)
+    finally:
+        cv2.setNumThreads(threads)
+    assert dict(zip(boxes, counts)) == {tuple(int(v) for v in b): float(k) for b, k in zip(r, np.ravel(n))}
+    # a box cut away by the image edge takes its own score with it, not its neighbour's
+    kept, scores = in_fixed_order([(50, 5, 10, 10), (-30, 0, 20, 20), (5, 5, 10, 10)], [1.0, 2.0, 3.0], (40, 40))
+    assert kept == [(5, 5, 10, 10)] and scores == [3.0]
+
+
 def test_grabcut_makes_a_loose_box_tight_through_noise():
     rng = np.random.default_rng(3)
     img = np.clip(rng.normal(70, 6, (300, 400, 3)), 0, 255).astype(np.uint8)      # noisy asphalt

@@ -155,7 +155,11 @@ class CascadeDetector:
 
 
 class Cv2CascadeDetector:
-    """``cv2.CascadeClassifier.detectMultiScale`` on a cascade XML file (or a Cascade)."""
+    """``cv2.CascadeClassifier.detectMultiScale`` on a cascade XML file (or a Cascade).
+
+    Its boxes come sorted by (x, y, w, h): OpenCV's threads hand the grouped boxes back in
+    an order that changes from run to run, and a fusion that breaks ties by order
+    (``strongest`` of equal counts, ``matfly``) would then change with it."""
 
     def __init__(self, cascade: Cascade | str | Path, scale_factor: float = 1.1, min_neighbors: int = 3,
                  min_size: tuple[int, int] | None = None, max_size: tuple[int, int] | None = None,
@@ -185,8 +189,7 @@ class Cv2CascadeDetector:
         precision, so ranking by it traces the precision-recall curve)."""
         r, n = self.cc.detectMultiScale2(to_gray(image), scaleFactor=self.scale_factor,
                                          minNeighbors=self.min_neighbors, **self._kw())
-        boxes = [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
-        return boxes, [float(v) for v in np.asarray(n).ravel()][:len(boxes)]
+        return in_fixed_order(r, n)
 
     def _kw(self) -> dict:
         kw = {}
@@ -202,7 +205,24 @@ class Cv2CascadeDetector:
     def detect(self, image: np.ndarray) -> list[Box]:
         r = self.cc.detectMultiScale(to_gray(image), scaleFactor=self.scale_factor,
                                      minNeighbors=self.min_neighbors, **self._kw())
-        return [tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4)]
+        return sorted(tuple(int(v) for v in b) for b in np.asarray(r).reshape(-1, 4))
+
+
+def in_fixed_order(boxes, scores, size: tuple[int, int] | None = None) -> tuple[list[Box], list[float]]:
+    """cv2's boxes (N x 4, px) and their scores as lists sorted by (x, y, w, h), each box kept
+    with its own score; with ``size`` (W, H) each box is first cut to the image and dropped
+    when nothing is left (:func:`clip_boxes`). cv2's threads return boxes in any order."""
+    pairs = []
+    for b, v in zip(np.asarray(boxes).reshape(-1, 4), np.asarray(scores, dtype=float).ravel()):
+        box = tuple(int(c) for c in b)
+        if size is not None:
+            cut = clip_boxes([box], size)
+            if not cut:
+                continue
+            box = cut[0]
+        pairs.append((box, float(v)))
+    pairs.sort()
+    return [b for b, _ in pairs], [v for _, v in pairs]
 
 
 def clip_boxes(boxes: list[Box], size: tuple[int, int]) -> list[Box]:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..common.io import atomic_write_with
-from .detector import Box, clip_boxes, to_gray
+from .detector import Box, in_fixed_order, to_gray
 
 __all__ = ["HogParams", "hog_window", "hog_descriptor", "train_hog", "HogDetector", "save_hog", "load_hog"]
 
@@ -184,12 +184,7 @@ class HogDetector:
         g = to_gray(image)
         rects, weights = self.hog.detectMultiScale(g, hitThreshold=self.hit_threshold, winStride=self.win_stride,
                                                    scale=self.scale_factor, groupThreshold=self.group_threshold)
-        boxes = [tuple(int(v) for v in b) for b in np.asarray(rects).reshape(-1, 4)]
-        scores = [float(v) for v in np.asarray(weights).ravel()]
-        keep = clip_boxes(boxes, (g.shape[1], g.shape[0]))
-        if len(keep) != len(boxes):
-            scores = scores[:len(keep)]
-        return keep, scores
+        return in_fixed_order(rects, weights, (g.shape[1], g.shape[0]))
 
     def reset(self) -> None:
         """Nothing to forget between flights (a detector sees one image at a time)."""

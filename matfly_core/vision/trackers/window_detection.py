@@ -33,6 +33,7 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ...detect.detector import in_fixed_order
 from ..track import Box, TrackResult, check_image, clip_box, iou
 from .appearance import colour_signature, signature_distance
 from .by_detection import filtered_result
@@ -82,7 +83,7 @@ def cascade_in_window(detector: Any, image: np.ndarray, box: ArrayLike, margin: 
         lo, hi = int(min_scale * hs), int(np.ceil(max_scale * hs))
         r, n = c.cc.detectMultiScale2(gray, scaleFactor=scale_factor, minNeighbors=min_neighbors, minSize=(1, lo),
                                       maxSize=(10 * hi, hi))
-        for (bx, by, bw, bh), k in zip(np.asarray(r).reshape(-1, 4), np.asarray(n).ravel()):
+        for (bx, by, bw, bh), k in zip(*in_fixed_order(r, n)):
             out.append((int(round(bx / s)) + x0, int(round(by / s)) + y0, int(round(bw / s)), int(round(bh / s))))
             counts.append(float(k))
     return out, counts
