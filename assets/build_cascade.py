@@ -21,7 +21,10 @@ with the library and are found through :func:`matfly_core.common.resources.data_
    details, textured ground; a smaller set and 4 stages,
    :data:`matfly_core.detect.default.REALISTIC_ACQUIRE` / ``REALISTIC_TRAINING``; renders
    only). It is not shipped: on the real material it did not beat the default (README,
-   "What makes a render look real to the detector").
+   "What makes a render look real to the detector"). ``--variation textured`` builds
+   ``car_following_textured_400x300.xml``: the default's acquisition and recipe on the
+   textured renders (``acquire --variation textured``: grain and patches on asphalt and
+   grass, from flat on; renders only), the full-size arm of the same README section.
 """
 from __future__ import annotations
 
@@ -38,7 +41,8 @@ SHIPPED = ("randomized", "paper")
 #: variation -> (default dataset folder, cascade file name in matfly_core/data/cascades)
 TARGETS = {"randomized": ("runs/data/default", "car_following_400x300.xml"),
            "paper": ("runs/data/paper", "car_following_paper_400x300.xml"),
-           "realistic": ("runs/data/realistic", "car_following_realistic_400x300.xml")}
+           "realistic": ("runs/data/realistic", "car_following_realistic_400x300.xml"),
+           "textured": ("runs/data/textured", "car_following_textured_400x300.xml")}
 
 
 def build(variation: str, data: Path, out: Path, workers: int | None = None) -> Path:

@@ -27,7 +27,7 @@ DEMO = {"width": 400, "height": 300, "frames": 72, "fps": 12.0, "seed": 0}
 ACQUIRE = {"alpha_steps": 101, "beta_steps": 26, "radius": 15.0, "negatives_ratio": 4, "width": 400,
            "height": 300, "fov_deg": 45.0, "seed": 0, "variation": "randomized"}
 #: ``dataset.VARIATIONS``
-VARIATIONS = ("randomized", "paper", "realistic")
+VARIATIONS = ("randomized", "paper", "realistic", "textured")
 #: ``labelling.LabelParams().method`` and ``labelling.METHODS``
 LABEL_METHOD = "otsu"
 LABEL_METHODS = ("bth", "otsu", "fixed")
@@ -111,8 +111,8 @@ def _acquire(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=ACQUIRE['seed'], help="seed of the world and the negatives (0)")
     p.add_argument("--variation", default=ACQUIRE['variation'], choices=list(VARIATIONS),
                    help="randomized (default: every frame its own paint, body, light, clutter, camera effects), "
-                        "paper (one blue sedan, clean frames) or realistic (randomized plus shadows and "
-                        "textured ground)")
+                        "paper (one blue sedan, clean frames), realistic (randomized plus shadows and "
+                        "textured ground) or textured (randomized plus textured ground only)")
     p.add_argument("--workers", type=int_at_least(1), default=None, help="processes, >= 1 (default: all cores)")
     p.add_argument("--force", action="store_true",
                    help="replace a different dataset in --out (it stays until the new one is complete)")
@@ -261,7 +261,7 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fill", default=CROP_FILLS[0], choices=CROP_FILLS,
                    help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
     p.add_argument("--detector", action="append", metavar="SPEC",
-                   help="default | default-boxes | paper | paper-boxes | default:FILE | default-boxes:FILE | "
+                   help="default | default-boxes | paper | paper-boxes | textured | textured-boxes | default:FILE | default-boxes:FILE | "
                         "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | "
                         "hog+cnn:FILE (your CNN verifies) | "
                         "module:Class (repeatable; default: default)")

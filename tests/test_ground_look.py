@@ -20,7 +20,7 @@ import trimesh
 from matfly_core.rendering.camera import Camera
 from matfly_core.common.frames import pose_from_xyz_euler
 from matfly_core.rendering.ground_look import GroundLook, in_convex_polygon, shadow_polygon, texture_image
-from matfly_core.training.randomize import REALISTIC, RandomizeParams, draw_conditions
+from matfly_core.training.randomize import REALISTIC, TEXTURED, RandomizeParams, draw_conditions
 from matfly_core.rendering.render import Renderer
 from matfly_core.scenario.world import Sky, World
 
@@ -219,4 +219,18 @@ def test_realistic_variation_draws_the_realistic_look():
     r = frame_conditions(AcquireParams(), "pos", 3)
     c = frame_conditions(p, "pos", 3)
     assert c.ground_look is not None and c.car_details and r.ground_look is None and not r.car_details
+    assert (c.body, c.paint, c.color, c.sun_azimuth_deg) == (r.body, r.paint, r.color, r.sun_azimuth_deg)
+
+
+def test_textured_variation_draws_texture_only_and_keeps_flat_ground_among_its_frames():
+    from matfly_core.training.dataset import AcquireParams, frame_conditions
+    p = AcquireParams(variation="textured")
+    assert p.randomize == TEXTURED
+    looks = [frame_conditions(p, kind, i) for kind in ("pos", "neg") for i in range(40)]
+    assert all(c.ground_look is not None and not c.ground_look.cast_shadows and c.ground_look.contact_shadow == 0
+               and not c.car_details for c in looks)
+    asphalt = [c.ground_look.asphalt_texture for c in looks]
+    assert max(asphalt) <= 0.16 and min(asphalt) < 0.02          # the range starts at flat ground
+    r = frame_conditions(AcquireParams(), "pos", 3)
+    c = frame_conditions(p, "pos", 3)
     assert (c.body, c.paint, c.color, c.sun_azimuth_deg) == (r.body, r.paint, r.color, r.sun_azimuth_deg)

@@ -204,6 +204,22 @@ def test_score_real_built_in_detectors_run_on_crops(crops, tmp_path, capsys):
     assert res[f"default:{paper_xml.name}"] == res["paper"]
 
 
+def test_the_textured_cascade_is_the_default_pipeline_on_its_own_shipped_file(crops, tmp_path):
+    """``textured`` is the default detector's pipeline on the textured renders' cascade: the same
+    figures as ``default:FILE`` on that file, another cascade than the default's."""
+    from matfly_core.common.resources import data_file
+    from matfly_core.vision.realdata.detectors import TEXTURED_DETECTOR_FILE, detector_by_spec
+    xml = data_file(TEXTURED_DETECTOR_FILE)
+    assert cv2.CascadeClassifier(str(xml)).getOriginalWindowSize() == (28, 24)
+    assert xml.read_bytes() != data_file("cascades/car_following_400x300.xml").read_bytes()
+    assert detector_by_spec("textured").name == "textured" and detector_by_spec("textured-boxes").name == "textured-boxes"
+    assert main(["score-real", "--positives", str(crops / "cars"), "--negatives", str(crops / "road"),
+                 "--detector", "textured", "--detector", "textured-boxes", "--detector", f"default:{xml}",
+                 "--out", str(tmp_path / "o")]) == 0
+    res = json.loads((tmp_path / "o" / "score_real.json").read_text())["detectors"]
+    assert res[f"default:{xml.name}"] == res["textured"] and "textured-boxes" in res
+
+
 @pytest.mark.parametrize("make, args, named", [
     (None, ["--positives", "{t}/nope"], "nope"),
     ("badimg", ["--positives", "{t}/bad"], "x.png"),

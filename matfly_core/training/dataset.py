@@ -41,6 +41,8 @@ Three variations (``AcquireParams.variation``):
 - ``"realistic"``: the randomised set with the ground's look of a photograph on top
   (:data:`matfly_core.training.randomize.REALISTIC`: the car's cast and contact shadows, textured
   asphalt and grass; :mod:`matfly_core.rendering.ground_look`).
+- ``"textured"``: the randomised set with textured asphalt and grass only, from flat on
+  (:data:`matfly_core.training.randomize.TEXTURED`).
 
 On disk (:func:`acquire`), a folder a person can browse::
 
@@ -80,8 +82,8 @@ import numpy as np
 
 from ..rendering.camera import Camera
 from ..common.io import atomic_write_bytes, atomic_write_text, check_output_dir, write_marker
-from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, REALISTIC, ConditionedWorlds, RandomizeParams, draw_conditions, \
-    paper_conditions
+from .randomize import CONDITION_COLUMNS, PAINT_SOURCE, REALISTIC, TEXTURED, ConditionedWorlds, RandomizeParams, \
+    draw_conditions, paper_conditions
 from ..common.workers import worker_pool
 
 __all__ = [
@@ -92,7 +94,7 @@ __all__ = [
 
 DATASET_FORMAT = "matfly-dataset/2"
 #: the training sets :func:`acquire` can render (see the module docstring)
-VARIATIONS = ("randomized", "paper", "realistic")
+VARIATIONS = ("randomized", "paper", "realistic", "textured")
 CHUNK = 32                     # frames per chunk of work (and per resume record)
 #: PNG settings: zlib level 1 with the "sub" filter (a noisy randomised frame: 3.8 ms and 129 KB,
 #: against 5.5 ms and 141 KB with level 3 unfiltered; lossless either way)
@@ -123,7 +125,8 @@ class AcquireParams:
     variation: "randomized" (each frame its own draw of paint, body, light, clutter and
         camera effects: :attr:`randomize`), "paper" (one blue sedan, clean frames) or
         "realistic" (randomised, with :data:`~matfly_core.training.randomize.REALISTIC` as
-        ``randomize`` when that is left at its defaults).
+        ``randomize`` when that is left at its defaults) or "textured" (likewise with
+        :data:`~matfly_core.training.randomize.TEXTURED`).
     randomize: the ranges of the randomised draws (:class:`matfly_core.training.randomize.RandomizeParams`).
     """
 
@@ -147,8 +150,8 @@ class AcquireParams:
             raise ValueError(f"variation must be one of {', '.join(VARIATIONS)}, got {self.variation!r}")
         if not isinstance(self.randomize, RandomizeParams):
             raise ValueError(f"randomize must be a RandomizeParams, got {type(self.randomize).__name__}")
-        if self.variation == "realistic" and self.randomize == RandomizeParams():
-            object.__setattr__(self, "randomize", REALISTIC)
+        if self.variation in ("realistic", "textured") and self.randomize == RandomizeParams():
+            object.__setattr__(self, "randomize", REALISTIC if self.variation == "realistic" else TEXTURED)
         if not (isinstance(self.radius, (int, float)) and np.isfinite(self.radius) and self.radius > 0):
             raise ValueError(f"radius must be a positive distance in metres, got {self.radius!r}")
         for name in ("alpha_steps", "beta_steps"):

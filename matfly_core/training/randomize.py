@@ -43,7 +43,7 @@ from ..rendering.effects import Effects
 from ..scenario.world import Sky, World
 
 __all__ = ["Paint", "PAINTS", "PAINT_SOURCE", "paint_names", "draw_paint", "RandomizeParams", "Conditions",
-           "draw_conditions", "paper_conditions", "ConditionedWorlds", "CONDITION_COLUMNS", "REALISTIC"]
+           "draw_conditions", "paper_conditions", "ConditionedWorlds", "CONDITION_COLUMNS", "REALISTIC", "TEXTURED"]
 
 PAINT_SOURCE = ("Axalta Global Automotive Color Popularity Report 2022 (world production of new cars, "
                 "2022): white 35 %, black 19 %, grey 17 %, silver 10 %, blue 7 %, red 7 %, "
@@ -179,6 +179,13 @@ class RandomizeParams:
 #: spread) and the under-car details (dark underbody, rear-bumper plastic)
 REALISTIC = RandomizeParams(shadows=True, contact_shadow=(0.4, 0.8), asphalt_texture=(0.04, 0.16),
                             grass_texture=(0.05, 0.25), car_details=True)
+
+#: the textured randomised set: the defaults plus grain and patches on the asphalt (0-0.16 of
+#: spread) and on the grass (0-0.25), no shadow and no under-car details. The ranges start at
+#: 0 so that flat ground stays among the car-free frames: a cascade trained with the
+#: texture always on (0.04-0.16) boxed 17-29 % of car-free flat-ground views (README, "What
+#: makes a render look real to the detector")
+TEXTURED = RandomizeParams(asphalt_texture=(0.0, 0.16), grass_texture=(0.0, 0.25))
 
 
 #: the CSV columns of a frame's draw (:meth:`Conditions.row`)

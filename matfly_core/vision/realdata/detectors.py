@@ -8,6 +8,10 @@
 ``paper``              the same detector on the cascade trained on the paper's clean set
                        (``data/cascades/car_following_paper_400x300.xml``)
 ``paper-boxes``        that cascade's grouped boxes, every one
+``textured``           the same detector on the cascade trained on the textured renders
+                       (``data/cascades/car_following_textured_400x300.xml``, built by
+                       ``assets/build_cascade.py --variation textured``; renders only)
+``textured-boxes``     that cascade's grouped boxes, every one
 ``default:FILE``       the default detector's pipeline (blur, cascade, strongest box,
                        GrabCut) on another cascade XML: a retrained cascade compared
                        as the default is (``default-boxes:FILE``: its grouped boxes)
@@ -45,12 +49,18 @@ import numpy as np
 from ...detect.cnn_pyramid import CNN_DETECTOR_FILE  # the families' shipped files, named by their own modules
 from ...detect.hog_pyramid import HOG_DETECTOR_FILE
 
-__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "HOG_DETECTOR_FILE", "CNN_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
+__all__ = ["BUILT_IN_DETECTORS", "PAPER_DETECTOR_FILE", "TEXTURED_DETECTOR_FILE", "NAMED_CASCADES", "HOG_DETECTOR_FILE",
+           "CNN_DETECTOR_FILE", "GroupedBoxes", "detector_by_spec", "detector_label"]
 
 #: the cascade trained on the paper's clean set (package data)
 PAPER_DETECTOR_FILE = "cascades/car_following_paper_400x300.xml"
+#: the cascade trained on the textured renders (package data)
+TEXTURED_DETECTOR_FILE = "cascades/car_following_textured_400x300.xml"
+#: the default detector's pipeline on another shipped cascade: name -> package data file
+NAMED_CASCADES = {"paper": PAPER_DETECTOR_FILE, "textured": TEXTURED_DETECTOR_FILE}
 #: the names :func:`detector_by_spec` knows besides ``cascade:FILE`` and ``module:Class``
-BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "hog", "cnn", "hog+cnn")
+BUILT_IN_DETECTORS = ("default", "default-boxes", "paper", "paper-boxes", "textured", "textured-boxes", "hog", "cnn",
+                      "hog+cnn")
 
 
 class GroupedBoxes:
@@ -100,10 +110,11 @@ def detector_by_spec(spec: str) -> Any:
     if spec in ("default", "default-boxes"):
         d = default_detector()
         return d if spec == "default" else GroupedBoxes(d, spec)
-    if spec in ("paper", "paper-boxes"):
-        d = default_detector(path=data_file(PAPER_DETECTOR_FILE))
-        d.name = "paper"
-        return d if spec == "paper" else GroupedBoxes(d, spec)
+    if spec.removesuffix("-boxes") in NAMED_CASCADES:
+        name = spec.removesuffix("-boxes")
+        d = default_detector(path=data_file(NAMED_CASCADES[name]))
+        d.name = name
+        return d if spec == name else GroupedBoxes(d, spec)
     if spec == "hog" or spec.startswith("hog:"):
         from ...detect.hog_pyramid import HogPyramidDetector
         return HogPyramidDetector(_family_file(spec, "hog"), name=detector_label(spec))
