@@ -261,9 +261,9 @@ def _score_real(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fill", default=CROP_FILLS[0], choices=CROP_FILLS,
                    help="what surrounds a crop in its frame (default blur; see realdata.sources.place_crop)")
     p.add_argument("--detector", action="append", metavar="SPEC",
-                   help="default | default-boxes | paper | paper-boxes | textured | textured-boxes | default:FILE | default-boxes:FILE | "
-                        "cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | hog+cnn (HOG proposes, the CNN verifies) | "
-                        "hog+cnn:FILE (your CNN verifies) | "
+                   help="default | default-boxes | paper | paper-boxes | textured | textured-boxes | default:FILE | "
+                        "default-boxes:FILE | cascade:FILE | hog | hog:FILE | cnn | cnn:FILE | "
+                        "hog+cnn (HOG proposes, the CNN verifies) | hog+cnn:FILE (your CNN verifies) | "
                         "module:Class (repeatable; default: default)")
     p.add_argument("--cascade", action="append", metavar="FILE", help="an OpenCV cascade XML (repeatable)")
     p.add_argument("--track", default=None, action="append", metavar="NAME",
