@@ -220,6 +220,20 @@ def test_the_textured_cascade_is_the_default_pipeline_on_its_own_shipped_file(cr
     assert res[f"default:{xml.name}"] == res["textured"] and "textured-boxes" in res
 
 
+def test_the_shipped_textured_cascade_was_built_by_its_recipe():
+    """Its report (written by build_cascade.py) names the textured acquisition at the default's sizes
+    and the default detector's training, seed 0: the recipe ``--variation textured`` runs."""
+    import dataclasses
+    from matfly_core.common.resources import data_file
+    from matfly_core.detect.default import TRAINING
+    from matfly_core.training.dataset import AcquireParams
+    from matfly_core.vision.realdata.detectors import TEXTURED_DETECTOR_FILE
+    rep = json.loads(data_file(TEXTURED_DETECTOR_FILE).with_suffix(".report.json").read_text())
+    want = json.loads(json.dumps(dataclasses.asdict(AcquireParams(variation="textured"))))
+    assert rep["dataset"]["params"] == want
+    assert rep["settings"] == json.loads(json.dumps(TRAINING)) and rep["stop_reason"] == "6 stages trained"
+
+
 @pytest.mark.parametrize("make, args, named", [
     (None, ["--positives", "{t}/nope"], "nope"),
     ("badimg", ["--positives", "{t}/bad"], "x.png"),
