@@ -95,6 +95,8 @@ __all__ = [
 DATASET_FORMAT = "matfly-dataset/2"
 #: the training sets :func:`acquire` can render (see the module docstring)
 VARIATIONS = ("randomized", "paper", "realistic", "textured")
+#: the variations whose randomised draw is not the defaults': variation -> its draw
+VARIATION_DRAWS = {"realistic": REALISTIC, "textured": TEXTURED}
 CHUNK = 32                     # frames per chunk of work (and per resume record)
 #: PNG settings: zlib level 1 with the "sub" filter (a noisy randomised frame: 3.8 ms and 129 KB,
 #: against 5.5 ms and 141 KB with level 3 unfiltered; lossless either way)
@@ -150,8 +152,8 @@ class AcquireParams:
             raise ValueError(f"variation must be one of {', '.join(VARIATIONS)}, got {self.variation!r}")
         if not isinstance(self.randomize, RandomizeParams):
             raise ValueError(f"randomize must be a RandomizeParams, got {type(self.randomize).__name__}")
-        if self.variation in ("realistic", "textured") and self.randomize == RandomizeParams():
-            object.__setattr__(self, "randomize", REALISTIC if self.variation == "realistic" else TEXTURED)
+        if self.variation in VARIATION_DRAWS and self.randomize == RandomizeParams():
+            object.__setattr__(self, "randomize", VARIATION_DRAWS[self.variation])
         if not (isinstance(self.radius, (int, float)) and np.isfinite(self.radius) and self.radius > 0):
             raise ValueError(f"radius must be a positive distance in metres, got {self.radius!r}")
         for name in ("alpha_steps", "beta_steps"):
